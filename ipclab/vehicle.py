@@ -1,0 +1,555 @@
+"""The WHILL Model C2 as a differential-drive unicycle (SPEC sections 1 and 5; paper Sec. III-B).
+
+The paper's controllers "assume the model of the robotic vehicle as a nonholonomic unicycle since it has
+motorised rear wheels and omnidirectional front wheels". This module is the one source of that model for the
+whole of ipclab (the simulator drives it too):
+
+- :class:`WhillC2` holds the vehicle's numbers, each with the reason it was chosen;
+- :func:`controls_to_wheel_targets` maps (steering, throttle) to wheel-speed targets, like the joystick does;
+- :func:`step` advances the pose and the wheels over one held control period, *exactly*: each wheel follows
+  a first-order lag, solved in closed form, and the pose is integrated along the resulting path (a closed-form
+  arc when the wheels are settled, so circles do not drift);
+- :func:`heading_plant` and :func:`speed_plant` are the linear python-control models of the two loops the PIDs
+  of Algorithm 1 close, linearised at 1.25 m/s with the 4 Hz sample-and-hold; :func:`unicycle_nlsys` is the
+  nonlinear model as a ``ct.nlsys``;
+- :func:`drive_route` closes Algorithm 1's PID branch around :func:`step` along a route (:func:`turn_route`)
+  and reports the cross-track error, the nonlinear check of the gains tuned in :mod:`ipclab.tuning`.
+
+World frame: x east, y north [m]; heading counter-clockwise from north [rad], so the forward unit vector is
+(-sin h, cos h).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import control as ct
+import numpy as np
+
+DT = 0.25  # control period of the recorded data and of Algorithm 1 [s] (4 Hz, paper Sec. IV-A)
+CRUISE_SPEED = 1.25  # speed the data set was driven at [m/s] (paper Sec. IV-A)
+AIM_LOOKAHEAD_TIME = 1.5  # aim point = mean of the 1 s and 2 s waypoints (Alg. 1) -> 1.5 s ahead [s]
+
+_GL_NODES, _GL_WEIGHTS = np.polynomial.legendre.leggauss(8)  # quadrature for the transient part of a step
+
+
+@dataclass(frozen=True)
+class WhillC2:
+    """Numbers of the WHILL Model C2 as ipclab models it.
+
+    Only the wheel radius is given by the paper; the rest are chosen, and each field's comment says why.
+
+    Attributes
+    ----------
+    wheel_radius : float
+        Rear drive wheel radius r [m].
+    track_width : float
+        Distance b between the two drive wheels' contact points [m].
+    max_speed : float
+        Forward speed at throttle 1 [m/s].
+    max_yaw_rate : float
+        Yaw rate at steering +-1 [rad/s].
+    max_wheel_speed : float
+        Motor limit on each wheel's angular speed [rad/s].
+    motor_time_constant : float
+        Time constant tau of the first-order lag from wheel-speed target to wheel speed [s]; 0 = no lag.
+    """
+
+    wheel_radius: float = 0.15  # [m] SPEC 5, the paper's number
+    # [m] The C2 is 0.554 m wide overall (WHILL spec sheet); less one tyre width (~0.07 m) between the
+    # contact-patch centres. Chosen, not measured; the heading loop does not depend on it (see below).
+    track_width: float = 0.48
+    # [m/s] The paper states 1.25 m/s is the speed limit the platform imposed while recording. WHILL's
+    # speed profile sets the top speed (the C2 can do 6 km/h); ipclab reads the recording as "full throttle
+    # = the configured 4.5 km/h = 1.25 m/s". Algorithm 1's desired speed 1.75 * ||wp1 - wp2|| is about
+    # 2.2 m/s on a straight, so the speed PID sits at throttle 1 there, which only works if 1 means 1.25 m/s.
+    max_speed: float = 1.25
+    # [rad/s] The joystick's x axis commands a turn rate, not a curvature (the chair spins on the spot with
+    # throttle 0). 1 rad/s puts full steering at a 1.25 m turn radius at cruise speed: tighter than any
+    # campus path, wider than the chair's 0.76 m minimum, and a 5 m corner at 1.25 m/s needs steering 0.25.
+    max_yaw_rate: float = 1.0
+    # [rad/s] The C2's 6 km/h hardware top speed at the wheel rim; never reached with the limits above.
+    max_wheel_speed: float = 6.0 / 3.6 / 0.15
+    # [s] Chosen, not measured: WHILL's drive controller ramps joystick changes for the passenger's comfort.
+    # A lag of 0.3 s reaches 95% of a step in 3 tau = 0.9 s, slower than the 0.25 s control period, so the
+    # motors matter to both loops (they are why the PIDs need derivative action).
+    motor_time_constant: float = 0.6
+
+    def __post_init__(self) -> None:
+        for name in ("wheel_radius", "track_width", "max_speed", "max_yaw_rate", "max_wheel_speed"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
+        if not (math.isfinite(self.motor_time_constant) and self.motor_time_constant >= 0):
+            raise ValueError(f"motor_time_constant must be finite and >= 0, got {self.motor_time_constant!r}")
+
+
+WHILL_C2 = WhillC2()
+
+
+@dataclass(frozen=True)
+class VehicleState:
+    """Pose and wheel speeds of the vehicle.
+
+    Attributes
+    ----------
+    x, y : float
+        Position east and north of the map origin [m].
+    heading : float
+        Heading counter-clockwise from north [rad], wrapped to [-pi, pi).
+    w_l, w_r : float
+        Left and right wheel angular speeds [rad/s].
+    params : WhillC2
+        The vehicle the speeds belong to (used by :attr:`v` and :attr:`omega`).
+    """
+
+    x: float = 0.0
+    y: float = 0.0
+    heading: float = 0.0
+    w_l: float = 0.0
+    w_r: float = 0.0
+    params: WhillC2 = field(default=WHILL_C2, repr=False)
+
+    @property
+    def v(self) -> float:
+        """Forward speed v = r (w_l + w_r) / 2 [m/s]."""
+        return wheels_to_body(self.w_l, self.w_r, self.params)[0]
+
+    @property
+    def omega(self) -> float:
+        """Yaw rate omega = r (w_r - w_l) / b [rad/s], positive counter-clockwise."""
+        return wheels_to_body(self.w_l, self.w_r, self.params)[1]
+
+    @property
+    def position(self) -> np.ndarray:
+        """``[x, y]`` [m], shape (2,)."""
+        return np.array([self.x, self.y])
+
+    @property
+    def forward(self) -> np.ndarray:
+        """Forward unit vector ``(-sin h, cos h)`` in east/north, shape (2,)."""
+        return np.array([-math.sin(self.heading), math.cos(self.heading)])
+
+
+def wrap_angle(angle: float | np.ndarray) -> float | np.ndarray:
+    """Wrap an angle [rad] (scalar or array) to [-pi, pi)."""
+    if isinstance(angle, np.ndarray):
+        return (angle + np.pi) % (2.0 * np.pi) - np.pi
+    return (float(angle) + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def _finite(name: str, value: float) -> float:
+    value = float(value)
+    if not math.isfinite(value):
+        raise ValueError(f"{name} must be finite, got {value}")
+    return value
+
+
+def wheels_to_body(w_l: float, w_r: float, params: WhillC2 = WHILL_C2) -> tuple[float, float]:
+    """Wheel angular speeds to body velocities of the unicycle.
+
+    Parameters
+    ----------
+    w_l, w_r : float
+        Left and right wheel angular speeds [rad/s].
+    params : WhillC2
+
+    Returns
+    -------
+    (v, omega) : tuple of float
+        Forward speed r (w_l + w_r) / 2 [m/s] and yaw rate r (w_r - w_l) / b [rad/s].
+    """
+    r, b = params.wheel_radius, params.track_width
+    return r * (w_l + w_r) / 2.0, r * (w_r - w_l) / b
+
+
+def body_to_wheels(v: float, omega: float, params: WhillC2 = WHILL_C2) -> tuple[float, float]:
+    """Body velocities to wheel angular speeds, the inverse of :func:`wheels_to_body`.
+
+    Returns
+    -------
+    (w_l, w_r) : tuple of float
+        (v - omega b / 2) / r and (v + omega b / 2) / r [rad/s].
+    """
+    r, half_b = params.wheel_radius, params.track_width / 2.0
+    return (v - omega * half_b) / r, (v + omega * half_b) / r
+
+
+def controls_to_wheel_targets(
+    steering: float, throttle: float, params: WhillC2 = WHILL_C2
+) -> tuple[float, float]:
+    """Map (steering, throttle) to the wheel-speed targets the motor controller tracks.
+
+    throttle -> v = throttle * max_speed, steering -> omega = steering * max_yaw_rate (positive = left),
+    then :func:`body_to_wheels`. Inputs outside their ranges saturate (steering to [-1, 1], throttle to
+    [0, 1]), as the joystick does; if a wheel would exceed ``max_wheel_speed`` both are scaled down together,
+    keeping the turn radius.
+
+    Parameters
+    ----------
+    steering : float
+        Steering level, positive = left; clipped to [-1, 1].
+    throttle : float
+        Throttle level; clipped to [0, 1].
+    params : WhillC2
+
+    Returns
+    -------
+    (w_l, w_r) : tuple of float
+        Wheel-speed targets [rad/s].
+    """
+    steering = min(max(_finite("steering", steering), -1.0), 1.0)
+    throttle = min(max(_finite("throttle", throttle), 0.0), 1.0)
+    w_l, w_r = body_to_wheels(throttle * params.max_speed, steering * params.max_yaw_rate, params)
+    peak = max(abs(w_l), abs(w_r))
+    if peak > params.max_wheel_speed:
+        w_l, w_r = w_l * params.max_wheel_speed / peak, w_r * params.max_wheel_speed / peak
+    return w_l, w_r
+
+
+def _arc_displacement(v: float, omega: float, heading: float, dt: float) -> tuple[float, float]:
+    """Exact displacement along an arc at constant (v, omega): the chord v dt sinc(phi/2) at h + phi/2."""
+    phi = omega * dt
+    chord = v * dt * float(np.sinc(phi / (2.0 * math.pi)))  # np.sinc(x) = sin(pi x) / (pi x); safe at 0
+    mid = heading + phi / 2.0
+    return -chord * math.sin(mid), chord * math.cos(mid)
+
+
+def step(
+    state: VehicleState, steering: float, throttle: float, dt: float, params: WhillC2 | None = None
+) -> VehicleState:
+    """Advance the vehicle by ``dt`` with (steering, throttle) held, solved exactly.
+
+    Each wheel follows the first-order lag tau dw/dt = w* - w towards its target w* (from
+    :func:`controls_to_wheel_targets`), whose solution is w(t) = w* + (w0 - w*) exp(-t / tau). v and omega
+    are linear in the wheel speeds, so they relax the same way and the heading integrates in closed form:
+    h(t) = h0 + omega* t + (omega0 - omega*) tau (1 - exp(-t / tau)). The position is the integral of
+    v(t) (-sin h(t), cos h(t)): when the wheels are already at their targets this is the exact arc (chord
+    formula, well defined at omega = 0), otherwise an 8-point Gauss-Legendre quadrature on panels no wider
+    than tau / 2, accurate to about 1e-12 m.
+
+    Parameters
+    ----------
+    state : VehicleState
+    steering : float
+        [-1, 1], positive = left (saturated).
+    throttle : float
+        [0, 1] (saturated).
+    dt : float
+        Hold time [s], > 0.
+    params : WhillC2, optional
+        Vehicle; defaults to ``state.params``.
+
+    Returns
+    -------
+    VehicleState
+        Pose and wheel speeds at t + dt, heading wrapped to [-pi, pi).
+    """
+    params = state.params if params is None else params
+    dt = _finite("dt", dt)
+    if dt <= 0:
+        raise ValueError(f"dt must be > 0 [s], got {dt}")
+    for name in ("x", "y", "heading", "w_l", "w_r"):
+        _finite(f"state.{name}", getattr(state, name))
+    target_l, target_r = controls_to_wheel_targets(steering, throttle, params)
+    tau = params.motor_time_constant
+    decay = math.exp(-dt / tau) if tau > 0 else 0.0
+    w_l = target_l + (state.w_l - target_l) * decay
+    w_r = target_r + (state.w_r - target_r) * decay
+    v_t, om_t = wheels_to_body(target_l, target_r, params)
+    v_0, om_0 = wheels_to_body(state.w_l, state.w_r, params)
+    dv, dom = v_0 - v_t, om_0 - om_t
+    if tau == 0 or (dv == 0 and dom == 0):
+        dx, dy = _arc_displacement(v_t, om_t, state.heading, dt)
+        heading = state.heading + om_t * dt
+    else:
+        panels = max(1, math.ceil(dt / (0.5 * tau)), math.ceil(dt * max(abs(om_0), abs(om_t)) / 0.25))
+        edges = np.linspace(0.0, dt, panels + 1)
+        half = np.diff(edges)[:, None] / 2.0
+        s = (edges[:-1, None] + half * (_GL_NODES[None, :] + 1.0)).ravel()  # (panels * 8,) times [s]
+        weights = (half * _GL_WEIGHTS[None, :]).ravel()
+        lag = np.exp(-s / tau)
+        v_s = v_t + dv * lag
+        h_s = state.heading + om_t * s + dom * tau * (1.0 - lag)
+        dx = float(np.sum(weights * -v_s * np.sin(h_s)))
+        dy = float(np.sum(weights * v_s * np.cos(h_s)))
+        heading = state.heading + om_t * dt + dom * tau * (1.0 - decay)
+    return replace(state, x=state.x + dx, y=state.y + dy, heading=wrap_angle(heading), w_l=w_l, w_r=w_r,
+                   params=params)
+
+
+# ----------------------------------------------------------------------------------------------------------
+# python-control models of the two loops of Algorithm 1
+# ----------------------------------------------------------------------------------------------------------
+
+
+def _hold_delay(dt: float, pade_order: int) -> ct.TransferFunction:
+    """Pade approximation of the sample-and-hold's average delay dt / 2."""
+    num, den = ct.pade(dt / 2.0, pade_order)
+    return ct.tf(num, den)
+
+
+def heading_plant(
+    params: WhillC2 = WHILL_C2,
+    speed: float = CRUISE_SPEED,
+    dt: float = DT,
+    output: str = "aim",
+    lookahead: float | None = None,
+    pade_order: int = 3,
+    discrete: bool = False,
+) -> ct.TransferFunction:
+    """Lateral plant closed by the steering PID, linearised about straight driving at ``speed``.
+
+    steering -> omega is the motor lag max_yaw_rate / (tau s + 1) (steering commands a turn rate, so this
+    does not depend on speed); omega -> heading psi is 1/s. With ``output="heading"`` that is the plant. With
+    ``output="aim"`` (what the PID of Alg. 1 sees), the vehicle follows a straight path and aims at a point on
+    it ``lookahead`` metres ahead: with psi the heading off the path and d the lateral offset (d' = v psi),
+    the angle to the aim point is theta - 90 deg = -(psi + d / L) for small angles, so the regulated output is
+
+        y = psi + d / L,   Y(s) / U(s) = max_yaw_rate (s + v / L) / (s^2 (tau s + 1)).
+
+    The 4 Hz zero-order hold adds on average dt / 2 of delay, included as a Pade approximation; with
+    ``discrete=True`` the plant is instead sampled exactly (``ct.c2d(..., "zoh")``).
+
+    Parameters
+    ----------
+    params : WhillC2
+    speed : float
+        Forward speed v of the linearisation [m/s].
+    dt : float
+        Control period [s].
+    output : {"aim", "heading"}
+    lookahead : float, optional
+        Aim distance L [m]; default ``AIM_LOOKAHEAD_TIME * speed`` (the mean of the 1 s and 2 s waypoints).
+    pade_order : int
+        Order of the Pade approximation of the hold delay.
+    discrete : bool
+        Return the exact zero-order-hold discretisation (sample time ``dt``) instead.
+
+    Returns
+    -------
+    ct.TransferFunction
+        Input steering [-], output [rad] (heading, or heading-plus-offset as seen at the aim point).
+    """
+    if output not in ("aim", "heading"):
+        raise ValueError(f"output must be 'aim' or 'heading', got {output!r}")
+    if not speed > 0 or not dt > 0:
+        raise ValueError(f"speed and dt must be > 0, got speed={speed}, dt={dt}")
+    s = ct.tf("s")
+    plant = params.max_yaw_rate / (params.motor_time_constant * s + 1) / s
+    if output == "aim":
+        lookahead = AIM_LOOKAHEAD_TIME * speed if lookahead is None else lookahead
+        if not lookahead > 0:
+            raise ValueError(f"lookahead must be > 0 [m], got {lookahead}")
+        plant = plant * (s + speed / lookahead) / s
+    if discrete:
+        return ct.c2d(plant, dt, "zoh")
+    return plant * _hold_delay(dt, pade_order)
+
+
+def speed_plant(
+    params: WhillC2 = WHILL_C2, dt: float = DT, pade_order: int = 3, discrete: bool = False
+) -> ct.TransferFunction:
+    """Longitudinal plant closed by the throttle PID: throttle -> forward speed [m/s].
+
+    V(s) / U(s) = max_speed / (tau s + 1), with the hold delay dt / 2 as a Pade approximation (or, with
+    ``discrete=True``, the exact zero-order-hold discretisation). The mapping is linear, so it is the same at
+    every operating point below saturation; at 1.25 m/s the throttle is at its limit of 1 (see
+    :class:`WhillC2`), and the linear model describes the deviations that bring it off it.
+    """
+    if not dt > 0:
+        raise ValueError(f"dt must be > 0, got {dt}")
+    s = ct.tf("s")
+    plant = params.max_speed / (params.motor_time_constant * s + 1)
+    if discrete:
+        return ct.c2d(plant, dt, "zoh")
+    return plant * _hold_delay(dt, pade_order)
+
+
+def unicycle_nlsys(params: WhillC2 = WHILL_C2, name: str = "whill") -> ct.NonlinearIOSystem:
+    """The nonlinear unicycle with motor lag as a continuous-time ``ct.nlsys``.
+
+    States ``x, y, heading, w_l, w_r``; inputs ``steering, throttle`` (saturated as in
+    :func:`controls_to_wheel_targets`); outputs the states. Needs ``motor_time_constant > 0``.
+    """
+    tau = params.motor_time_constant
+    if tau <= 0:
+        raise ValueError("unicycle_nlsys needs motor_time_constant > 0 (the wheel speeds are states)")
+
+    def updfcn(t, x, u, p):
+        target_l, target_r = controls_to_wheel_targets(u[0], u[1], params)
+        v, omega = wheels_to_body(x[3], x[4], params)
+        return np.array(
+            [-v * np.sin(x[2]), v * np.cos(x[2]), omega, (target_l - x[3]) / tau, (target_r - x[4]) / tau]
+        )
+
+    states = ["x", "y", "heading", "w_l", "w_r"]
+    return ct.nlsys(updfcn, None, inputs=["steering", "throttle"], outputs=states, states=states, name=name)
+
+
+# ----------------------------------------------------------------------------------------------------------
+# A closed-loop drive along a route (the nonlinear check of the tuned gains, ipclab.tuning)
+# ----------------------------------------------------------------------------------------------------------
+
+WAYPOINT_PERIOD = 1.0  # the model's waypoints are 1, 2 and 3 s ahead (SPEC 7) [s]
+ROUTE_STRAIGHT = 20.0  # straight legs of the test route before and after the turn [m]
+ROUTE_TURN_RADIUS = 4.0  # radius of its 90 deg left turn, a campus path corner [m]
+
+
+def turn_route(straight: float = ROUTE_STRAIGHT, radius: float = ROUTE_TURN_RADIUS,
+               spacing: float = 0.05) -> np.ndarray:
+    """A route from the origin north for ``straight`` m, a 90 deg left turn of ``radius`` (0 = a sharp
+    corner), then west for ``straight`` m, as a dense polyline.
+
+    Returns
+    -------
+    ndarray, shape (M, 2)
+        East, north [m], about ``spacing`` apart.
+    """
+    if not (straight > 0 and radius >= 0 and spacing > 0):
+        raise ValueError(f"need straight > 0, radius >= 0, spacing > 0; got {straight}, {radius}, {spacing}")
+    leg = np.linspace(0.0, straight, max(2, math.ceil(straight / spacing) + 1))
+    first = np.stack([np.zeros_like(leg), leg], axis=1)
+    angle = np.linspace(0.0, math.pi / 2, max(2, math.ceil(radius * math.pi / 2 / spacing) + 1))[1:]
+    arc = np.stack([-radius * (1 - np.cos(angle)), straight + radius * np.sin(angle)], axis=1)
+    corner = np.array([-radius, straight + radius])
+    second = corner + np.stack([-leg[1:], np.zeros(leg.size - 1)], axis=1)
+    route = np.concatenate([first, arc, second]) if radius > 0 else np.concatenate([first, second])
+    return route
+
+
+def _segments(route: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    route = np.asarray(route, dtype=float)
+    if route.ndim != 2 or route.shape[1] != 2 or route.shape[0] < 2 or not np.isfinite(route).all():
+        raise ValueError(f"route must be a finite polyline of shape (M, 2) with M >= 2, got {route.shape}")
+    keep = np.concatenate([[True], np.linalg.norm(np.diff(route, axis=0), axis=1) > 0])
+    nodes = route[keep]  # repeated points dropped
+    if nodes.shape[0] < 2:
+        raise ValueError("route must contain at least two distinct points")
+    vec = np.diff(nodes, axis=0)
+    return nodes, vec, np.linalg.norm(vec, axis=1)
+
+
+def _nearest(points: np.ndarray, route: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Signed distance (positive = left of the route) and arc length of each point's nearest route point."""
+    nodes, vec, lengths = _segments(route)
+    start = nodes[:-1]
+    rel = points[:, None, :] - start[None, :, :]  # (N, S, 2)
+    t = np.clip(np.einsum("nsk,sk->ns", rel, vec) / lengths**2, 0.0, 1.0)
+    offset = rel - t[..., None] * vec[None]
+    dist = np.linalg.norm(offset, axis=2)
+    best = np.argmin(dist, axis=1)
+    rows = np.arange(points.shape[0])
+    cross = vec[best, 0] * offset[rows, best, 1] - vec[best, 1] * offset[rows, best, 0]
+    arc = np.concatenate([[0.0], np.cumsum(lengths)])
+    return np.where(cross >= 0, 1.0, -1.0) * dist[rows, best], arc[best] + t[rows, best] * lengths[best]
+
+
+def cross_track_error(points: np.ndarray, route: np.ndarray) -> np.ndarray:
+    """Signed distance of each point to the route polyline [m], positive = left of the driving direction.
+
+    Parameters
+    ----------
+    points : ndarray, shape (N, 2)
+        East, north [m].
+    route : ndarray, shape (M, 2)
+    """
+    points = np.asarray(points, dtype=float)
+    if points.ndim != 2 or points.shape[1] != 2 or not np.isfinite(points).all():
+        raise ValueError(f"points must be finite with shape (N, 2), got {points.shape}")
+    return _nearest(points, route)[0]
+
+
+def route_waypoints(route: np.ndarray, state: VehicleState, spacing: float, count: int = 3) -> np.ndarray:
+    """The route points ``spacing``, 2 ``spacing``, ... further along than the vehicle, in its ego frame.
+
+    These are the waypoints a perfect DeepIPCv2 would predict: where the vehicle should be 1, 2, 3 s ahead.
+
+    Returns
+    -------
+    ndarray, shape (count, 2)
+        Ego frame, x right, y forward [m].
+    """
+    nodes, _, lengths = _segments(route)
+    s0 = _nearest(state.position[None], route)[1][0]
+    arc = np.concatenate([[0.0], np.cumsum(lengths)])
+    s = np.minimum(s0 + spacing * np.arange(1, count + 1), arc[-1])
+    world = np.stack([np.interp(s, arc, nodes[:, 0]), np.interp(s, arc, nodes[:, 1])], axis=1)
+    rel = world - state.position
+    h = state.heading
+    return np.stack([rel[:, 0] * math.cos(h) + rel[:, 1] * math.sin(h),
+                     -rel[:, 0] * math.sin(h) + rel[:, 1] * math.cos(h)], axis=1)
+
+
+@dataclass(frozen=True)
+class DriveResult:
+    """Trajectory of a closed-loop drive, one row per control period.
+
+    Attributes
+    ----------
+    time : ndarray, shape (N,) [s]
+    xy : ndarray, shape (N, 2) [m]
+    heading, steering, throttle, speed : ndarray, shape (N,) [rad], [-], [-], [m/s]
+    cross_track : ndarray, shape (N,)
+        Signed cross-track error [m], positive = left of the route.
+    """
+
+    time: np.ndarray
+    xy: np.ndarray
+    heading: np.ndarray
+    steering: np.ndarray
+    throttle: np.ndarray
+    speed: np.ndarray
+    cross_track: np.ndarray
+
+    @property
+    def rms(self) -> float:
+        """Root-mean-square cross-track error [m]."""
+        return float(np.sqrt(np.mean(self.cross_track**2)))
+
+    @property
+    def max(self) -> float:
+        """Largest absolute cross-track error [m]."""
+        return float(np.max(np.abs(self.cross_track)))
+
+
+def drive_route(steer_pid, throttle_pid, route: np.ndarray | None = None, params: WhillC2 = WHILL_C2,
+                dt: float = DT, speed: float = CRUISE_SPEED, lateral_offset: float = 0.0) -> DriveResult:
+    """Drive the nonlinear unicycle along ``route`` with the PID branch of Algorithm 1.
+
+    Every ``dt`` the waypoints are the route points 1, 2 and 3 s ahead at ``speed`` (:func:`route_waypoints`),
+    :func:`ipclab.pid.waypoints_to_control` turns them into steering and throttle, and :func:`step` holds them
+    for ``dt``. The vehicle starts at the route's first point, ``lateral_offset`` m to its right, facing
+    along it at ``speed``; the drive ends when no route is left ahead of the last waypoint.
+
+    Parameters
+    ----------
+    steer_pid, throttle_pid : ipclab.pid.WindowPID or ipclab.pid.StandardPID
+        Fresh controllers (they are stepped, and keep their state).
+    route : ndarray, shape (M, 2), optional
+        Default :func:`turn_route`.
+    """
+    from ipclab.pid import waypoints_to_control  # local import: pid does not depend on vehicle
+
+    route = turn_route() if route is None else np.asarray(route, dtype=float)
+    nodes, vec, lengths = _segments(route)
+    direction = vec[0] / lengths[0]
+    start = nodes[0] + lateral_offset * np.array([direction[1], -direction[0]])
+    w = speed / params.wheel_radius
+    state = VehicleState(start[0], start[1], math.atan2(-direction[0], direction[1]), w, w, params)
+    spacing = speed * WAYPOINT_PERIOD
+    total = float(np.sum(lengths))
+    rows = []
+    for k in range(int(4 * total / (speed * dt))):
+        s0 = _nearest(state.position[None], route)[1][0]
+        if s0 + 3 * spacing > total:
+            break
+        waypoints = route_waypoints(route, state, spacing)
+        control = waypoints_to_control(waypoints, np.array([state.w_l, state.w_r]), steer_pid, throttle_pid,
+                                       params.wheel_radius)
+        rows.append((k * dt, state.x, state.y, state.heading, control.steering, control.throttle, state.v))
+        state = step(state, control.steering, control.throttle, dt, params)
+    data = np.array(rows)
+    return DriveResult(data[:, 0], data[:, 1:3], data[:, 3], data[:, 4], data[:, 5], data[:, 6],
+                       cross_track_error(data[:, 1:3], route))
