@@ -1,0 +1,573 @@
+"""A 9-axis IMU (WitMotion HWT905) and the Earth's magnetic field at the campus.
+
+The DeepIPCv2 paper (Section III-A, the text after Eq. 12) takes the vehicle's bearing theta_ro from an EKF on
+the accelerometer, gyroscope and magnetometer of a WitMotion HWT905 (Table 2). This module is the sensor side
+of that: what such an IMU reports while the WHILL drives. :mod:`ipclab.ekf` is the estimator side.
+
+Frames (ROS REP 103): the world is ENU (x east, y north, z up); the IMU body is FLU (x forward, y left, z up).
+Attitude is Z-Y-X Euler: ``R = Rz(heading + pi/2) @ Ry(pitch) @ Rx(roll)`` maps body vectors to ENU.
+ipclab's ``heading`` is counter-clockwise from north (SPEC 1), so the ENU yaw is ``heading + pi/2``.
+Roll and pitch are right-handed about body x and y: positive roll lowers the right side, positive pitch
+lowers the nose.
+
+Measurement model (one :meth:`Imu9Axis.read`)::
+
+    gyro  = omega_b + b_g + n_g              b_g = turn-on bias + random walk,  n_g ~ N(0, N_g^2 / dt)
+    accel = R^T (a + g e_z) + b_a + n_a      specific force; a = forward and centripetal acceleration
+    mag   = S R^T (B_earth + B_dist) + h + n_m     soft-iron S (3x3), hard-iron h (3,), n_m ~ N(0, s_m^2)
+
+Sensor numbers, and where each comes from (no figure here is measured on the real unit):
+
+- Ranges +-16 g and +-2000 deg/s: WitMotion's HWT905 datasheet as published on its product page (not checked
+  against a particular revision); readings saturate there.
+- The same datasheet's angle accuracy, 0.05 deg roll/pitch and 1 deg heading after magnetic calibration, is
+  the level the figures below should reach. It gives no noise densities, so those are typical consumer-MEMS
+  values (the order InvenSense's MPU-9250 datasheet quotes: 0.01 deg/s/sqrt(Hz) gyro, 300 ug/sqrt(Hz)
+  accelerometer). Bias stability and drift, magnetometer noise and the hard- and soft-iron values are typical
+  MEMS and vehicle-mounting values, chosen, not looked up.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ipclab.vehicle import VehicleState, step, wrap_angle
+
+# Earth's field at the campus, WMM2025 for late 2026 (SPEC 5).
+CAMPUS_DECLINATION_DEG = -7.96  # [deg] east of true north (negative: magnetic north lies west)
+CAMPUS_INCLINATION_DEG = 48.74  # [deg] below the horizontal (positive: field points down)
+CAMPUS_FIELD_NT = 46981.0  # [nT] total intensity
+STANDARD_GRAVITY = 9.80665  # [m/s^2]
+MU0_OVER_4PI = 1e-7  # [T m / A] magnetic constant / (4 pi), for dipole fields
+
+
+def earth_field_ned(declination_deg: float = CAMPUS_DECLINATION_DEG,
+                    inclination_deg: float = CAMPUS_INCLINATION_DEG,
+                    intensity_nt: float = CAMPUS_FIELD_NT) -> np.ndarray:
+    """Earth's magnetic field vector in north-east-down coordinates.
+
+    ``B = F [cos I cos D, cos I sin D, sin I]``, the textbook relation between the geomagnetic elements
+    (declination D, inclination I, total intensity F) and the field components (X, Y, Z).
+
+    Returns
+    -------
+    ndarray, shape (3,)
+        [north, east, down] in microtesla.
+    """
+    d, i = math.radians(declination_deg), math.radians(inclination_deg)
+    f = intensity_nt * 1e-3  # nT -> uT
+    return np.array([f * math.cos(i) * math.cos(d), f * math.cos(i) * math.sin(d), f * math.sin(i)])
+
+
+def earth_field_enu(declination_deg: float = CAMPUS_DECLINATION_DEG,
+                    inclination_deg: float = CAMPUS_INCLINATION_DEG,
+                    intensity_nt: float = CAMPUS_FIELD_NT) -> np.ndarray:
+    """Earth's magnetic field vector in east-north-up coordinates, microtesla, shape (3,)."""
+    n, e, d = earth_field_ned(declination_deg, inclination_deg, intensity_nt)
+    return np.array([e, n, -d])
+
+
+def rotation_body_to_enu(heading, roll=0.0, pitch=0.0) -> np.ndarray:
+    """Rotation matrices from the FLU body frame to ENU, ``Rz(heading + pi/2) Ry(pitch) Rx(roll)``.
+
+    Parameters
+    ----------
+    heading, roll, pitch : float or ndarray, broadcastable
+        Radians; heading counter-clockwise from north.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+        ``R[..., :, j]`` is body axis j in ENU coordinates.
+    """
+    psi, th, ph = np.broadcast_arrays(np.asarray(heading, float) + np.pi / 2, np.asarray(pitch, float),
+                                      np.asarray(roll, float))
+    cy, sy, cp, sp, cr, sr = np.cos(psi), np.sin(psi), np.cos(th), np.sin(th), np.cos(ph), np.sin(ph)
+    r = np.empty(psi.shape + (3, 3))
+    r[..., 0, 0], r[..., 0, 1], r[..., 0, 2] = cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr
+    r[..., 1, 0], r[..., 1, 1], r[..., 1, 2] = sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr
+    r[..., 2, 0], r[..., 2, 1], r[..., 2, 2] = -sp, cp * sr, cp * cr
+    return r
+
+
+@dataclass(frozen=True)
+class ImuConfig:
+    """Noise and distortion of the simulated HWT905 (see the module docstring for the sources).
+
+    Densities are one-sided: a white noise of density N sampled every dt has standard deviation
+    ``N / sqrt(dt)``; a random walk of density K grows by ``K sqrt(dt)`` per step.
+    """
+
+    gyro_noise_density: float = math.radians(0.01)  # [rad/s/sqrt(Hz)] typical MEMS (MPU-9250 class)
+    gyro_bias_random_walk: float = math.radians(0.001)  # [rad/s/sqrt(s)] bias drift, typical MEMS
+    gyro_turn_on_bias_std: float = math.radians(0.1)  # [rad/s] per axis, left after the device's zeroing
+    gyro_range: float = math.radians(2000.0)  # [rad/s] datasheet full scale
+    accel_noise_density: float = 300e-6 * STANDARD_GRAVITY  # [m/s^2/sqrt(Hz)] typical MEMS
+    accel_turn_on_bias_std: float = 0.02  # [m/s^2] per axis after factory calibration, typical MEMS
+    accel_range: float = 16.0 * STANDARD_GRAVITY  # [m/s^2] datasheet full scale
+    mag_noise_std: float = 0.3  # [uT] per axis and sample, typical MEMS magnetometer
+    # Vehicle-mounted distortion (typical magnitudes: motors, battery and the steel frame nearby).
+    hard_iron: tuple[float, float, float] = (9.0, -6.0, 4.0)  # [uT] body frame offset h
+    soft_iron: tuple[tuple[float, float, float], ...] = (  # [-] symmetric matrix S, near identity
+        (1.05, 0.03, -0.01),
+        (0.03, 0.96, 0.02),
+        (-0.01, 0.02, 1.01),
+    )
+    declination_deg: float = CAMPUS_DECLINATION_DEG  # [deg]
+    inclination_deg: float = CAMPUS_INCLINATION_DEG  # [deg]
+    field_nt: float = CAMPUS_FIELD_NT  # [nT]
+    gravity: float = STANDARD_GRAVITY  # [m/s^2]
+
+    def __post_init__(self) -> None:
+        for name in ("gyro_noise_density", "gyro_bias_random_walk", "gyro_turn_on_bias_std",
+                     "accel_noise_density", "accel_turn_on_bias_std", "mag_noise_std"):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v >= 0):
+                raise ValueError(f"ImuConfig.{name} must be finite and >= 0, got {v}")
+        for name in ("gyro_range", "accel_range", "field_nt", "gravity"):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v > 0):
+                raise ValueError(f"ImuConfig.{name} must be finite and > 0, got {v}")
+        if np.shape(self.hard_iron) != (3,):
+            raise ValueError(f"ImuConfig.hard_iron must have 3 values, got shape {np.shape(self.hard_iron)}")
+        s = np.asarray(self.soft_iron, float)
+        if s.shape != (3, 3) or np.linalg.det(s) <= 0:
+            raise ValueError(f"ImuConfig.soft_iron must be a 3x3 matrix with positive determinant, got {s}")
+
+    @property
+    def earth_field(self) -> np.ndarray:
+        """The undisturbed field in ENU, microtesla, shape (3,)."""
+        return earth_field_enu(self.declination_deg, self.inclination_deg, self.field_nt)
+
+
+@dataclass(frozen=True, eq=False)
+class ImuSample:
+    """One IMU reading in the FLU body frame.
+
+    Attributes
+    ----------
+    t : float
+        Time of the reading [s] since the IMU started.
+    gyro : ndarray, shape (3,)
+        Angular rate [rad/s].
+    accel : ndarray, shape (3,)
+        Specific force [m/s^2] (reads +g on z when level and still).
+    mag : ndarray, shape (3,)
+        Magnetic field [uT], raw: hard- and soft-iron distortion included.
+    """
+
+    t: float
+    gyro: np.ndarray
+    accel: np.ndarray
+    mag: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class MagCalibration:
+    """Magnetometer calibration ``m_cal = matrix @ (m_raw - offset)``.
+
+    Attributes
+    ----------
+    offset : ndarray, shape (3,)
+        Hard-iron offset [uT].
+    matrix : ndarray, shape (3, 3)
+        Soft-iron correction (the inverse of the distortion S) [-].
+    """
+
+    offset: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    matrix: np.ndarray = field(default_factory=lambda: np.eye(3))
+
+    @classmethod
+    def from_distortion(cls, hard_iron, soft_iron) -> MagCalibration:
+        """The exact calibration of a known distortion ``m_raw = S m + h``."""
+        return cls(np.asarray(hard_iron, float).copy(), np.linalg.inv(np.asarray(soft_iron, float)))
+
+    def apply(self, mag) -> np.ndarray:
+        """Calibrate raw readings, shape (..., 3) [uT] -> (..., 3) [uT]."""
+        m = _vectors(mag, "mag")
+        return (m - self.offset) @ self.matrix.T
+
+
+def fit_ellipsoid(mag, field_ut: float = CAMPUS_FIELD_NT * 1e-3) -> MagCalibration:
+    """Hard- and soft-iron calibration from raw readings taken at many orientations (an ellipsoid fit).
+
+    Readings ``m = S u + h`` with ``|u| = F`` lie on an ellipsoid. A linear least-squares fit of the quadric
+    ``m^T A m + 2 v^T m = 1`` gives the centre ``h = -A^-1 v`` and, after normalising,
+    ``(m - h)^T M (m - h) = 1`` with ``M = (S S^T)^-1 / F^2``; the symmetric correction is ``W = F M^(1/2)``,
+    which equals ``S^-1`` when S is symmetric (the usual soft-iron assumption).
+
+    Parameters
+    ----------
+    mag : ndarray, shape (N, 3)
+        Raw readings [uT], N >= 9, spread over orientations (a slow tumble, not a level circle).
+    field_ut : float
+        Magnitude the calibrated field should have [uT] (campus intensity by default).
+
+    Returns
+    -------
+    MagCalibration
+    """
+    m = _vectors(mag, "mag")
+    if m.ndim != 2 or m.shape[0] < 9:
+        raise ValueError(f"fit_ellipsoid needs at least 9 readings of shape (N, 3), got {m.shape}")
+    x, y, z = m.T
+    design = np.stack([x * x, y * y, z * z, 2 * y * z, 2 * x * z, 2 * x * y, 2 * x, 2 * y, 2 * z], axis=1)
+    p, *_ = np.linalg.lstsq(design, np.ones(len(m)), rcond=None)
+    a = np.array([[p[0], p[5], p[4]], [p[5], p[1], p[3]], [p[4], p[3], p[2]]])
+    centre = -np.linalg.solve(a, p[6:9])
+    k = 1.0 + centre @ a @ centre
+    evals, evecs = np.linalg.eigh(a / k)
+    if not np.all(evals > 0):
+        raise ValueError("fit_ellipsoid: readings do not span enough orientations to fit an ellipsoid "
+                         f"(quadric eigenvalues {evals})")
+    w = field_ut * (evecs * np.sqrt(evals)) @ evecs.T
+    return MagCalibration(centre, w)
+
+
+@dataclass(frozen=True, eq=False)
+class DipoleAnomaly:
+    """A local magnetic disturbance: the field of a magnetic dipole (a steel structure, a parked car).
+
+    ``B(r) = mu0/(4 pi) (3 (m . u) u - m) / |r|^3``, u = r/|r|, the point-dipole field.
+
+    Attributes
+    ----------
+    position : ndarray, shape (3,)
+        Dipole position [m] in the local map frame (x east, y north, z up).
+    moment : ndarray, shape (3,)
+        Magnetic moment [A m^2] in ENU.
+    """
+
+    position: np.ndarray
+    moment: np.ndarray
+
+    @classmethod
+    def steel_structure(cls, position, moment_am2: float = 400.0,
+                        earth_field: np.ndarray | None = None) -> DipoleAnomaly:
+        """Soft steel magnetised by the Earth's field: the moment points along the field.
+
+        400 A m^2 gives 12 to 24 uT at 1.5 m, depending on the direction (a car or a steel pillar close by).
+        """
+        b = earth_field_enu() if earth_field is None else np.asarray(earth_field, float)
+        return cls(np.asarray(position, float), moment_am2 * b / np.linalg.norm(b))
+
+    def field(self, points) -> np.ndarray:
+        """Disturbance field at points, shape (..., 3) [m] ENU -> (..., 3) [uT] ENU."""
+        r = _vectors(points, "points") - self.position
+        d = np.linalg.norm(r, axis=-1, keepdims=True)
+        if np.any(d < 1e-3):
+            raise ValueError("DipoleAnomaly.field: a point coincides with the dipole (the field is singular)")
+        u = r / d
+        mu = np.sum(u * self.moment, axis=-1, keepdims=True)
+        return MU0_OVER_4PI * (3.0 * mu * u - self.moment) / d**3 * 1e6
+
+
+class Imu9Axis:
+    """A simulated HWT905: call :meth:`read` once per IMU period.
+
+    Parameters
+    ----------
+    config : ImuConfig
+    seed : int
+        Seeds turn-on biases, bias random walks and noise: same seed, same readings.
+
+    Attributes
+    ----------
+    t : float
+        Time of the last reading [s].
+    gyro_bias : ndarray, shape (3,)
+        The true gyroscope bias now [rad/s] (what an estimator tries to recover).
+    accel_bias : ndarray, shape (3,)
+        The accelerometer bias [m/s^2].
+    """
+
+    def __init__(self, config: ImuConfig | None = None, seed: int = 0) -> None:
+        self.config = ImuConfig() if config is None else config
+        self._rng = np.random.default_rng(seed)
+        c = self.config
+        self.gyro_bias = self._rng.normal(0.0, c.gyro_turn_on_bias_std, 3)
+        self.accel_bias = self._rng.normal(0.0, c.accel_turn_on_bias_std, 3)
+        self._soft = np.asarray(c.soft_iron, float)
+        self._hard = np.asarray(c.hard_iron, float)
+        self._field = c.earth_field
+        self.t = 0.0
+        self._last_tilt: tuple[float, float] | None = None
+
+    @property
+    def true_calibration(self) -> MagCalibration:
+        """The exact inverse of this IMU's hard- and soft-iron distortion."""
+        return MagCalibration.from_distortion(self._hard, self._soft)
+
+    def read(self, heading: float, yaw_rate: float, dt: float, roll: float = 0.0, pitch: float = 0.0,
+             forward_accel: float = 0.0, disturbance=None, speed: float = 0.0) -> ImuSample:
+        """Advance the IMU by ``dt`` and return its reading at the new time.
+
+        Parameters
+        ----------
+        heading : float
+            True heading now [rad], counter-clockwise from north.
+        yaw_rate : float
+            Rate of change of the heading [rad/s] (about the world's up axis).
+        dt : float
+            Time since the previous reading [s], > 0.
+        roll, pitch : float
+            True attitude [rad] (Z-Y-X Euler, see the module docstring). Their rates are taken from the
+            change since the previous call.
+        forward_accel : float
+            Rate of change of the speed [m/s^2].
+        disturbance : ndarray, shape (3,), optional
+            Extra magnetic field at the IMU [uT] in ENU (for example :meth:`DipoleAnomaly.field`).
+        speed : float
+            Forward speed [m/s]; with ``yaw_rate`` it gives the centripetal acceleration ``speed * yaw_rate``.
+
+        Returns
+        -------
+        ImuSample
+        """
+        vals = (heading, yaw_rate, dt, roll, pitch, forward_accel, speed)
+        if not all(math.isfinite(float(v)) for v in vals):
+            raise ValueError(f"Imu9Axis.read: inputs must be finite, got heading, yaw_rate, dt, roll, pitch, "
+                             f"forward_accel, speed = {vals}")
+        if dt <= 0:
+            raise ValueError(f"Imu9Axis.read: dt must be > 0 s, got {dt}")
+        c, rng = self.config, self._rng
+        roll_rate, pitch_rate = (0.0, 0.0) if self._last_tilt is None else (
+            (roll - self._last_tilt[0]) / dt, (pitch - self._last_tilt[1]) / dt)
+        self._last_tilt = (roll, pitch)
+        self.t += dt
+        self.gyro_bias = self.gyro_bias + rng.normal(0.0, c.gyro_bias_random_walk * math.sqrt(dt), 3)
+
+        # Body rates from Z-Y-X Euler rates: omega_b = [phi' - psi' s_th, th' c_ph + psi' c_th s_ph, ...].
+        sr, cr, sp, cp = math.sin(roll), math.cos(roll), math.sin(pitch), math.cos(pitch)
+        omega = np.array([roll_rate - yaw_rate * sp,
+                          pitch_rate * cr + yaw_rate * cp * sr,
+                          -pitch_rate * sr + yaw_rate * cp * cr])
+        gyro = omega + self.gyro_bias + rng.normal(0.0, c.gyro_noise_density / math.sqrt(dt), 3)
+
+        r = rotation_body_to_enu(heading, roll, pitch)
+        # Acceleration in the level, heading-aligned frame: forward, centripetal (left), none up.
+        psi = heading + math.pi / 2
+        a_level = np.array([forward_accel, speed * yaw_rate, 0.0])
+        a_enu = np.array([math.cos(psi) * a_level[0] - math.sin(psi) * a_level[1],
+                          math.sin(psi) * a_level[0] + math.cos(psi) * a_level[1], c.gravity])
+        accel = r.T @ a_enu + self.accel_bias + rng.normal(0.0, c.accel_noise_density / math.sqrt(dt), 3)
+
+        b = self._field if disturbance is None else self._field + _vectors(disturbance, "disturbance")
+        mag = self._soft @ (r.T @ b) + self._hard + rng.normal(0.0, c.mag_noise_std, 3)
+        return ImuSample(self.t, np.clip(gyro, -c.gyro_range, c.gyro_range),
+                         np.clip(accel, -c.accel_range, c.accel_range), mag)
+
+    def magnetometer(self, heading, roll=0.0, pitch=0.0, disturbance=None) -> np.ndarray:
+        """Raw magnetometer readings at given orientations, without advancing time (for calibration).
+
+        Parameters
+        ----------
+        heading, roll, pitch : float or ndarray, broadcastable to shape (...)
+            Orientations [rad].
+        disturbance : ndarray, shape (3,) or (..., 3), optional
+            Extra ENU field [uT].
+
+        Returns
+        -------
+        ndarray, shape (..., 3)
+            Raw readings [uT] with distortion and noise.
+        """
+        r = rotation_body_to_enu(heading, roll, pitch)
+        b = np.broadcast_to(self._field, r.shape[:-1]).copy()
+        if disturbance is not None:
+            b = b + _vectors(disturbance, "disturbance")
+        body = np.einsum("...ji,...j->...i", r, b)
+        noise = self._rng.normal(0.0, self.config.mag_noise_std, body.shape)
+        return body @ self._soft.T + self._hard + noise
+
+
+def _vectors(value, name: str) -> np.ndarray:
+    """Check a (..., 3) finite float array and return it."""
+    a = np.asarray(value, dtype=np.float64)
+    if a.ndim == 0 or a.shape[-1] != 3:
+        raise ValueError(f"{name} must have shape (3,) or (..., 3), got {a.shape}")
+    if a.size == 0:
+        raise ValueError(f"{name} must not be empty, got shape {a.shape}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} must be finite (no NaN or inf)")
+    return a
+
+
+# ----------------------------------------------------------------------------------------------------------
+# A scripted campus drive with two steel structures beside the path (notebook 03, tests)
+# ----------------------------------------------------------------------------------------------------------
+
+IMU_HEIGHT = 0.6  # [m] height of the IMU above the ground and of the structures' dipoles, chosen
+RAMP_TIME = 1.5  # [s] every segment's commands and terrain tilt blend linearly from the previous ones
+CAMPUS_DRIVE_START_HEADING = math.radians(150.0)  # [rad] facing south-south-west: turns cross +-180 deg
+# Segments (duration [s], steering, throttle, pitch [deg], roll [deg]): straights, 90 and 120 deg corners, a
+# slope up and down, a cross slope, a full loop and a U-turn; about 300 s at the WHILL's 1.25 m/s.
+CAMPUS_DRIVE_SCRIPT = (
+    (5.0, 0.0, 0.0, 0.0, 0.0),  # standing still after power-on
+    (40.0, 0.0, 1.0, 0.0, 0.0),  # straight
+    (6.3, 0.25, 1.0, 0.0, 0.0),  # left 90 deg
+    (30.0, 0.0, 1.0, -3.0, 0.0),  # up a 3 deg slope (nose up = negative pitch about y-left)
+    (25.0, 0.0, 1.0, 0.0, 0.0),
+    (8.4, -0.25, 1.0, 0.0, 0.0),  # right 120 deg
+    (20.0, 0.0, 1.0, 0.0, 2.5),  # cross slope
+    (31.4, 0.2, 1.0, 0.0, 0.0),  # a full loop to the left
+    (25.0, 0.0, 1.0, 0.0, 0.0),
+    (12.6, -0.25, 1.0, 0.0, 0.0),  # U-turn to the right
+    (40.0, 0.0, 1.0, 3.0, 0.0),  # down a 3 deg slope
+    (6.3, 0.25, 1.0, 0.0, 0.0),  # left 90 deg
+    (45.0, 0.0, 1.0, 0.0, 0.0),
+    (5.0, 0.0, 0.0, 0.0, 0.0),  # stop
+)
+# (time [s], lateral offset [m], positive = left of the path): the two steel structures passed.
+CAMPUS_DRIVE_DISTURBANCES = ((70.0, 1.5), (180.0, -1.5))
+CALIBRATION_READINGS = 200  # raw readings of the calibration tumble before the drive
+
+
+def scripted_controls(t, script=CAMPUS_DRIVE_SCRIPT, ramp: float = RAMP_TIME) -> np.ndarray:
+    """Steering, throttle, pitch and roll of a segment script at times ``t``, blended over ``ramp`` seconds.
+
+    Parameters
+    ----------
+    t : ndarray, shape (N,)
+        Times [s] from the start; past the script's end the last segment holds.
+    script : sequence of (duration, steering, throttle, pitch_deg, roll_deg)
+    ramp : float
+        [s] blend time at the start of each segment.
+
+    Returns
+    -------
+    ndarray, shape (N, 4)
+        steering [-], throttle [-], pitch [rad], roll [rad].
+    """
+    seg = np.asarray(script, float)
+    if seg.ndim != 2 or seg.shape[1] != 5 or len(seg) == 0 or np.any(seg[:, 0] <= 0):
+        raise ValueError(f"script must be rows of (duration > 0, steering, throttle, pitch, roll), got {seg}")
+    starts = np.concatenate([[0.0], np.cumsum(seg[:, 0])[:-1]])
+    values = seg[:, 1:].copy()
+    values[:, 2:] = np.radians(values[:, 2:])
+    knots_t = np.stack([starts, starts + np.minimum(ramp, seg[:, 0])], axis=1).ravel()
+    knots_v = np.repeat(np.vstack([values[:1], values]), 2, axis=0)[1:-1]
+    return np.stack([np.interp(t, knots_t, knots_v[:, k]) for k in range(4)], axis=1)
+
+
+@dataclass(frozen=True, eq=False)
+class ImuDrive:
+    """Truth and raw IMU readings of a simulated drive, one row per IMU sample.
+
+    Attributes
+    ----------
+    t : ndarray, shape (N,)
+        Sample times [s]; the first is ``dt``.
+    dt : float
+        IMU period [s].
+    heading, yaw_rate, speed, roll, pitch : ndarray, shape (N,)
+        True values [rad, rad/s, m/s, rad, rad].
+    position : ndarray, shape (N, 2)
+        East, north [m].
+    disturbance : ndarray, shape (N, 3)
+        Field of the structures at the IMU [uT], ENU.
+    gyro, accel, mag : ndarray, shape (N, 3)
+        Raw readings (rad/s, m/s^2, uT).
+    gyro_bias : ndarray, shape (N, 3)
+        True gyro bias at each sample [rad/s].
+    anomalies : tuple of DipoleAnomaly
+    calibration : MagCalibration
+        Estimated by :func:`fit_ellipsoid` from a tumble before the drive.
+    true_calibration : MagCalibration
+        The exact inverse of the IMU's distortion.
+    """
+
+    t: np.ndarray
+    dt: float
+    heading: np.ndarray
+    yaw_rate: np.ndarray
+    speed: np.ndarray
+    roll: np.ndarray
+    pitch: np.ndarray
+    position: np.ndarray
+    disturbance: np.ndarray
+    gyro: np.ndarray
+    accel: np.ndarray
+    mag: np.ndarray
+    gyro_bias: np.ndarray
+    anomalies: tuple
+    calibration: MagCalibration
+    true_calibration: MagCalibration
+
+    def sample(self, k: int) -> ImuSample:
+        """The k-th reading as an :class:`ImuSample`."""
+        return ImuSample(float(self.t[k]), self.gyro[k], self.accel[k], self.mag[k])
+
+
+def simulate_imu_drive(seed: int = 0, duration: float = 300.0, rate: float = 50.0,
+                       config: ImuConfig | None = None, script=CAMPUS_DRIVE_SCRIPT,
+                       disturbances=CAMPUS_DRIVE_DISTURBANCES,
+                       start_heading: float = CAMPUS_DRIVE_START_HEADING) -> ImuDrive:
+    """Drive the WHILL (:func:`ipclab.vehicle.step`) through a segment script and read the IMU along it.
+
+    The terrain only tilts the IMU (the vehicle model is planar). Each disturbance is a
+    :meth:`DipoleAnomaly.steel_structure` placed ``offset`` metres beside the path where the vehicle is at
+    that time, at the IMU's height; the calibration comes from a tumble of :data:`CALIBRATION_READINGS`
+    random orientations before the drive. Deterministic by ``seed``.
+
+    Parameters
+    ----------
+    seed : int
+    duration : float
+        [s] > 0.
+    rate : float
+        IMU rate [Hz] > 0.
+    config : ImuConfig, optional
+    script : sequence of (duration, steering, throttle, pitch_deg, roll_deg)
+    disturbances : sequence of (time [s], lateral offset [m])
+    start_heading : float
+        [rad].
+
+    Returns
+    -------
+    ImuDrive
+    """
+    if not (math.isfinite(duration) and duration > 0 and math.isfinite(rate) and rate > 0):
+        raise ValueError(f"duration and rate must be finite and > 0, got duration={duration}, rate={rate}")
+    dt = 1.0 / rate
+    n = int(round(duration * rate))
+    t = dt * np.arange(1, n + 1)
+    ctrl = scripted_controls(t - dt)  # the command held over each step
+    tilt = scripted_controls(t)[:, 2:]
+    state = VehicleState(heading=start_heading)
+    pose = np.empty((n + 1, 4))  # x, y, heading, speed
+    pose[0] = state.x, state.y, state.heading, state.v
+    for k in range(n):
+        state = step(state, ctrl[k, 0], ctrl[k, 1], dt)
+        pose[k + 1] = state.x, state.y, state.heading, state.v
+    yaw_rate = wrap_angle(np.diff(pose[:, 2])) / dt
+    speed_mid = (pose[1:, 3] + pose[:-1, 3]) / 2.0
+    accel_fwd = np.diff(pose[:, 3]) / dt
+    heading, position = pose[1:, 2], pose[1:, :2]
+
+    anomalies = []
+    for time_d, offset in disturbances:
+        if 0.0 < time_d <= t[-1]:
+            k = int(np.searchsorted(t, time_d))
+            h = heading[k]
+            where = position[k] + offset * np.array([-math.cos(h), -math.sin(h)])  # left of forward
+            anomalies.append(DipoleAnomaly.steel_structure(np.append(where, IMU_HEIGHT)))
+    points = np.column_stack([position, np.full(n, IMU_HEIGHT)])
+    dist = sum((a.field(points) for a in anomalies), np.zeros((n, 3)))
+
+    imu = Imu9Axis(config, seed)
+    rng = np.random.default_rng([seed, 1])
+    m = CALIBRATION_READINGS
+    tumble = imu.magnetometer(rng.uniform(-np.pi, np.pi, m), *rng.uniform(-1.3, 1.3, (2, m)))
+    calibration = fit_ellipsoid(tumble, imu.config.field_nt * 1e-3)
+    readings, bias = np.empty((3, n, 3)), np.empty((n, 3))
+    for k in range(n):
+        s = imu.read(heading[k], yaw_rate[k], dt, roll=tilt[k, 1], pitch=tilt[k, 0],
+                     forward_accel=accel_fwd[k], disturbance=dist[k], speed=speed_mid[k])
+        readings[:, k] = s.gyro, s.accel, s.mag
+        bias[k] = imu.gyro_bias
+    return ImuDrive(t, dt, heading, yaw_rate, pose[1:, 3], tilt[:, 1], tilt[:, 0], position, dist, *readings,
+                    bias, tuple(anomalies), calibration, imu.true_calibration)
