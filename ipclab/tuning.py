@@ -1,7 +1,7 @@
 """Ziegler-Nichols tuning of the two PIDs of Algorithm 1 (paper Sec. III-B; SPEC section 6).
 
 The paper says its gains "were tuned experimentally using the Ziegler-Nichols method to ensure stability
-without oscillation". This module makes that step reproducible on the models of :mod:`ipclab.vehicle`:
+without oscillation". This module holds the methods, pure functions for any SISO python-control plant:
 
 - :func:`ultimate_gain`: the closed-loop method's Ku and Tu, from python-control's stability margins (the
   gain margin is Ku, the phase-crossover frequency wu gives Tu = 2 pi / wu);
@@ -13,9 +13,7 @@ without oscillation". This module makes that step reproducible on the models of 
   continuous or sampled; :func:`window_pid_tf` / :func:`standard_pid_tf` are the exact discrete transfer
   functions of :class:`ipclab.pid.WindowPID` and :class:`ipclab.pid.StandardPID`.
 
-Applied to the WHILL C2 (:func:`whill_ultimate_gains`, :func:`whill_gain_table`, :func:`drive_turn`): the
-heading and speed loops tuned by these rules, side by side with the paper's and the reference code's gains,
-and a closed-loop drive of the nonlinear unicycle through a 90 deg turn.
+:mod:`ipclab.drive` applies them to the WHILL C2's two loops (the plants of :mod:`ipclab.vehicle`).
 """
 
 from __future__ import annotations
@@ -28,32 +26,20 @@ from typing import NamedTuple
 import control as ct
 import numpy as np
 
-from ipclab.pid import (
-    DT,
-    GAIN_PRESETS,
-    REFERENCE_STEER_SCALE,
-    WINDOW,
-    PIDGains,
-    StandardPID,
-    WindowPID,
-    make_controllers,
-    standard_to_window,
-)
-from ipclab.vehicle import WHILL_C2, DriveResult, WhillC2, drive_route, heading_plant, speed_plant
+from ipclab.pid import PIDGains
 
-TUNING_RULES = ("classic_pid", "pessen_integral", "some_overshoot", "no_overshoot")  # applied to the WHILL
 DERIVATIVE_FILTER_N = 10.0  # derivative filter Tf = Td / N for the analysed continuous PID (textbook N) [-]
 STABILITY_TOLERANCE = 1e-9  # closed-loop pole counts as stable if Re(p) < -tol (or |z| < 1 - tol) [-]
 
 # Closed-loop rules: (Kp / Ku, Ti / Tu, Td / Tu); Ti None = no integral.
 ZN_RULES: dict[str, tuple[float, float | None, float]] = {
-    "p": (0.5, None, 0.0),
-    "pi": (0.45, 1.0 / 1.2, 0.0),
+    "p": (0.5, None, 0.0),  # Ziegler and Nichols (1942)
+    "pi": (0.45, 1.0 / 1.2, 0.0),  # Ziegler and Nichols (1942)
     "pd": (0.8, None, 1.0 / 8.0),
-    "classic_pid": (0.6, 0.5, 1.0 / 8.0),
-    "pessen_integral": (0.7, 0.4, 0.15),
-    "some_overshoot": (1.0 / 3.0, 0.5, 1.0 / 3.0),
-    "no_overshoot": (0.2, 0.5, 1.0 / 3.0),
+    "classic_pid": (0.6, 0.5, 1.0 / 8.0),  # Ziegler and Nichols (1942)
+    "pessen_integral": (0.7, 0.4, 0.15),  # Pessen (1994)
+    "some_overshoot": (1.0 / 3.0, 0.5, 1.0 / 3.0),  # the usual "some overshoot" variant
+    "no_overshoot": (0.2, 0.5, 1.0 / 3.0),  # the usual "no overshoot" variant
 }
 # Open-loop (reaction-curve) rules: (Kp K L / T, Ti / L, Td / L).
 ZN_OPEN_LOOP_RULES: dict[str, tuple[float, float | None, float]] = {
@@ -102,7 +88,13 @@ class TunedGains:
 
 
 def is_stable(system: ct.LTI) -> bool:
-    """True if every pole lies strictly in the left half-plane (continuous) or inside the unit circle."""
+    """True if every pole lies strictly in the left half-plane (continuous) or inside the unit circle.
+
+    Parameters
+    ----------
+    system : ct.LTI
+        Continuous or discrete system; margin :data:`STABILITY_TOLERANCE` (marginal poles count as unstable).
+    """
     poles = system.poles()
     if system.isdtime(strict=True):
         return bool(np.all(np.abs(poles) < 1.0 - STABILITY_TOLERANCE))
@@ -179,19 +171,10 @@ def _rule_gains(kp: float, ti: float | None, td: float, rule: str) -> TunedGains
 
 
 def ziegler_nichols(ku: float, tu: float, rule: str = "classic_pid") -> TunedGains:
-    """Closed-loop Ziegler-Nichols gains from Ku and Tu (:data:`ZN_RULES`).
+    """Closed-loop Ziegler-Nichols gains from Ku and Tu.
 
-    ========================  =======  ========  =======
-    rule                      Kp / Ku  Ti / Tu   Td / Tu
-    ========================  =======  ========  =======
-    p                         0.5      -         -
-    pi                        0.45     1 / 1.2   -
-    pd                        0.8      -         1 / 8
-    classic_pid               0.6      1 / 2     1 / 8
-    pessen_integral           0.7      2 / 5     3 / 20
-    some_overshoot            1 / 3    1 / 2     1 / 3
-    no_overshoot              1 / 5    1 / 2     1 / 3
-    ========================  =======  ========  =======
+    Kp = a Ku, Ti = b Tu, Td = c Tu with (a, b, c) = :data:`ZN_RULES` ``[rule]``, e.g. the classic PID
+    (0.6, 1/2, 1/8), Pessen's integral rule (0.7, 2/5, 3/20), "no overshoot" (1/5, 1/2, 1/3).
 
     Parameters
     ----------
@@ -201,6 +184,11 @@ def ziegler_nichols(ku: float, tu: float, rule: str = "classic_pid") -> TunedGai
         Ultimate period [s] (> 0).
     rule : str
         A key of :data:`ZN_RULES`.
+
+    Returns
+    -------
+    TunedGains
+        Kp, Ki = Kp / Ti [1/s], Kd = Kp Td [s] in the plant's units, and Ti, Td [s].
     """
     if rule not in ZN_RULES:
         raise ValueError(f"unknown Ziegler-Nichols rule {rule!r}; expected one of {sorted(ZN_RULES)}")
@@ -244,15 +232,17 @@ def reaction_curve(system: ct.LTI | ct.TimeResponseData, final_time: float | Non
     Parameters
     ----------
     system : ct.LTI or ct.TimeResponseData
-        A stable SISO plant (its step response is computed with ``ct.step_response`` on ``points`` samples up
-        to ``final_time``, default python-control's choice; K is its DC gain), or a unit step response already
-        computed, e.g. measured or with an exact dead time (K is then its last value: let it settle).
-        A Pade-approximated dead time distorts the early response (an even order jumps at once, an odd order
-        undershoots), which biases L; fit exactly delayed or measured responses where L matters.
+        A stable SISO plant (K = its DC gain), or a unit step response already computed, e.g. measured or
+        with an exact dead time (K = its last value: let it settle). A Pade-approximated dead time distorts
+        the early response (an even order jumps at once, an odd order undershoots), which biases L.
+    final_time, points : float, int
+        End [s] (default python-control's choice) and number of samples of the step response computed for
+        an LTI ``system``.
 
     Returns
     -------
     ReactionCurve
+        K [output / input], L and T [s], and the tangent point.
     """
     if isinstance(system, ct.TimeResponseData):
         resp = system
@@ -281,6 +271,17 @@ def ziegler_nichols_open_loop(curve: ReactionCurve, rule: str = "pid") -> TunedG
     """Open-loop (reaction-curve) Ziegler-Nichols gains (:data:`ZN_OPEN_LOOP_RULES`).
 
     P: Kp = T / (K L); PI: Kp = 0.9 T / (K L), Ti = L / 0.3; PID: Kp = 1.2 T / (K L), Ti = 2 L, Td = L / 2.
+
+    Parameters
+    ----------
+    curve : ReactionCurve
+        The fit of :func:`reaction_curve`; needs L > 0.
+    rule : {"p", "pi", "pid"}
+
+    Returns
+    -------
+    TunedGains
+        ``rule`` is ``"open_loop_" + rule``.
     """
     if rule not in ZN_OPEN_LOOP_RULES:
         raise ValueError(f"unknown open-loop rule {rule!r}; expected one of {sorted(ZN_OPEN_LOOP_RULES)}")
@@ -292,10 +293,17 @@ def ziegler_nichols_open_loop(curve: ReactionCurve, rule: str = "pid") -> TunedG
     return _rule_gains(kp, ti, td_ratio * curve.dead_time, "open_loop_" + rule)
 
 
-def pid_tf(
-    gains: PIDGains | TunedGains, derivative_filter: float = DERIVATIVE_FILTER_N
-) -> ct.TransferFunction:
-    """Continuous parallel PID Kp + Ki / s + Kd s / (Tf s + 1), Tf = Td / N (N = ``derivative_filter``)."""
+def pid_tf(gains: PIDGains | TunedGains, derivative_filter: float = DERIVATIVE_FILTER_N
+           ) -> ct.TransferFunction:
+    """Continuous parallel PID C(s) = Kp + Ki / s + Kd s / (Tf s + 1), Tf = Td / N.
+
+    Parameters
+    ----------
+    gains : PIDGains or TunedGains
+        Kp, Ki [1/s], Kd [s] in SI units (per unit of the error).
+    derivative_filter : float
+        N, the derivative filter ratio Td / Tf [-].
+    """
     s = ct.tf("s")
     controller = gains.kp + 0 * s
     if gains.ki:
@@ -309,7 +317,17 @@ def pid_tf(
 def window_pid_tf(gains: PIDGains, n: int, dt: float, error_scale: float = 1.0) -> ct.TransferFunction:
     """Exact z-domain transfer function of :class:`ipclab.pid.WindowPID`.
 
-    C(z) = s [Kp + (Ki / n) sum_{j=0}^{n-1} z^{-j} + Kd (1 - z^{-1})], an FIR filter (s = ``error_scale``).
+    C(z) = s [Kp + (Ki / n) sum_{j=0}^{n-1} z^{-j} + Kd (1 - z^{-1})], an FIR filter (s = ``error_scale``):
+    the reference form of SPEC section 6 (integral = mean of the last n errors, derivative = last difference).
+
+    Parameters
+    ----------
+    gains : PIDGains
+        Window-form gains (no time units).
+    n, dt : int, float
+        Window length [samples] and sample time [s].
+    error_scale : float
+        Factor applied to the error first (degrees * 0.075 = 4.297 per rad for the reference steering).
     """
     if int(n) != n or n < 1 or not dt > 0:
         raise ValueError(f"need an integer window n >= 1 and dt > 0, got n={n!r}, dt={dt!r}")
@@ -326,6 +344,13 @@ def standard_pid_tf(gains: PIDGains, dt: float, derivative_time_constant: float 
     """Exact z-domain transfer function of :class:`ipclab.pid.StandardPID` (running integral, unsaturated).
 
     C(z) = Kp + Ki dt / (1 - z^{-1}) + Kd (1 - z^{-1}) / (Tf + dt - Tf z^{-1}).
+
+    Parameters
+    ----------
+    gains : PIDGains
+        Kp, Ki [1/s], Kd [s] in SI units.
+    dt, derivative_time_constant : float
+        Sample time and Tf of the backward-Euler derivative filter [s] (Tf = 0: plain difference).
     """
     z = ct.tf([1, 0], [1], dt)
     tf_ = derivative_time_constant
@@ -374,6 +399,19 @@ def closed_loop_report(plant: ct.LTI, gains: PIDGains | TunedGains | ct.LTI,
     SI units: for a continuous plant the PID is :func:`pid_tf`, for a sampled one :func:`standard_pid_tf` with
     Tf = Td / N at the plant's sample time. Figures come from ``ct.step_info`` (2% settling) and
     ``ct.stability_margins`` of the open loop C P.
+
+    Parameters
+    ----------
+    plant : ct.LTI
+        SISO plant, continuous or discrete.
+    gains : PIDGains, TunedGains or ct.LTI
+        SI gains, or the controller itself (same time base as ``plant``).
+    derivative_filter : float
+        N for the derivative filter Tf = Td / N [-].
+
+    Returns
+    -------
+    ClosedLoopReport
     """
     if isinstance(gains, ct.LTI):
         controller = gains
@@ -401,112 +439,3 @@ def closed_loop_report(plant: ct.LTI, gains: PIDGains | TunedGains | ct.LTI,
         figures = (math.nan, math.nan, math.nan)
     return ClosedLoopReport(stable, *figures, upper if stable else math.nan, lower if stable else math.nan,
                             pm)
-
-
-# ----------------------------------------------------------------------------------------------------------
-# Applied to the WHILL C2's two loops
-# ----------------------------------------------------------------------------------------------------------
-
-
-def whill_ultimate_gains(params: WhillC2 = WHILL_C2, dt: float = DT, discrete: bool = True
-                         ) -> dict[str, UltimateGain]:
-    """Ku and Tu of the steering loop (:func:`ipclab.vehicle.heading_plant`, aim-point error) and the throttle
-    loop (:func:`ipclab.vehicle.speed_plant`), by default on the exactly sampled 4 Hz plants.
-
-    Returns
-    -------
-    dict
-        ``{"steer": UltimateGain, "throttle": UltimateGain}``, Ku in steering per rad and throttle per m/s.
-    """
-    return {"steer": ultimate_gain(heading_plant(params, dt=dt, discrete=discrete)),
-            "throttle": ultimate_gain(speed_plant(params, dt=dt, discrete=discrete))}
-
-
-def whill_zn_gains(rule: str, params: WhillC2 = WHILL_C2, dt: float = DT) -> tuple[TunedGains, TunedGains]:
-    """Ziegler-Nichols (steer, throttle) gains in SI units for the WHILL's sampled loops."""
-    ultimate = whill_ultimate_gains(params, dt)
-    return (ziegler_nichols(*ultimate["steer"], rule=rule), ziegler_nichols(*ultimate["throttle"], rule=rule))
-
-
-def whill_controllers(name: str, params: WhillC2 = WHILL_C2, dt: float = DT
-                      ) -> tuple[WindowPID | StandardPID, WindowPID | StandardPID]:
-    """Fresh (steering, throttle) controllers for a gain-preset name or a Ziegler-Nichols rule name.
-
-    Presets give the reference window PIDs (:func:`ipclab.pid.make_controllers`); a rule gives
-    :class:`ipclab.pid.StandardPID` pairs on radians and m/s, clipped to the actuator ranges, with clamping
-    anti-windup and the derivative filtered at Tf = Td / N.
-    """
-    if name in GAIN_PRESETS:
-        return make_controllers(name)
-    steer, throttle = whill_zn_gains(name, params, dt)
-    return (StandardPID(steer.pid, dt, (-1.0, 1.0), derivative_time_constant=steer.td / DERIVATIVE_FILTER_N),
-            StandardPID(throttle.pid, dt, (0.0, 1.0),
-                        derivative_time_constant=throttle.td / DERIVATIVE_FILTER_N))
-
-
-@dataclass(frozen=True)
-class GainRow:
-    """One line of the WHILL tuning table.
-
-    Attributes
-    ----------
-    name : str
-        Gain preset or Ziegler-Nichols rule.
-    loop : str
-        ``"steer"`` or ``"throttle"``.
-    si : PIDGains
-        Standard-form gains on the unscaled error (per rad, or per m/s).
-    window : PIDGains
-        The same in the reference window form (n = 15, steering error in degrees * 0.075); for a rule this is
-        :func:`ipclab.pid.standard_to_window`, exact only while the window fills.
-    report : ClosedLoopReport
-        The loop closed around the exactly sampled plant with the exact discrete controller.
-    """
-
-    name: str
-    loop: str
-    si: PIDGains
-    window: PIDGains
-    report: ClosedLoopReport
-
-
-def whill_gain_table(params: WhillC2 = WHILL_C2, rules: tuple[str, ...] = TUNING_RULES,
-                     dt: float = DT) -> list[GainRow]:
-    """The paper's, the reference code's and TransFuser's gains next to Ziegler-Nichols tunings (WHILL)."""
-    plants = {"steer": heading_plant(params, dt=dt, discrete=True),
-              "throttle": speed_plant(params, dt=dt, discrete=True)}
-    scales = {"steer": REFERENCE_STEER_SCALE, "throttle": 1.0}
-    rows = []
-    for name, preset in GAIN_PRESETS.items():
-        for loop, si in zip(("steer", "throttle"), preset.si_gains(dt)):
-            window = getattr(preset, loop)
-            n, scale = getattr(preset, f"{loop}_window"), getattr(preset, f"{loop}_error_scale")
-            rows.append(GainRow(name, loop, si, window,
-                                closed_loop_report(plants[loop], window_pid_tf(window, n, dt, scale))))
-    for rule in rules:
-        for loop, tuned in zip(("steer", "throttle"), whill_zn_gains(rule, params, dt)):
-            window = standard_to_window(tuned.pid, dt, WINDOW, scales[loop])
-            rows.append(GainRow(rule, loop, tuned.pid, window, closed_loop_report(plants[loop], tuned)))
-    return rows
-
-
-def compare_drives(names: tuple[str, ...] | None = None, params: WhillC2 = WHILL_C2,
-                   route: np.ndarray | None = None, lateral_offset: float = 0.0,
-                   dt: float = DT) -> dict[str, DriveResult]:
-    """Drive the nonlinear WHILL through the 90 deg turn (:func:`ipclab.vehicle.drive_route`) per gain set.
-
-    Parameters
-    ----------
-    names : tuple of str, optional
-        Presets and Ziegler-Nichols rules; default all presets and :data:`TUNING_RULES`.
-    lateral_offset : float
-        Start this far right of the route [m].
-
-    Returns
-    -------
-    dict
-        name -> :class:`ipclab.vehicle.DriveResult` (``.rms``, ``.max`` cross-track error [m]).
-    """
-    names = tuple(GAIN_PRESETS) + TUNING_RULES if names is None else names
-    return {name: drive_route(*whill_controllers(name, params, dt), route=route, params=params, dt=dt,
-                              lateral_offset=lateral_offset) for name in names}

@@ -11,9 +11,9 @@ whole of ipclab (the simulator drives it too):
   arc when the wheels are settled, so circles do not drift);
 - :func:`heading_plant` and :func:`speed_plant` are the linear python-control models of the two loops the PIDs
   of Algorithm 1 close, linearised at 1.25 m/s with the 4 Hz sample-and-hold; :func:`unicycle_nlsys` is the
-  nonlinear model as a ``ct.nlsys``;
-- :func:`drive_route` closes Algorithm 1's PID branch around :func:`step` along a route (:func:`turn_route`)
-  and reports the cross-track error, the nonlinear check of the gains tuned in :mod:`ipclab.tuning`.
+  nonlinear model as a ``ct.nlsys``.
+
+Closed-loop drives of this model along a route, with Algorithm 1's PID branch, are in :mod:`ipclab.drive`.
 
 World frame: x east, y north [m]; heading counter-clockwise from north [rad], so the forward unit vector is
 (-sin h, cos h).
@@ -72,8 +72,9 @@ class WhillC2:
     # [rad/s] The C2's 6 km/h hardware top speed at the wheel rim; never reached with the limits above.
     max_wheel_speed: float = 6.0 / 3.6 / 0.15
     # [s] Chosen, not measured: WHILL's drive controller ramps joystick changes for the passenger's comfort.
-    # A lag of 0.3 s reaches 95% of a step in 3 tau = 0.9 s, slower than the 0.25 s control period, so the
-    # motors matter to both loops (they are why the PIDs need derivative action).
+    # A lag of 0.6 s reaches 95% of a step in 3 tau = 1.8 s, much slower than the 0.25 s control period, so
+    # the motors matter to both loops (they are why the PIDs need derivative action). 0.6 s lies inside the
+    # range of tau for which the paper's gains keep both sampled loops stable (notebook 04, section 6).
     motor_time_constant: float = 0.6
 
     def __post_init__(self) -> None:
@@ -133,7 +134,13 @@ class VehicleState:
 
 
 def wrap_angle(angle: float | np.ndarray) -> float | np.ndarray:
-    """Wrap an angle [rad] (scalar or array) to [-pi, pi)."""
+    """Wrap an angle to [-pi, pi): (a + pi) mod 2 pi - pi.
+
+    Parameters
+    ----------
+    angle : float or ndarray, any shape
+        Angle(s) [rad]; the result has the same type and shape.
+    """
     if isinstance(angle, np.ndarray):
         return (angle + np.pi) % (2.0 * np.pi) - np.pi
     return (float(angle) + math.pi) % (2.0 * math.pi) - math.pi
@@ -158,7 +165,8 @@ def wheels_to_body(w_l: float, w_r: float, params: WhillC2 = WHILL_C2) -> tuple[
     Returns
     -------
     (v, omega) : tuple of float
-        Forward speed r (w_l + w_r) / 2 [m/s] and yaw rate r (w_r - w_l) / b [rad/s].
+        Forward speed r (w_l + w_r) / 2 [m/s] (Algorithm 1's measured speed nu) and yaw rate
+        r (w_r - w_l) / b [rad/s].
     """
     r, b = params.wheel_radius, params.track_width
     return r * (w_l + w_r) / 2.0, r * (w_r - w_l) / b
@@ -166,6 +174,12 @@ def wheels_to_body(w_l: float, w_r: float, params: WhillC2 = WHILL_C2) -> tuple[
 
 def body_to_wheels(v: float, omega: float, params: WhillC2 = WHILL_C2) -> tuple[float, float]:
     """Body velocities to wheel angular speeds, the inverse of :func:`wheels_to_body`.
+
+    Parameters
+    ----------
+    v, omega : float
+        Forward speed [m/s] and yaw rate [rad/s], positive counter-clockwise.
+    params : WhillC2
 
     Returns
     -------
@@ -232,6 +246,7 @@ def step(
     Parameters
     ----------
     state : VehicleState
+        Pose and wheel speeds at t.
     steering : float
         [-1, 1], positive = left (saturated).
     throttle : float
@@ -320,6 +335,7 @@ def heading_plant(
     dt : float
         Control period [s].
     output : {"aim", "heading"}
+        Regulated output: the aim-point angle error seen by Alg. 1's steering PID, or the heading itself.
     lookahead : float, optional
         Aim distance L [m]; default ``AIM_LOOKAHEAD_TIME * speed`` (the mean of the 1 s and 2 s waypoints).
     pade_order : int
@@ -348,15 +364,24 @@ def heading_plant(
     return plant * _hold_delay(dt, pade_order)
 
 
-def speed_plant(
-    params: WhillC2 = WHILL_C2, dt: float = DT, pade_order: int = 3, discrete: bool = False
-) -> ct.TransferFunction:
+def speed_plant(params: WhillC2 = WHILL_C2, dt: float = DT, pade_order: int = 3,
+                discrete: bool = False) -> ct.TransferFunction:
     """Longitudinal plant closed by the throttle PID: throttle -> forward speed [m/s].
 
     V(s) / U(s) = max_speed / (tau s + 1), with the hold delay dt / 2 as a Pade approximation (or, with
     ``discrete=True``, the exact zero-order-hold discretisation). The mapping is linear, so it is the same at
     every operating point below saturation; at 1.25 m/s the throttle is at its limit of 1 (see
     :class:`WhillC2`), and the linear model describes the deviations that bring it off it.
+
+    Parameters
+    ----------
+    params, dt, pade_order, discrete
+        As in :func:`heading_plant`.
+
+    Returns
+    -------
+    ct.TransferFunction
+        Input throttle [-], output forward speed [m/s].
     """
     if not dt > 0:
         raise ValueError(f"dt must be > 0, got {dt}")
@@ -370,8 +395,21 @@ def speed_plant(
 def unicycle_nlsys(params: WhillC2 = WHILL_C2, name: str = "whill") -> ct.NonlinearIOSystem:
     """The nonlinear unicycle with motor lag as a continuous-time ``ct.nlsys``.
 
-    States ``x, y, heading, w_l, w_r``; inputs ``steering, throttle`` (saturated as in
-    :func:`controls_to_wheel_targets`); outputs the states. Needs ``motor_time_constant > 0``.
+    The same equations as :func:`step` (x' = -v sin h, y' = v cos h, h' = omega, tau w' = w* - w), left to
+    python-control's ODE solver, e.g. for ``ct.input_output_response`` or interconnection with controllers.
+
+    Parameters
+    ----------
+    params : WhillC2
+        Needs ``motor_time_constant > 0``.
+    name : str
+        System name for interconnections.
+
+    Returns
+    -------
+    ct.NonlinearIOSystem
+        States = outputs (5,): ``x, y`` [m], ``heading`` [rad], ``w_l, w_r`` [rad/s]; inputs (2,):
+        ``steering, throttle`` [-], saturated as in :func:`controls_to_wheel_targets`.
     """
     tau = params.motor_time_constant
     if tau <= 0:
@@ -386,170 +424,3 @@ def unicycle_nlsys(params: WhillC2 = WHILL_C2, name: str = "whill") -> ct.Nonlin
 
     states = ["x", "y", "heading", "w_l", "w_r"]
     return ct.nlsys(updfcn, None, inputs=["steering", "throttle"], outputs=states, states=states, name=name)
-
-
-# ----------------------------------------------------------------------------------------------------------
-# A closed-loop drive along a route (the nonlinear check of the tuned gains, ipclab.tuning)
-# ----------------------------------------------------------------------------------------------------------
-
-WAYPOINT_PERIOD = 1.0  # the model's waypoints are 1, 2 and 3 s ahead (SPEC 7) [s]
-ROUTE_STRAIGHT = 20.0  # straight legs of the test route before and after the turn [m]
-ROUTE_TURN_RADIUS = 4.0  # radius of its 90 deg left turn, a campus path corner [m]
-
-
-def turn_route(straight: float = ROUTE_STRAIGHT, radius: float = ROUTE_TURN_RADIUS,
-               spacing: float = 0.05) -> np.ndarray:
-    """A route from the origin north for ``straight`` m, a 90 deg left turn of ``radius`` (0 = a sharp
-    corner), then west for ``straight`` m, as a dense polyline.
-
-    Returns
-    -------
-    ndarray, shape (M, 2)
-        East, north [m], about ``spacing`` apart.
-    """
-    if not (straight > 0 and radius >= 0 and spacing > 0):
-        raise ValueError(f"need straight > 0, radius >= 0, spacing > 0; got {straight}, {radius}, {spacing}")
-    leg = np.linspace(0.0, straight, max(2, math.ceil(straight / spacing) + 1))
-    first = np.stack([np.zeros_like(leg), leg], axis=1)
-    angle = np.linspace(0.0, math.pi / 2, max(2, math.ceil(radius * math.pi / 2 / spacing) + 1))[1:]
-    arc = np.stack([-radius * (1 - np.cos(angle)), straight + radius * np.sin(angle)], axis=1)
-    corner = np.array([-radius, straight + radius])
-    second = corner + np.stack([-leg[1:], np.zeros(leg.size - 1)], axis=1)
-    route = np.concatenate([first, arc, second]) if radius > 0 else np.concatenate([first, second])
-    return route
-
-
-def _segments(route: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    route = np.asarray(route, dtype=float)
-    if route.ndim != 2 or route.shape[1] != 2 or route.shape[0] < 2 or not np.isfinite(route).all():
-        raise ValueError(f"route must be a finite polyline of shape (M, 2) with M >= 2, got {route.shape}")
-    keep = np.concatenate([[True], np.linalg.norm(np.diff(route, axis=0), axis=1) > 0])
-    nodes = route[keep]  # repeated points dropped
-    if nodes.shape[0] < 2:
-        raise ValueError("route must contain at least two distinct points")
-    vec = np.diff(nodes, axis=0)
-    return nodes, vec, np.linalg.norm(vec, axis=1)
-
-
-def _nearest(points: np.ndarray, route: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Signed distance (positive = left of the route) and arc length of each point's nearest route point."""
-    nodes, vec, lengths = _segments(route)
-    start = nodes[:-1]
-    rel = points[:, None, :] - start[None, :, :]  # (N, S, 2)
-    t = np.clip(np.einsum("nsk,sk->ns", rel, vec) / lengths**2, 0.0, 1.0)
-    offset = rel - t[..., None] * vec[None]
-    dist = np.linalg.norm(offset, axis=2)
-    best = np.argmin(dist, axis=1)
-    rows = np.arange(points.shape[0])
-    cross = vec[best, 0] * offset[rows, best, 1] - vec[best, 1] * offset[rows, best, 0]
-    arc = np.concatenate([[0.0], np.cumsum(lengths)])
-    return np.where(cross >= 0, 1.0, -1.0) * dist[rows, best], arc[best] + t[rows, best] * lengths[best]
-
-
-def cross_track_error(points: np.ndarray, route: np.ndarray) -> np.ndarray:
-    """Signed distance of each point to the route polyline [m], positive = left of the driving direction.
-
-    Parameters
-    ----------
-    points : ndarray, shape (N, 2)
-        East, north [m].
-    route : ndarray, shape (M, 2)
-    """
-    points = np.asarray(points, dtype=float)
-    if points.ndim != 2 or points.shape[1] != 2 or not np.isfinite(points).all():
-        raise ValueError(f"points must be finite with shape (N, 2), got {points.shape}")
-    return _nearest(points, route)[0]
-
-
-def route_waypoints(route: np.ndarray, state: VehicleState, spacing: float, count: int = 3) -> np.ndarray:
-    """The route points ``spacing``, 2 ``spacing``, ... further along than the vehicle, in its ego frame.
-
-    These are the waypoints a perfect DeepIPCv2 would predict: where the vehicle should be 1, 2, 3 s ahead.
-
-    Returns
-    -------
-    ndarray, shape (count, 2)
-        Ego frame, x right, y forward [m].
-    """
-    nodes, _, lengths = _segments(route)
-    s0 = _nearest(state.position[None], route)[1][0]
-    arc = np.concatenate([[0.0], np.cumsum(lengths)])
-    s = np.minimum(s0 + spacing * np.arange(1, count + 1), arc[-1])
-    world = np.stack([np.interp(s, arc, nodes[:, 0]), np.interp(s, arc, nodes[:, 1])], axis=1)
-    rel = world - state.position
-    h = state.heading
-    return np.stack([rel[:, 0] * math.cos(h) + rel[:, 1] * math.sin(h),
-                     -rel[:, 0] * math.sin(h) + rel[:, 1] * math.cos(h)], axis=1)
-
-
-@dataclass(frozen=True)
-class DriveResult:
-    """Trajectory of a closed-loop drive, one row per control period.
-
-    Attributes
-    ----------
-    time : ndarray, shape (N,) [s]
-    xy : ndarray, shape (N, 2) [m]
-    heading, steering, throttle, speed : ndarray, shape (N,) [rad], [-], [-], [m/s]
-    cross_track : ndarray, shape (N,)
-        Signed cross-track error [m], positive = left of the route.
-    """
-
-    time: np.ndarray
-    xy: np.ndarray
-    heading: np.ndarray
-    steering: np.ndarray
-    throttle: np.ndarray
-    speed: np.ndarray
-    cross_track: np.ndarray
-
-    @property
-    def rms(self) -> float:
-        """Root-mean-square cross-track error [m]."""
-        return float(np.sqrt(np.mean(self.cross_track**2)))
-
-    @property
-    def max(self) -> float:
-        """Largest absolute cross-track error [m]."""
-        return float(np.max(np.abs(self.cross_track)))
-
-
-def drive_route(steer_pid, throttle_pid, route: np.ndarray | None = None, params: WhillC2 = WHILL_C2,
-                dt: float = DT, speed: float = CRUISE_SPEED, lateral_offset: float = 0.0) -> DriveResult:
-    """Drive the nonlinear unicycle along ``route`` with the PID branch of Algorithm 1.
-
-    Every ``dt`` the waypoints are the route points 1, 2 and 3 s ahead at ``speed`` (:func:`route_waypoints`),
-    :func:`ipclab.pid.waypoints_to_control` turns them into steering and throttle, and :func:`step` holds them
-    for ``dt``. The vehicle starts at the route's first point, ``lateral_offset`` m to its right, facing
-    along it at ``speed``; the drive ends when no route is left ahead of the last waypoint.
-
-    Parameters
-    ----------
-    steer_pid, throttle_pid : ipclab.pid.WindowPID or ipclab.pid.StandardPID
-        Fresh controllers (they are stepped, and keep their state).
-    route : ndarray, shape (M, 2), optional
-        Default :func:`turn_route`.
-    """
-    from ipclab.pid import waypoints_to_control  # local import: pid does not depend on vehicle
-
-    route = turn_route() if route is None else np.asarray(route, dtype=float)
-    nodes, vec, lengths = _segments(route)
-    direction = vec[0] / lengths[0]
-    start = nodes[0] + lateral_offset * np.array([direction[1], -direction[0]])
-    w = speed / params.wheel_radius
-    state = VehicleState(start[0], start[1], math.atan2(-direction[0], direction[1]), w, w, params)
-    spacing = speed * WAYPOINT_PERIOD
-    total = float(np.sum(lengths))
-    rows = []
-    for k in range(int(4 * total / (speed * dt))):
-        s0 = _nearest(state.position[None], route)[1][0]
-        if s0 + 3 * spacing > total:
-            break
-        waypoints = route_waypoints(route, state, spacing)
-        control = waypoints_to_control(waypoints, np.array([state.w_l, state.w_r]), steer_pid, throttle_pid,
-                                       params.wheel_radius)
-        rows.append((k * dt, state.x, state.y, state.heading, control.steering, control.throttle, state.v))
-        state = step(state, control.steering, control.throttle, dt, params)
-    data = np.array(rows)
-    return DriveResult(data[:, 0], data[:, 1:3], data[:, 3], data[:, 4], data[:, 5], data[:, 6],
-                       cross_track_error(data[:, 1:3], route))

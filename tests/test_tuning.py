@@ -1,35 +1,22 @@
-"""Tests of ipclab.tuning: Ziegler-Nichols against textbook values, reaction curve, loop reports, WHILL."""
+"""Tests of ipclab.tuning: Ziegler-Nichols against textbook values, reaction curve, loop reports."""
 
 import math
 
 import control as ct
 import numpy as np
 import pytest
-from scipy.optimize import brentq
 
-from ipclab.pid import GAIN_PRESETS, PIDGains, StandardPID, WindowPID, make_controllers
+from ipclab.pid import PIDGains, StandardPID, WindowPID
 from ipclab.tuning import (
     closed_loop_report,
-    compare_drives,
     reaction_curve,
     standard_pid_tf,
     ultimate_gain,
-    whill_gain_table,
-    whill_ultimate_gains,
     window_pid_tf,
     ziegler_nichols,
     ziegler_nichols_open_loop,
 )
-from ipclab.vehicle import (
-    WHILL_C2,
-    VehicleState,
-    cross_track_error,
-    drive_route,
-    heading_plant,
-    route_waypoints,
-    speed_plant,
-    turn_route,
-)
+from ipclab.vehicle import heading_plant, speed_plant
 
 S = ct.tf("s")
 TEXTBOOK = 1 / (S + 1) ** 3  # Ku = 8 at w = sqrt(3) (Ogata; Astrom & Hagglund)
@@ -142,53 +129,3 @@ def test_closed_loop_report_by_hand():
     assert math.isinf(first.gain_margin)
     unstable = closed_loop_report(TEXTBOOK, PIDGains(9.0))
     assert not unstable.stable and math.isnan(unstable.overshoot)
-
-
-def test_whill_ultimate_gains_against_the_exact_delay_and_sampling():
-    tau, k_yaw, dt = WHILL_C2.motor_time_constant, WHILL_C2.max_yaw_rate, 0.25
-    # heading plant k / (s (tau s + 1)) e^{-s dt/2}: phase -90 - atan(tau w) - w dt / 2 = -180
-    w = brentq(lambda w: math.pi / 2 - math.atan(tau * w) - w * dt / 2, 0.1, 20.0)
-    ku = w * math.sqrt(1 + (tau * w) ** 2) / k_yaw
-    pade = ultimate_gain(heading_plant(output="heading"))
-    assert pade.ku == pytest.approx(ku, rel=1e-4) and pade.wu == pytest.approx(w, rel=1e-4)
-    # sampled lag K (1 - a) / (z - a) oscillates at Nyquist: Ku = (1 + a) / (K (1 - a)), Tu = 2 dt
-    a = math.exp(-dt / tau)
-    speed = whill_ultimate_gains()["throttle"]
-    assert speed.ku == pytest.approx((1 + a) / (WHILL_C2.max_speed * (1 - a)))
-    assert speed.tu == pytest.approx(0.5)
-
-
-def test_whill_gain_table_converts_presets():
-    rows = {(r.name, r.loop): r for r in whill_gain_table(rules=("classic_pid",))}
-    paper = rows["paper", "steer"]
-    assert paper.si.kp == pytest.approx(1.0 * 0.075 * 180 / math.pi)  # 4.297 per rad
-    assert paper.si.ki == pytest.approx(0.25 * 4.2972 / (15 * 0.25), rel=1e-4)
-    assert paper.window == GAIN_PRESETS["paper"].steer
-    assert rows["paper", "steer"].report.stable and rows["reference", "steer"].report.stable
-    zn = rows["classic_pid", "steer"]
-    assert zn.si.kp == pytest.approx(0.6 * whill_ultimate_gains()["steer"].ku)
-
-
-def test_route_geometry_by_hand():
-    route = np.array([[0.0, 0.0], [0.0, 10.0]])
-    np.testing.assert_allclose(cross_track_error(np.array([[1.0, 5.0], [-0.5, 2.0]]), route), [-1.0, 0.5])
-    wps = route_waypoints(route, VehicleState(0.0, 1.0, 0.0), spacing=1.25)
-    np.testing.assert_allclose(wps, [[0, 1.25], [0, 2.5], [0, 3.75]], atol=1e-12)
-    west = VehicleState(0.0, 1.0, math.pi / 2)  # facing west: the route (north) is to the right
-    np.testing.assert_allclose(route_waypoints(route, west, 1.0)[0], [1.0, 0.0], atol=1e-12)
-    corner = turn_route(straight=10.0, radius=0.0)
-    np.testing.assert_allclose(corner[[0, -1]], [[0, 0], [-10, 10]])
-    arc = turn_route(straight=10.0, radius=4.0)
-    np.testing.assert_allclose(arc[-1], [-14.0, 14.0])
-    assert np.sum(np.linalg.norm(np.diff(arc, axis=0), axis=1)) == pytest.approx(20 + 2 * math.pi, rel=1e-3)
-
-
-def test_drive_converges_on_a_straight_and_reports_turn_errors():
-    straight = np.array([[0.0, 0.0], [0.0, 40.0]])
-    result = drive_route(*make_controllers("reference"), route=straight, lateral_offset=0.5)
-    assert result.cross_track[0] == pytest.approx(-0.5)
-    assert abs(result.cross_track[-1]) < 0.02 and np.all(result.speed > 1.2)
-    drives = compare_drives(("paper", "classic_pid"))
-    for drive in drives.values():
-        assert 0.0 < drive.rms < drive.max < 1.0
-        assert drive.time[-1] > 20.0

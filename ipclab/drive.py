@@ -1,0 +1,433 @@
+"""Closed-loop drives of the WHILL C2 along a route, and its two PID loops tuned (paper Sec. III-B, Alg. 1).
+
+The maths lives in :mod:`ipclab.vehicle` (the unicycle and its plants), :mod:`ipclab.pid` (Algorithm 1's PID
+branch) and :mod:`ipclab.tuning` (Ziegler-Nichols); this module applies them to the WHILL (notebook 04):
+
+- :func:`whill_ultimate_gains`, :func:`whill_zn_gains`, :func:`whill_gain_table`: Ku, Tu and the tuned gains
+  of the sampled steering and throttle loops, next to the paper's, the reference code's and TransFuser's;
+- :func:`turn_route`, :func:`cross_track_error`, :func:`route_waypoints`: a route with a 90 deg turn and the
+  waypoints a perfect DeepIPCv2 would predict on it;
+- :func:`drive_route`: Algorithm 1's PID branch closed around :func:`ipclab.vehicle.step` along a route, with
+  its cross-track error; :func:`compare_drives` runs it per gain set (:func:`whill_controllers`).
+
+Frames as in :mod:`ipclab.vehicle`: world x east, y north [m], heading counter-clockwise from north [rad];
+waypoints in the ego frame, x right, y forward [m].
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ipclab.geo import direction_to_heading, east_north_to_ego
+from ipclab.pid import (
+    GAIN_PRESETS,
+    REFERENCE_STEER_SCALE,
+    WINDOW,
+    PIDGains,
+    StandardPID,
+    WindowPID,
+    make_controllers,
+    standard_to_window,
+    waypoints_to_control,
+)
+from ipclab.tuning import (
+    DERIVATIVE_FILTER_N,
+    ZN_RULES,
+    ClosedLoopReport,
+    TunedGains,
+    UltimateGain,
+    closed_loop_report,
+    ultimate_gain,
+    window_pid_tf,
+    ziegler_nichols,
+)
+from ipclab.vehicle import CRUISE_SPEED, DT, WHILL_C2, VehicleState, WhillC2, heading_plant, speed_plant, step
+
+TUNING_RULES = ("classic_pid", "pessen_integral", "some_overshoot", "no_overshoot")  # applied to the WHILL
+WAYPOINT_PERIOD = 1.0  # the model's waypoints are 1, 2 and 3 s ahead (SPEC 7) [s]
+WAYPOINT_COUNT = 3  # waypoints per prediction (SPEC 7) [-]
+ROUTE_STRAIGHT = 20.0  # straight legs of the test route before and after the turn [m]
+ROUTE_TURN_RADIUS = 4.0  # radius of its 90 deg left turn, a campus path corner [m]
+ROUTE_POINT_SPACING = 0.05  # distance between the points of the route polyline [m]
+
+Controller = WindowPID | StandardPID  # either PID form of ipclab.pid, as Algorithm 1 steps them
+
+# --- Ziegler-Nichols applied to the WHILL's two loops -------------------------------------------------------
+
+
+def whill_ultimate_gains(params: WhillC2 = WHILL_C2, dt: float = DT, discrete: bool = True
+                         ) -> dict[str, UltimateGain]:
+    """Ku and Tu of the WHILL's steering and throttle loops (:func:`ipclab.tuning.ultimate_gain`).
+
+    Parameters
+    ----------
+    params : WhillC2
+    dt : float
+        Control period [s].
+    discrete : bool
+        Use the exactly sampled plants (default), not the continuous ones with a Pade hold delay.
+
+    Returns
+    -------
+    dict
+        ``{"steer": UltimateGain, "throttle": UltimateGain}``: Ku in steering per rad of aim-point error
+        (:func:`ipclab.vehicle.heading_plant`) and throttle per m/s (:func:`ipclab.vehicle.speed_plant`).
+    """
+    return {"steer": ultimate_gain(heading_plant(params, dt=dt, discrete=discrete)),
+            "throttle": ultimate_gain(speed_plant(params, dt=dt, discrete=discrete))}
+
+
+def whill_zn_gains(rule: str, params: WhillC2 = WHILL_C2, dt: float = DT) -> tuple[TunedGains, TunedGains]:
+    """Ziegler-Nichols gains for the WHILL's sampled loops (:func:`ipclab.tuning.ziegler_nichols`).
+
+    Parameters
+    ----------
+    rule : str
+        A key of :data:`ipclab.tuning.ZN_RULES`.
+    params : WhillC2
+    dt : float
+        Control period [s].
+
+    Returns
+    -------
+    (steer, throttle) : tuple of TunedGains
+        SI gains on the aim-point angle error [per rad] and on the speed error [per m/s].
+    """
+    ultimate = whill_ultimate_gains(params, dt)
+    return (ziegler_nichols(*ultimate["steer"], rule=rule), ziegler_nichols(*ultimate["throttle"], rule=rule))
+
+
+def whill_controllers(name: str, params: WhillC2 = WHILL_C2, dt: float = DT) -> tuple[Controller, Controller]:
+    """Fresh (steering, throttle) controllers for a gain-preset name or a Ziegler-Nichols rule name.
+
+    Presets give the reference window PIDs (:func:`ipclab.pid.make_controllers`); a rule gives
+    :class:`ipclab.pid.StandardPID` pairs on radians and m/s, clipped to the actuator ranges, with clamping
+    anti-windup and the derivative filtered at Tf = Td / N.
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`ipclab.pid.GAIN_PRESETS` or of :data:`ipclab.tuning.ZN_RULES`.
+    params : WhillC2
+    dt : float
+        Control period [s].
+
+    Returns
+    -------
+    (steer_pid, throttle_pid) : tuple of WindowPID or StandardPID
+    """
+    if name in GAIN_PRESETS:
+        return make_controllers(name)
+    if name not in ZN_RULES:
+        raise ValueError(f"unknown gain set {name!r}; expected a preset {sorted(GAIN_PRESETS)} or a "
+                         f"Ziegler-Nichols rule {sorted(ZN_RULES)}")
+    steer, throttle = whill_zn_gains(name, params, dt)
+    return (StandardPID(steer.pid, dt, (-1.0, 1.0), derivative_time_constant=steer.td / DERIVATIVE_FILTER_N),
+            StandardPID(throttle.pid, dt, (0.0, 1.0),
+                        derivative_time_constant=throttle.td / DERIVATIVE_FILTER_N))
+
+
+@dataclass(frozen=True)
+class GainRow:
+    """One line of the WHILL tuning table.
+
+    Attributes
+    ----------
+    name : str
+        Gain preset or Ziegler-Nichols rule.
+    loop : str
+        ``"steer"`` or ``"throttle"``.
+    si : PIDGains
+        Standard-form gains on the unscaled error (per rad, or per m/s).
+    window : PIDGains
+        The same in the reference window form (n = 15, steering error in degrees * 0.075); for a rule this is
+        :func:`ipclab.pid.standard_to_window`, exact only while the window fills.
+    report : ClosedLoopReport
+        The loop closed around the exactly sampled plant with the exact discrete controller.
+    """
+
+    name: str
+    loop: str
+    si: PIDGains
+    window: PIDGains
+    report: ClosedLoopReport
+
+
+def whill_gain_table(params: WhillC2 = WHILL_C2, rules: tuple[str, ...] = TUNING_RULES,
+                     dt: float = DT) -> list[GainRow]:
+    """The paper's, the reference code's and TransFuser's gains next to Ziegler-Nichols tunings (WHILL).
+
+    Each preset is closed around the sampled plant with its exact window controller
+    (:func:`ipclab.tuning.window_pid_tf`), each rule with its standard-form PID; both are reported by
+    :func:`ipclab.tuning.closed_loop_report`.
+
+    Parameters
+    ----------
+    params : WhillC2
+    rules : tuple of str
+        Ziegler-Nichols rules to add after the presets (keys of :data:`ipclab.tuning.ZN_RULES`).
+    dt : float
+        Control period [s].
+
+    Returns
+    -------
+    list of GainRow
+        Two rows (steer, throttle) per preset, then per rule.
+    """
+    plants = {"steer": heading_plant(params, dt=dt, discrete=True),
+              "throttle": speed_plant(params, dt=dt, discrete=True)}
+    scales = {"steer": REFERENCE_STEER_SCALE, "throttle": 1.0}
+    ultimate = whill_ultimate_gains(params, dt)
+    rows = []
+    for name, preset in GAIN_PRESETS.items():
+        for loop, si in zip(("steer", "throttle"), preset.si_gains(dt)):
+            window = getattr(preset, loop)
+            n, scale = getattr(preset, f"{loop}_window"), getattr(preset, f"{loop}_error_scale")
+            rows.append(GainRow(name, loop, si, window,
+                                closed_loop_report(plants[loop], window_pid_tf(window, n, dt, scale))))
+    for rule in rules:
+        for loop in ("steer", "throttle"):
+            tuned = ziegler_nichols(*ultimate[loop], rule=rule)
+            window = standard_to_window(tuned.pid, dt, WINDOW, scales[loop])
+            rows.append(GainRow(rule, loop, tuned.pid, window, closed_loop_report(plants[loop], tuned)))
+    return rows
+
+
+# --- The route ----------------------------------------------------------------------------------------------
+
+
+def turn_route(straight: float = ROUTE_STRAIGHT, radius: float = ROUTE_TURN_RADIUS,
+               spacing: float = ROUTE_POINT_SPACING) -> np.ndarray:
+    """The test route: north from the origin, a 90 deg left turn, then west, as a dense polyline.
+
+    Parameters
+    ----------
+    straight : float
+        Length of each straight leg [m], > 0.
+    radius : float
+        Radius of the turn [m]; 0 = a sharp corner.
+    spacing : float
+        Distance between consecutive points [m] (about; the legs and the arc are divided evenly).
+
+    Returns
+    -------
+    ndarray, shape (M, 2)
+        East, north [m]; it ends at (-(straight + radius), straight + radius).
+    """
+    if not (straight > 0 and radius >= 0 and spacing > 0):
+        raise ValueError(f"need straight > 0, radius >= 0, spacing > 0; got {straight}, {radius}, {spacing}")
+    leg = np.linspace(0.0, straight, max(2, math.ceil(straight / spacing) + 1))
+    first = np.stack([np.zeros_like(leg), leg], axis=1)
+    angle = np.linspace(0.0, math.pi / 2, max(2, math.ceil(radius * math.pi / 2 / spacing) + 1))[1:]
+    arc = np.stack([-radius * (1 - np.cos(angle)), straight + radius * np.sin(angle)], axis=1)
+    corner = np.array([-radius, straight + radius])
+    second = corner + np.stack([-leg[1:], np.zeros(leg.size - 1)], axis=1)
+    return np.concatenate([first, arc, second]) if radius > 0 else np.concatenate([first, second])
+
+
+def _segments(route: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Distinct nodes (K, 2), segment vectors (K-1, 2) and lengths (K-1,) of a route polyline."""
+    route = np.asarray(route, dtype=float)
+    if route.ndim != 2 or route.shape[1] != 2 or route.shape[0] < 2 or not np.isfinite(route).all():
+        raise ValueError(f"route must be a finite polyline of shape (M, 2) with M >= 2, got {route.shape}")
+    keep = np.concatenate([[True], np.linalg.norm(np.diff(route, axis=0), axis=1) > 0])
+    nodes = route[keep]  # repeated points dropped
+    if nodes.shape[0] < 2:
+        raise ValueError("route must contain at least two distinct points")
+    vec = np.diff(nodes, axis=0)
+    return nodes, vec, np.linalg.norm(vec, axis=1)
+
+
+def _nearest(points: np.ndarray, route: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Signed distance (positive = left of the route) and arc length of each point's nearest route point."""
+    nodes, vec, lengths = _segments(route)
+    start = nodes[:-1]
+    rel = points[:, None, :] - start[None, :, :]  # (N, S, 2)
+    t = np.clip(np.einsum("nsk,sk->ns", rel, vec) / lengths**2, 0.0, 1.0)
+    offset = rel - t[..., None] * vec[None]
+    dist = np.linalg.norm(offset, axis=2)
+    best = np.argmin(dist, axis=1)
+    rows = np.arange(points.shape[0])
+    cross = vec[best, 0] * offset[rows, best, 1] - vec[best, 1] * offset[rows, best, 0]
+    arc = np.concatenate([[0.0], np.cumsum(lengths)])
+    return np.where(cross >= 0, 1.0, -1.0) * dist[rows, best], arc[best] + t[rows, best] * lengths[best]
+
+
+def cross_track_error(points: np.ndarray, route: np.ndarray) -> np.ndarray:
+    """Signed distance of each point to the nearest point of the route polyline.
+
+    Parameters
+    ----------
+    points : ndarray, shape (N, 2)
+        East, north [m].
+    route : ndarray, shape (M, 2)
+        Route polyline, east, north [m], in driving order.
+
+    Returns
+    -------
+    ndarray, shape (N,)
+        Cross-track error [m], positive = left of the driving direction.
+    """
+    points = np.asarray(points, dtype=float)
+    if points.ndim != 2 or points.shape[1] != 2 or not np.isfinite(points).all():
+        raise ValueError(f"points must be finite with shape (N, 2), got {points.shape}")
+    return _nearest(points, route)[0]
+
+
+def route_waypoints(route: np.ndarray, state: VehicleState, spacing: float,
+                    count: int = WAYPOINT_COUNT) -> np.ndarray:
+    """The route points ``spacing``, 2 ``spacing``, ... further along than the vehicle, in its ego frame.
+
+    These are the waypoints a perfect DeepIPCv2 would predict: where the vehicle should be 1, 2, 3 s ahead
+    (``spacing`` = speed x 1 s), measured along the route from the vehicle's nearest point on it and clamped
+    to its end.
+
+    Parameters
+    ----------
+    route : ndarray, shape (M, 2)
+        Route polyline, east, north [m].
+    state : VehicleState
+        Pose of the vehicle.
+    spacing : float
+        Arc length between waypoints [m], > 0.
+    count : int
+        Number of waypoints, >= 1.
+
+    Returns
+    -------
+    ndarray, shape (count, 2)
+        Ego frame, x right, y forward [m].
+    """
+    if not (math.isfinite(spacing) and spacing > 0) or int(count) != count or count < 1:
+        raise ValueError(f"need spacing > 0 [m] and an integer count >= 1, got {spacing=}, {count=}")
+    nodes, _, lengths = _segments(route)
+    s0 = _nearest(state.position[None], nodes)[1][0]
+    arc = np.concatenate([[0.0], np.cumsum(lengths)])
+    s = np.minimum(s0 + spacing * np.arange(1, int(count) + 1), arc[-1])
+    world = np.stack([np.interp(s, arc, nodes[:, 0]), np.interp(s, arc, nodes[:, 1])], axis=1)
+    rel = world - state.position
+    return np.stack(east_north_to_ego(rel[:, 0], rel[:, 1], state.heading), axis=1)  # Eq. 12
+
+
+# --- The closed-loop drive ----------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class DriveResult:
+    """Trajectory of a closed-loop drive, one row per control period.
+
+    Attributes
+    ----------
+    time, xy : ndarray, shape (N,) and (N, 2)
+        Time since the start [s] and position east, north [m].
+    heading, speed : ndarray, shape (N,)
+        Heading counter-clockwise from north [rad] and forward speed v [m/s].
+    steering, throttle : ndarray, shape (N,)
+        Commands applied from that instant, in [-1, 1] and [0, 1].
+    cross_track : ndarray, shape (N,)
+        Signed cross-track error [m], positive = left of the route.
+    """
+
+    time: np.ndarray
+    xy: np.ndarray
+    heading: np.ndarray
+    steering: np.ndarray
+    throttle: np.ndarray
+    speed: np.ndarray
+    cross_track: np.ndarray
+
+    @property
+    def rms(self) -> float:
+        """Root-mean-square cross-track error [m]."""
+        return float(np.sqrt(np.mean(self.cross_track**2)))
+
+    @property
+    def max(self) -> float:
+        """Largest absolute cross-track error [m]."""
+        return float(np.max(np.abs(self.cross_track)))
+
+
+def drive_route(steer_pid: Controller, throttle_pid: Controller, route: np.ndarray | None = None,
+                params: WhillC2 = WHILL_C2, dt: float = DT, speed: float = CRUISE_SPEED,
+                lateral_offset: float = 0.0) -> DriveResult:
+    """Drive the nonlinear unicycle along ``route`` with the PID branch of Algorithm 1.
+
+    Every ``dt`` the waypoints are the route points 1, 2 and 3 s ahead at ``speed`` (:func:`route_waypoints`),
+    :func:`ipclab.pid.waypoints_to_control` turns them into steering and throttle, and
+    :func:`ipclab.vehicle.step` holds them for ``dt``. The vehicle starts at the route's first point,
+    ``lateral_offset`` m to its right, facing along it at ``speed``; the drive ends when the last waypoint
+    would run past the end of the route (or after 4 times the nominal driving time).
+
+    Parameters
+    ----------
+    steer_pid, throttle_pid : WindowPID or StandardPID
+        Fresh controllers (they are stepped, and keep their state).
+    route : ndarray, shape (M, 2), optional
+        East, north [m]; default :func:`turn_route`.
+    params : WhillC2
+    dt : float
+        Control period [s].
+    speed : float
+        Speed the waypoints are spaced for, and the initial speed [m/s].
+    lateral_offset : float
+        Start this far right of the route [m].
+
+    Returns
+    -------
+    DriveResult
+        The trajectory and its cross-track error (``.rms``, ``.max`` [m]).
+    """
+    route = turn_route() if route is None else np.asarray(route, dtype=float)
+    if not (np.isfinite([dt, speed, lateral_offset]).all() and dt > 0 and speed > 0):
+        raise ValueError(f"need finite dt > 0 [s], speed > 0 [m/s] and lateral_offset [m]; "
+                         f"got {dt=}, {speed=}, {lateral_offset=}")
+    nodes, vec, lengths = _segments(route)
+    spacing = speed * WAYPOINT_PERIOD
+    total = float(np.sum(lengths))
+    if total <= WAYPOINT_COUNT * spacing:
+        raise ValueError(f"route is {total:.3g} m long; a drive at {speed} m/s needs more than "
+                         f"{WAYPOINT_COUNT * spacing:.3g} m (its waypoints reach {WAYPOINT_COUNT} s ahead)")
+    direction = vec[0] / lengths[0]
+    start = nodes[0] + lateral_offset * np.array([direction[1], -direction[0]])
+    w = speed / params.wheel_radius
+    state = VehicleState(start[0], start[1], float(direction_to_heading(*direction)), w, w, params)
+    rows = []
+    for k in range(int(4 * total / (speed * dt))):
+        s0 = _nearest(state.position[None], nodes)[1][0]
+        if s0 + WAYPOINT_COUNT * spacing > total:
+            break
+        waypoints = route_waypoints(nodes, state, spacing)
+        control = waypoints_to_control(waypoints, np.array([state.w_l, state.w_r]), steer_pid, throttle_pid,
+                                       params.wheel_radius)
+        rows.append((k * dt, state.x, state.y, state.heading, control.steering, control.throttle, state.v))
+        state = step(state, control.steering, control.throttle, dt, params)
+    data = np.array(rows)
+    return DriveResult(data[:, 0], data[:, 1:3], data[:, 3], data[:, 4], data[:, 5], data[:, 6],
+                       cross_track_error(data[:, 1:3], nodes))
+
+
+def compare_drives(names: tuple[str, ...] | None = None, params: WhillC2 = WHILL_C2,
+                   route: np.ndarray | None = None, lateral_offset: float = 0.0,
+                   dt: float = DT) -> dict[str, DriveResult]:
+    """Drive the nonlinear WHILL along the route (:func:`drive_route`) once per gain set.
+
+    Parameters
+    ----------
+    names : tuple of str, optional
+        Presets and Ziegler-Nichols rules (:func:`whill_controllers`); default all presets and
+        :data:`TUNING_RULES`.
+    params, route, lateral_offset, dt
+        As in :func:`drive_route` (default route: :func:`turn_route`, the 90 deg turn).
+
+    Returns
+    -------
+    dict
+        name -> :class:`DriveResult` (``.rms``, ``.max`` cross-track error [m]).
+    """
+    names = tuple(GAIN_PRESETS) + TUNING_RULES if names is None else names
+    controllers = {name: whill_controllers(name, params, dt) for name in names}  # unknown names fail first
+    return {name: drive_route(*pids, route=route, params=params, dt=dt, lateral_offset=lateral_offset)
+            for name, pids in controllers.items()}
