@@ -33,10 +33,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-DT = 0.25  # control period [s] (4 Hz)
+from ipclab.vehicle import DT, WHILL_C2
+
 WINDOW = 15  # error window n of the reference PID (SPEC 6)
 DESIRED_SPEED_FACTOR = 1.75  # gamma = 1.75 * ||wp1 - wp2|| (Alg. 1), waypoints 1 s apart [1/s]
-WHEEL_RADIUS = 0.15  # [m] SPEC 5 (the same value as ipclab.vehicle.WHILL_C2.wheel_radius)
+WHEEL_RADIUS = WHILL_C2.wheel_radius  # [m] SPEC 5, one home: ipclab.vehicle
 REFERENCE_STEER_SCALE = 0.075 * 180.0 / math.pi  # reference code: degrees * 0.075 -> 4.297 per rad [1/rad]
 TRANSFUSER_STEER_SCALE = 180.0 / math.pi / 90.0  # TransFuser: degrees / 90 -> 0.637 per rad [1/rad]
 
