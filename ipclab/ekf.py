@@ -11,9 +11,9 @@ IMU sensor". :class:`HeadingEKF` is such a filter, on filterpy's ``ExtendedKalma
   residual wrapped to [-pi, pi) and a chi-square gate on the normalised innovation squared (NIS) that throws
   out measurements a local magnetic disturbance has bent.
 
-:class:`ComplementaryFilter`, :func:`magnetometer_heading` and :func:`integrate_gyro` are the baselines, and
-:func:`simulate_heading_drive` runs all four on a simulated 5-minute campus drive (notebook 03).
-Frames and the IMU model: :mod:`ipclab.imu`.
+:class:`ComplementaryFilter`, :func:`magnetometer_heading` and :func:`integrate_gyro` are the baselines;
+:func:`ipclab.heading_drive.simulate_heading_drive` runs all four on a simulated 5-minute campus drive
+(notebook 03). Frames and the IMU model: :mod:`ipclab.imu`.
 """
 
 from __future__ import annotations
@@ -23,16 +23,9 @@ from dataclasses import dataclass
 
 import numpy as np
 from filterpy.kalman import ExtendedKalmanFilter
+from numpy.typing import ArrayLike
 
-from ipclab.imu import (
-    CAMPUS_DECLINATION_DEG,
-    ImuConfig,
-    ImuDrive,
-    ImuSample,
-    MagCalibration,
-    _vectors,
-    simulate_imu_drive,
-)
+from ipclab.imu import CAMPUS_DECLINATION_DEG, ImuConfig, ImuSample, MagCalibration, _vectors
 from ipclab.vehicle import wrap_angle
 
 # Quantiles of the chi-square distribution with 1 degree of freedom (any statistics table; scipy.stats.chi2).
@@ -43,7 +36,7 @@ COMPLEMENTARY_TIME_CONSTANT = 5.0  # [s] the baseline's tau: a 0.1 deg/s gyro bi
 _IMU = ImuConfig()  # noise defaults of the filter = the simulated HWT905's (one home for the numbers)
 
 
-def tilt_from_accel(accel) -> tuple[np.ndarray, np.ndarray]:
+def tilt_from_accel(accel: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """Roll and pitch from the specific force, assuming it is gravity only.
 
     Level and still, the FLU accelerometer reads
@@ -67,7 +60,8 @@ def _tilt(f: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.arctan2(f[..., 1], f[..., 2]), np.arctan2(-f[..., 0], np.hypot(f[..., 1], f[..., 2]))
 
 
-def tilt_compensated_heading(mag, roll, pitch, declination: float = math.radians(CAMPUS_DECLINATION_DEG)):
+def tilt_compensated_heading(mag: ArrayLike, roll: ArrayLike, pitch: ArrayLike,
+                             declination: float = math.radians(CAMPUS_DECLINATION_DEG)) -> np.ndarray:
     """Heading (true north, counter-clockwise) from a calibrated magnetometer reading and the tilt.
 
     The reading is levelled, ``m_l = Ry(theta) Rx(phi) m``, so ``m_l`` is the field in a frame with x forward
@@ -103,7 +97,7 @@ def _mag_heading(m: np.ndarray, roll, pitch, declination: float) -> np.ndarray:
     return wrap_angle(np.asarray(-np.arctan2(my, mx) - declination, float))
 
 
-def heading_rate_from_gyro(gyro, roll, pitch) -> np.ndarray:
+def heading_rate_from_gyro(gyro: ArrayLike, roll: ArrayLike, pitch: ArrayLike) -> np.ndarray:
     """Rate of the heading from body rates: ``psi' = (w_y sin(phi) + w_z cos(phi)) / cos(theta)``.
 
     The Z-Y-X Euler kinematics; on a level vehicle this is just the z rate.
@@ -127,7 +121,7 @@ def _yaw_rate(w: np.ndarray, roll, pitch) -> np.ndarray:
     return (w[..., 1] * np.sin(roll) + w[..., 2] * np.cos(roll)) / np.cos(pitch)
 
 
-def magnetometer_heading(accel, mag, calibration: MagCalibration | None = None,
+def magnetometer_heading(accel: ArrayLike, mag: ArrayLike, calibration: MagCalibration | None = None,
                          declination: float = math.radians(CAMPUS_DECLINATION_DEG)) -> np.ndarray:
     """Magnetometer-only heading: calibrate, take the tilt from the accelerometer, compensate.
 
@@ -150,7 +144,7 @@ def magnetometer_heading(accel, mag, calibration: MagCalibration | None = None,
     return tilt_compensated_heading(m, roll, pitch, declination)
 
 
-def integrate_gyro(gyro, accel, dt, initial_heading: float) -> np.ndarray:
+def integrate_gyro(gyro: ArrayLike, accel: ArrayLike, dt: ArrayLike, initial_heading: float) -> np.ndarray:
     """Gyro-only heading: integrate the tilt-corrected yaw rate from a start heading (no bias correction).
 
     Parameters
@@ -174,12 +168,17 @@ def integrate_gyro(gyro, accel, dt, initial_heading: float) -> np.ndarray:
     return wrap_angle(initial_heading + np.cumsum(rate * np.broadcast_to(np.asarray(dt, float), rate.shape)))
 
 
-def heading_to_wit_rpy(roll, pitch, heading) -> np.ndarray:
+def heading_to_wit_rpy(roll: ArrayLike, pitch: ArrayLike, heading: ArrayLike) -> np.ndarray:
     """Roll, pitch and heading [rad] as the dataset's ``wit_EKF_rpy`` [deg] (see :mod:`ipclab.layout`).
 
     Roll and pitch keep the convention of :mod:`ipclab.imu` (right-handed about the FLU body axes).
 
     ``yaw_deg = degrees(heading)`` wrapped to [-180, 180): counter-clockwise from north, theta_ro of Eq. 12.
+
+    Parameters
+    ----------
+    roll, pitch, heading : float or ndarray, broadcastable to shape (...)
+        [rad]; heading counter-clockwise from north.
 
     Returns
     -------
@@ -316,7 +315,7 @@ class HeadingEKF(ExtendedKalmanFilter):
         """Bias estimate b of the tilt-corrected yaw rate [rad/s]."""
         return float(self.x[1, 0])
 
-    def predict_x(self, u=0) -> None:
+    def predict_x(self, u: float = 0.0) -> None:
         """Nonlinear state prediction: ``psi <- wrap(psi + (u - b) dt)``, ``b <- b`` (u = yaw rate, rad/s)."""
         self.x = np.array([[wrap_angle(self.x[0, 0] + (float(u) - self.x[1, 0]) * self._dt)], [self.x[1, 0]]])
 
@@ -440,126 +439,3 @@ class ComplementaryFilter:
             gain = 1.0 - math.exp(-self.mag_period / self.time_constant)
             self.heading = float(wrap_angle(self.heading + gain * float(wrap_angle(z - self.heading))))
         return self.heading
-
-
-# ----------------------------------------------------------------------------------------------------------
-# The four estimators on the simulated campus drive (notebook 03, tests)
-# ----------------------------------------------------------------------------------------------------------
-
-DISTURBED_HEADING_ERROR = math.radians(3.0)  # [rad] an update counts as disturbed when the structures bend
-#                                              the field's horizontal direction by more than this
-
-
-@dataclass(frozen=True, eq=False)
-class HeadingDriveResult:
-    """Headings of every method along :func:`ipclab.imu.simulate_imu_drive`, one row per IMU sample.
-
-    Attributes
-    ----------
-    t : ndarray, shape (N,)
-        [s].
-    true, magnetometer, gyro, complementary, ekf : ndarray, shape (N,)
-        Headings [rad] counter-clockwise from north.
-    ekf_bias, true_bias : ndarray, shape (N,)
-        Estimated and true yaw-rate bias [rad/s].
-    ekf_roll, ekf_pitch : ndarray, shape (N,)
-        Tilt the EKF took from the accelerometer [rad].
-    disturbance_error : ndarray, shape (N,)
-        How far the structures turn the horizontal field [rad] (the magnetometer's disturbance error).
-    update_t, nis, accepted, disturbed : ndarray, shape (M,)
-        Time [s], NIS, gate decision and "disturbed" flag of every magnetometer update of the EKF.
-    drive : ipclab.imu.ImuDrive
-        The simulated truth and raw readings.
-    """
-
-    t: np.ndarray
-    true: np.ndarray
-    magnetometer: np.ndarray
-    gyro: np.ndarray
-    complementary: np.ndarray
-    ekf: np.ndarray
-    ekf_bias: np.ndarray
-    true_bias: np.ndarray
-    ekf_roll: np.ndarray
-    ekf_pitch: np.ndarray
-    disturbance_error: np.ndarray
-    update_t: np.ndarray
-    nis: np.ndarray
-    accepted: np.ndarray
-    disturbed: np.ndarray
-    drive: ImuDrive
-
-    METHODS = ("magnetometer", "gyro", "complementary", "ekf")
-
-    def error(self, method: str) -> np.ndarray:
-        """Wrapped heading error ``estimate - true`` [rad] of one method, shape (N,)."""
-        if method not in self.METHODS:
-            raise ValueError(f"method must be one of {self.METHODS}, got {method!r}")
-        return wrap_angle(getattr(self, method) - self.true)
-
-    def rmse(self) -> dict[str, float]:
-        """Root-mean-square heading error [deg] of each method over the whole drive."""
-        return {m: float(np.degrees(np.sqrt(np.mean(self.error(m) ** 2)))) for m in self.METHODS}
-
-    def nis_fraction_inside(self, low: float = CHI2_1DOF_2_5, high: float = CHI2_1DOF_97_5) -> float:
-        """Fraction of magnetometer updates whose NIS lies in [low, high] (the 95 % chi-square interval)."""
-        return float(np.mean((self.nis >= low) & (self.nis <= high)))
-
-
-def simulate_heading_drive(seed: int = 0, duration: float = 300.0, rate: float = 50.0,
-                           ekf_config: HeadingEKFConfig | None = None, calibration: str = "estimated",
-                           use_speed: bool = True,
-                           time_constant: float = COMPLEMENTARY_TIME_CONSTANT) -> HeadingDriveResult:
-    """Run magnetometer-only, gyro-only, complementary and EKF heading on a simulated campus drive.
-
-    The drive is :func:`ipclab.imu.simulate_imu_drive` (the scripted 5-minute WHILL drive past two steel
-    structures). Every method starts from nothing but the sensors: the gyro integration starts at the first
-    magnetometer heading.
-
-    Parameters
-    ----------
-    seed : int
-        Seeds the IMU's biases and noise.
-    duration : float
-        [s].
-    rate : float
-        IMU rate [Hz].
-    ekf_config : HeadingEKFConfig, optional
-        For example ``HeadingEKFConfig(gate=math.inf)`` to see the filter without gating.
-    calibration : {"estimated", "known", "none"}
-        Magnetometer calibration used by every method: the ellipsoid fit, the exact one, or raw readings.
-    use_speed : bool
-        Give the filters the wheel-odometry speed so they can remove the vehicle's acceleration from the tilt.
-    time_constant : float
-        Complementary filter's tau [s].
-
-    Returns
-    -------
-    HeadingDriveResult
-    """
-    drive = simulate_imu_drive(seed, duration, rate)
-    options = {"estimated": drive.calibration, "known": drive.true_calibration, "none": MagCalibration()}
-    if calibration not in options:
-        raise ValueError(f"calibration must be one of {tuple(options)}, got {calibration!r}")
-    cal = options[calibration]
-    cfg = HeadingEKFConfig() if ekf_config is None else ekf_config
-    ekf = HeadingEKF(cfg, cal)
-    cf = ComplementaryFilter(time_constant, cal, cfg.mag_period, cfg.declination)
-    n = len(drive.t)
-    out = np.empty((n, 5))
-    for k in range(n):
-        sample = drive.sample(k)
-        speed = float(drive.speed[k]) if use_speed else None
-        heading = ekf.step(sample, drive.dt, speed)
-        out[k] = heading, ekf.gyro_bias, cf.step(sample, drive.dt, speed), ekf.roll, ekf.pitch
-    mag = magnetometer_heading(drive.accel, drive.mag, cal, cfg.declination)
-    gyro = integrate_gyro(drive.gyro[1:], drive.accel[1:], drive.dt, float(mag[0]))
-    earth = ImuConfig().earth_field
-    dist_err = wrap_angle(np.arctan2(earth[1] + drive.disturbance[:, 1], earth[0] + drive.disturbance[:, 0])
-                          - math.atan2(earth[1], earth[0]))
-    log = np.array(ekf.nis_log, float).reshape(-1, 3)
-    at = np.clip(np.round(log[:, 0] / drive.dt).astype(int) - 1, 0, n - 1)
-    return HeadingDriveResult(drive.t, drive.heading, mag, np.concatenate([mag[:1], gyro]), out[:, 2],
-                              out[:, 0], out[:, 1], drive.gyro_bias[:, 2], out[:, 3], out[:, 4], dist_err,
-                              log[:, 0], log[:, 1],
-                              log[:, 2].astype(bool), np.abs(dist_err[at]) > DISTURBED_HEADING_ERROR, drive)

@@ -2,7 +2,8 @@
 
 The DeepIPCv2 paper (Section III-A, the text after Eq. 12) takes the vehicle's bearing theta_ro from an EKF on
 the accelerometer, gyroscope and magnetometer of a WitMotion HWT905 (Table 2). This module is the sensor side
-of that: what such an IMU reports while the WHILL drives. :mod:`ipclab.ekf` is the estimator side.
+of that: what such an IMU reports while the WHILL drives. :mod:`ipclab.ekf` is the estimator side, and
+:mod:`ipclab.heading_drive` puts both on a simulated campus drive.
 
 Frames (ROS REP 103): the world is ENU (x east, y north, z up); the IMU body is FLU (x forward, y left, z up).
 Attitude is Z-Y-X Euler: ``R = Rz(heading + pi/2) @ Ry(pitch) @ Rx(roll)`` maps body vectors to ENU.
@@ -33,8 +34,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-
-from ipclab.vehicle import VehicleState, step, wrap_angle
+from numpy.typing import ArrayLike
 
 # Earth's field at the campus, WMM2025 for late 2026 (SPEC 5).
 CAMPUS_DECLINATION_DEG = -7.96  # [deg] east of true north (negative: magnetic north lies west)
@@ -70,7 +70,7 @@ def earth_field_enu(declination_deg: float = CAMPUS_DECLINATION_DEG,
     return np.array([e, n, -d])
 
 
-def rotation_body_to_enu(heading, roll=0.0, pitch=0.0) -> np.ndarray:
+def rotation_body_to_enu(heading: ArrayLike, roll: ArrayLike = 0.0, pitch: ArrayLike = 0.0) -> np.ndarray:
     """Rotation matrices from the FLU body frame to ENU, ``Rz(heading + pi/2) Ry(pitch) Rx(roll)``.
 
     Parameters
@@ -181,17 +181,17 @@ class MagCalibration:
     matrix: np.ndarray = field(default_factory=lambda: np.eye(3))
 
     @classmethod
-    def from_distortion(cls, hard_iron, soft_iron) -> MagCalibration:
-        """The exact calibration of a known distortion ``m_raw = S m + h``."""
+    def from_distortion(cls, hard_iron: ArrayLike, soft_iron: ArrayLike) -> MagCalibration:
+        """The exact calibration of a known distortion ``m_raw = S m + h`` (h: (3,) [uT], S: (3, 3) [-])."""
         return cls(np.asarray(hard_iron, float).copy(), np.linalg.inv(np.asarray(soft_iron, float)))
 
-    def apply(self, mag) -> np.ndarray:
+    def apply(self, mag: ArrayLike) -> np.ndarray:
         """Calibrate raw readings, shape (..., 3) [uT] -> (..., 3) [uT]."""
         m = _vectors(mag, "mag")
         return (m - self.offset) @ self.matrix.T
 
 
-def fit_ellipsoid(mag, field_ut: float = CAMPUS_FIELD_NT * 1e-3) -> MagCalibration:
+def fit_ellipsoid(mag: ArrayLike, field_ut: float = CAMPUS_FIELD_NT * 1e-3) -> MagCalibration:
     """Hard- and soft-iron calibration from raw readings taken at many orientations (an ellipsoid fit).
 
     Readings ``m = S u + h`` with ``|u| = F`` lie on an ellipsoid. A linear least-squares fit of the quadric
@@ -245,7 +245,7 @@ class DipoleAnomaly:
     moment: np.ndarray
 
     @classmethod
-    def steel_structure(cls, position, moment_am2: float = 400.0,
+    def steel_structure(cls, position: ArrayLike, moment_am2: float = 400.0,
                         earth_field: np.ndarray | None = None) -> DipoleAnomaly:
         """Soft steel magnetised by the Earth's field: the moment points along the field.
 
@@ -254,7 +254,7 @@ class DipoleAnomaly:
         b = earth_field_enu() if earth_field is None else np.asarray(earth_field, float)
         return cls(np.asarray(position, float), moment_am2 * b / np.linalg.norm(b))
 
-    def field(self, points) -> np.ndarray:
+    def field(self, points: ArrayLike) -> np.ndarray:
         """Disturbance field at points, shape (..., 3) [m] ENU -> (..., 3) [uT] ENU."""
         r = _vectors(points, "points") - self.position
         d = np.linalg.norm(r, axis=-1, keepdims=True)
@@ -302,7 +302,8 @@ class Imu9Axis:
         return MagCalibration.from_distortion(self._hard, self._soft)
 
     def read(self, heading: float, yaw_rate: float, dt: float, roll: float = 0.0, pitch: float = 0.0,
-             forward_accel: float = 0.0, disturbance=None, speed: float = 0.0) -> ImuSample:
+             forward_accel: float = 0.0, disturbance: ArrayLike | None = None,
+             speed: float = 0.0) -> ImuSample:
         """Advance the IMU by ``dt`` and return its reading at the new time.
 
         Parameters
@@ -360,7 +361,8 @@ class Imu9Axis:
         return ImuSample(self.t, np.clip(gyro, -c.gyro_range, c.gyro_range),
                          np.clip(accel, -c.accel_range, c.accel_range), mag)
 
-    def magnetometer(self, heading, roll=0.0, pitch=0.0, disturbance=None) -> np.ndarray:
+    def magnetometer(self, heading: ArrayLike, roll: ArrayLike = 0.0, pitch: ArrayLike = 0.0,
+                     disturbance: ArrayLike | None = None) -> np.ndarray:
         """Raw magnetometer readings at given orientations, without advancing time (for calibration).
 
         Parameters
@@ -384,7 +386,7 @@ class Imu9Axis:
         return body @ self._soft.T + self._hard + noise
 
 
-def _vectors(value, name: str) -> np.ndarray:
+def _vectors(value: ArrayLike, name: str) -> np.ndarray:
     """Check a (..., 3) finite float array and return it."""
     a = np.asarray(value, dtype=np.float64)
     if a.ndim == 0 or a.shape[-1] != 3:
@@ -394,180 +396,3 @@ def _vectors(value, name: str) -> np.ndarray:
     if not np.all(np.isfinite(a)):
         raise ValueError(f"{name} must be finite (no NaN or inf)")
     return a
-
-
-# ----------------------------------------------------------------------------------------------------------
-# A scripted campus drive with two steel structures beside the path (notebook 03, tests)
-# ----------------------------------------------------------------------------------------------------------
-
-IMU_HEIGHT = 0.6  # [m] height of the IMU above the ground and of the structures' dipoles, chosen
-RAMP_TIME = 1.5  # [s] every segment's commands and terrain tilt blend linearly from the previous ones
-CAMPUS_DRIVE_START_HEADING = math.radians(150.0)  # [rad] facing south-south-west: turns cross +-180 deg
-# Segments (duration [s], steering, throttle, pitch [deg], roll [deg]): straights, 90 and 120 deg corners, a
-# slope up and down, a cross slope, a full loop and a U-turn; about 300 s at the WHILL's 1.25 m/s.
-CAMPUS_DRIVE_SCRIPT = (
-    (5.0, 0.0, 0.0, 0.0, 0.0),  # standing still after power-on
-    (40.0, 0.0, 1.0, 0.0, 0.0),  # straight
-    (6.3, 0.25, 1.0, 0.0, 0.0),  # left 90 deg
-    (30.0, 0.0, 1.0, -3.0, 0.0),  # up a 3 deg slope (nose up = negative pitch about y-left)
-    (25.0, 0.0, 1.0, 0.0, 0.0),
-    (8.4, -0.25, 1.0, 0.0, 0.0),  # right 120 deg
-    (20.0, 0.0, 1.0, 0.0, 2.5),  # cross slope
-    (31.4, 0.2, 1.0, 0.0, 0.0),  # a full loop to the left
-    (25.0, 0.0, 1.0, 0.0, 0.0),
-    (12.6, -0.25, 1.0, 0.0, 0.0),  # U-turn to the right
-    (40.0, 0.0, 1.0, 3.0, 0.0),  # down a 3 deg slope
-    (6.3, 0.25, 1.0, 0.0, 0.0),  # left 90 deg
-    (45.0, 0.0, 1.0, 0.0, 0.0),
-    (5.0, 0.0, 0.0, 0.0, 0.0),  # stop
-)
-# (time [s], lateral offset [m], positive = left of the path): the two steel structures passed.
-CAMPUS_DRIVE_DISTURBANCES = ((70.0, 1.5), (180.0, -1.5))
-CALIBRATION_READINGS = 200  # raw readings of the calibration tumble before the drive
-
-
-def scripted_controls(t, script=CAMPUS_DRIVE_SCRIPT, ramp: float = RAMP_TIME) -> np.ndarray:
-    """Steering, throttle, pitch and roll of a segment script at times ``t``, blended over ``ramp`` seconds.
-
-    Parameters
-    ----------
-    t : ndarray, shape (N,)
-        Times [s] from the start; past the script's end the last segment holds.
-    script : sequence of (duration, steering, throttle, pitch_deg, roll_deg)
-    ramp : float
-        [s] blend time at the start of each segment.
-
-    Returns
-    -------
-    ndarray, shape (N, 4)
-        steering [-], throttle [-], pitch [rad], roll [rad].
-    """
-    seg = np.asarray(script, float)
-    if seg.ndim != 2 or seg.shape[1] != 5 or len(seg) == 0 or np.any(seg[:, 0] <= 0):
-        raise ValueError(f"script must be rows of (duration > 0, steering, throttle, pitch, roll), got {seg}")
-    starts = np.concatenate([[0.0], np.cumsum(seg[:, 0])[:-1]])
-    values = seg[:, 1:].copy()
-    values[:, 2:] = np.radians(values[:, 2:])
-    knots_t = np.stack([starts, starts + np.minimum(ramp, seg[:, 0])], axis=1).ravel()
-    knots_v = np.repeat(np.vstack([values[:1], values]), 2, axis=0)[1:-1]
-    return np.stack([np.interp(t, knots_t, knots_v[:, k]) for k in range(4)], axis=1)
-
-
-@dataclass(frozen=True, eq=False)
-class ImuDrive:
-    """Truth and raw IMU readings of a simulated drive, one row per IMU sample.
-
-    Attributes
-    ----------
-    t : ndarray, shape (N,)
-        Sample times [s]; the first is ``dt``.
-    dt : float
-        IMU period [s].
-    heading, yaw_rate, speed, roll, pitch : ndarray, shape (N,)
-        True values [rad, rad/s, m/s, rad, rad].
-    position : ndarray, shape (N, 2)
-        East, north [m].
-    disturbance : ndarray, shape (N, 3)
-        Field of the structures at the IMU [uT], ENU.
-    gyro, accel, mag : ndarray, shape (N, 3)
-        Raw readings (rad/s, m/s^2, uT).
-    gyro_bias : ndarray, shape (N, 3)
-        True gyro bias at each sample [rad/s].
-    anomalies : tuple of DipoleAnomaly
-    calibration : MagCalibration
-        Estimated by :func:`fit_ellipsoid` from a tumble before the drive.
-    true_calibration : MagCalibration
-        The exact inverse of the IMU's distortion.
-    """
-
-    t: np.ndarray
-    dt: float
-    heading: np.ndarray
-    yaw_rate: np.ndarray
-    speed: np.ndarray
-    roll: np.ndarray
-    pitch: np.ndarray
-    position: np.ndarray
-    disturbance: np.ndarray
-    gyro: np.ndarray
-    accel: np.ndarray
-    mag: np.ndarray
-    gyro_bias: np.ndarray
-    anomalies: tuple
-    calibration: MagCalibration
-    true_calibration: MagCalibration
-
-    def sample(self, k: int) -> ImuSample:
-        """The k-th reading as an :class:`ImuSample`."""
-        return ImuSample(float(self.t[k]), self.gyro[k], self.accel[k], self.mag[k])
-
-
-def simulate_imu_drive(seed: int = 0, duration: float = 300.0, rate: float = 50.0,
-                       config: ImuConfig | None = None, script=CAMPUS_DRIVE_SCRIPT,
-                       disturbances=CAMPUS_DRIVE_DISTURBANCES,
-                       start_heading: float = CAMPUS_DRIVE_START_HEADING) -> ImuDrive:
-    """Drive the WHILL (:func:`ipclab.vehicle.step`) through a segment script and read the IMU along it.
-
-    The terrain only tilts the IMU (the vehicle model is planar). Each disturbance is a
-    :meth:`DipoleAnomaly.steel_structure` placed ``offset`` metres beside the path where the vehicle is at
-    that time, at the IMU's height; the calibration comes from a tumble of :data:`CALIBRATION_READINGS`
-    random orientations before the drive. Deterministic by ``seed``.
-
-    Parameters
-    ----------
-    seed : int
-    duration : float
-        [s] > 0.
-    rate : float
-        IMU rate [Hz] > 0.
-    config : ImuConfig, optional
-    script : sequence of (duration, steering, throttle, pitch_deg, roll_deg)
-    disturbances : sequence of (time [s], lateral offset [m])
-    start_heading : float
-        [rad].
-
-    Returns
-    -------
-    ImuDrive
-    """
-    if not (math.isfinite(duration) and duration > 0 and math.isfinite(rate) and rate > 0):
-        raise ValueError(f"duration and rate must be finite and > 0, got duration={duration}, rate={rate}")
-    dt = 1.0 / rate
-    n = int(round(duration * rate))
-    t = dt * np.arange(1, n + 1)
-    ctrl = scripted_controls(t - dt)  # the command held over each step
-    tilt = scripted_controls(t)[:, 2:]
-    state = VehicleState(heading=start_heading)
-    pose = np.empty((n + 1, 4))  # x, y, heading, speed
-    pose[0] = state.x, state.y, state.heading, state.v
-    for k in range(n):
-        state = step(state, ctrl[k, 0], ctrl[k, 1], dt)
-        pose[k + 1] = state.x, state.y, state.heading, state.v
-    yaw_rate = wrap_angle(np.diff(pose[:, 2])) / dt
-    speed_mid = (pose[1:, 3] + pose[:-1, 3]) / 2.0
-    accel_fwd = np.diff(pose[:, 3]) / dt
-    heading, position = pose[1:, 2], pose[1:, :2]
-
-    anomalies = []
-    for time_d, offset in disturbances:
-        if 0.0 < time_d <= t[-1]:
-            k = int(np.searchsorted(t, time_d))
-            h = heading[k]
-            where = position[k] + offset * np.array([-math.cos(h), -math.sin(h)])  # left of forward
-            anomalies.append(DipoleAnomaly.steel_structure(np.append(where, IMU_HEIGHT)))
-    points = np.column_stack([position, np.full(n, IMU_HEIGHT)])
-    dist = sum((a.field(points) for a in anomalies), np.zeros((n, 3)))
-
-    imu = Imu9Axis(config, seed)
-    rng = np.random.default_rng([seed, 1])
-    m = CALIBRATION_READINGS
-    tumble = imu.magnetometer(rng.uniform(-np.pi, np.pi, m), *rng.uniform(-1.3, 1.3, (2, m)))
-    calibration = fit_ellipsoid(tumble, imu.config.field_nt * 1e-3)
-    readings, bias = np.empty((3, n, 3)), np.empty((n, 3))
-    for k in range(n):
-        s = imu.read(heading[k], yaw_rate[k], dt, roll=tilt[k, 1], pitch=tilt[k, 0],
-                     forward_accel=accel_fwd[k], disturbance=dist[k], speed=speed_mid[k])
-        readings[:, k] = s.gyro, s.accel, s.mag
-        bias[k] = imu.gyro_bias
-    return ImuDrive(t, dt, heading, yaw_rate, pose[1:, 3], tilt[:, 1], tilt[:, 0], position, dist, *readings,
-                    bias, tuple(anomalies), calibration, imu.true_calibration)

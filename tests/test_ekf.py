@@ -1,4 +1,4 @@
-"""Heading estimation (ipclab.ekf): the maths, the EKF, its gate and consistency, the baselines, the drive."""
+"""Heading estimation (ipclab.ekf): the maths, the EKF, its gate and consistency, the baselines."""
 
 import math
 from dataclasses import replace
@@ -17,7 +17,6 @@ from ipclab.ekf import (
     heading_to_wit_rpy,
     integrate_gyro,
     magnetometer_heading,
-    simulate_heading_drive,
     tilt_compensated_heading,
     tilt_from_accel,
 )
@@ -35,11 +34,6 @@ def wrapped(a):
 def static_samples(heading, n, roll=0.0, pitch=0.0, config=None, seed=0):
     imu = Imu9Axis(config, seed)
     return imu, [imu.read(heading, 0.0, DT, roll=roll, pitch=pitch) for _ in range(n)]
-
-
-@pytest.fixture(scope="module")
-def drive():
-    return simulate_heading_drive(seed=0)
 
 
 def test_chi_square_constants_match_scipy():
@@ -178,48 +172,6 @@ def test_filters_reject_bad_input():
         ComplementaryFilter().step(ImuSample(0.0, s.gyro[:2], s.accel, s.mag), DT)
     with pytest.raises(ValueError, match="gate"):
         HeadingEKFConfig(gate=0.0)
-    with pytest.raises(ValueError, match="calibration must be one of"):
-        simulate_heading_drive(duration=1.0, calibration="magic")
-
-
-def test_drive_ekf_rmse_beats_magnetometer_and_gyro(drive):
-    rmse = drive.rmse()
-    assert rmse["ekf"] <= 2.0
-    assert rmse["ekf"] < rmse["magnetometer"] and rmse["ekf"] < rmse["gyro"]
-    assert rmse["ekf"] < rmse["complementary"]
-    # The drive crosses +-180 deg and the wrapped error stays small there.
-    near = np.abs(wrapped(drive.true - np.pi)) < math.radians(10.0)
-    assert near.sum() > 100 and np.abs(np.degrees(drive.error("ekf")[near])).max() < 2.0
-
-
-def test_drive_nis_is_consistent(drive):
-    assert drive.nis_fraction_inside() >= 0.90  # chi2(1) 95 % interval [0.000982, 5.024]
-    undisturbed = drive.nis[~drive.disturbed]
-    assert undisturbed.mean() == pytest.approx(1.0, abs=0.15)  # E[chi2(1)] = 1
-
-
-def test_drive_gate_rejects_the_disturbances(drive):
-    assert drive.disturbed.sum() >= 20  # two structures passed, several updates each
-    assert not np.any(drive.accepted & drive.disturbed)
-    during = np.abs(drive.disturbance_error) > math.radians(3.0)
-    assert np.abs(np.degrees(drive.error("magnetometer")[during])).max() > 10.0
-    assert np.abs(np.degrees(drive.error("ekf")[during])).max() < 1.5
-    assert np.mean(~drive.accepted[~drive.disturbed]) < 0.03  # few good updates lost
-
-
-def test_drive_without_gate_is_pulled_by_the_disturbances(drive):
-    open_gate = simulate_heading_drive(seed=0, ekf_config=HeadingEKFConfig(gate=math.inf))
-    during = np.abs(drive.disturbance_error) > math.radians(3.0)
-    assert open_gate.accepted.all()
-    worst_gated = np.abs(drive.error("ekf")[during]).max()
-    assert np.abs(open_gate.error("ekf")[during]).max() > 2.0 * worst_gated
-
-
-def test_drive_is_deterministic_and_tracks_the_bias(drive):
-    a, b = simulate_heading_drive(seed=2, duration=20.0), simulate_heading_drive(seed=2, duration=20.0)
-    assert np.array_equal(a.ekf, b.ekf) and np.array_equal(a.nis, b.nis)
-    late = drive.t > 100.0
-    assert np.abs(np.degrees(drive.ekf_bias[late] - drive.true_bias[late])).max() < 0.02  # deg/s
 
 
 def test_config_defaults_come_from_the_imu_model():

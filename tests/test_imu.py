@@ -7,7 +7,6 @@ import numpy as np
 import pytest
 
 from ipclab.imu import (
-    CAMPUS_DRIVE_SCRIPT,
     DipoleAnomaly,
     Imu9Axis,
     ImuConfig,
@@ -16,8 +15,6 @@ from ipclab.imu import (
     earth_field_ned,
     fit_ellipsoid,
     rotation_body_to_enu,
-    scripted_controls,
-    simulate_imu_drive,
 )
 
 G = 9.80665
@@ -174,24 +171,3 @@ def test_config_rejects_bad_values():
         ImuConfig(mag_noise_std=-1.0)
     with pytest.raises(ValueError, match="soft_iron"):
         ImuConfig(soft_iron=((1.0, 0.0), (0.0, 1.0)))
-
-
-def test_scripted_controls_blend_between_segments():
-    c = scripted_controls(np.array([0.0, 5.0, 5.75, 6.5, 20.0]))
-    assert np.allclose(c[:, 1], [0.0, 0.0, 0.5, 1.0, 1.0])  # throttle ramps over 1.5 s after t = 5 s
-    assert c[-1, 0] == 0.0
-    end = sum(seg[0] for seg in CAMPUS_DRIVE_SCRIPT)
-    assert end == pytest.approx(300.0, abs=1.0)
-    with pytest.raises(ValueError, match="rows of"):
-        scripted_controls(np.zeros(2), script=((1.0, 0.0),))
-
-
-def test_simulated_drive_truth_is_consistent():
-    drive = simulate_imu_drive(seed=0, duration=60.0, rate=50.0)
-    assert drive.t.shape == (3000,) and drive.mag.shape == (3000, 3)
-    # Integrating the true yaw rate reproduces the true heading (wrapped).
-    h = drive.heading[0] + np.cumsum(drive.yaw_rate[1:] * drive.dt)
-    assert np.abs(np.angle(np.exp(1j * (h - drive.heading[1:])))).max() < 1e-9
-    assert drive.speed[2000] == pytest.approx(1.25, abs=1e-6)  # cruising at the WHILL's 1.25 m/s
-    assert drive.anomalies == () and np.all(drive.disturbance == 0)  # structures come at 70 s and 180 s
-    assert np.allclose(drive.calibration.offset, drive.true_calibration.offset, atol=0.3)

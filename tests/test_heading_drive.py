@@ -1,0 +1,147 @@
+"""The simulated campus drive (ipclab.heading_drive): script, truth, and the four heading methods on it."""
+
+import math
+
+import numpy as np
+import pytest
+
+from ipclab.ekf import HeadingEKFConfig
+from ipclab.heading_drive import (
+    CAMPUS_DRIVE_SCRIPT,
+    scripted_controls,
+    simulate_heading_drive,
+    simulate_imu_drive,
+)
+from ipclab.imu import earth_field_enu
+
+
+def wrapped(a):
+    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi
+
+
+@pytest.fixture(scope="module")
+def drive():
+    return simulate_heading_drive(seed=0)
+
+
+def test_scripted_controls_blend_between_segments():
+    c = scripted_controls(np.array([0.0, 5.0, 5.75, 6.5, 20.0]))
+    assert np.allclose(c[:, 1], [0.0, 0.0, 0.5, 1.0, 1.0])  # throttle ramps over 1.5 s after t = 5 s
+    assert c[-1, 0] == 0.0
+    end = sum(seg[0] for seg in CAMPUS_DRIVE_SCRIPT)
+    assert end == pytest.approx(300.0, abs=1.0)
+    with pytest.raises(ValueError, match="rows of"):
+        scripted_controls(np.zeros(2), script=((1.0, 0.0),))
+
+
+def test_simulated_drive_truth_is_consistent():
+    drive = simulate_imu_drive(seed=0, duration=60.0, rate=50.0)
+    assert drive.t.shape == (3000,) and drive.mag.shape == (3000, 3)
+    # Integrating the true yaw rate reproduces the true heading (wrapped).
+    h = drive.heading[0] + np.cumsum(drive.yaw_rate[1:] * drive.dt)
+    assert np.abs(np.angle(np.exp(1j * (h - drive.heading[1:])))).max() < 1e-9
+    assert drive.speed[2000] == pytest.approx(1.25, abs=1e-6)  # cruising at the WHILL's 1.25 m/s
+    assert drive.anomalies == () and np.all(drive.disturbance == 0)  # structures come at 70 s and 180 s
+    assert np.allclose(drive.calibration.offset, drive.true_calibration.offset, atol=0.3)
+
+
+def test_drive_ekf_rmse_beats_magnetometer_and_gyro(drive):
+    rmse = drive.rmse()
+    assert rmse["ekf"] <= 2.0
+    assert rmse["ekf"] < rmse["magnetometer"] and rmse["ekf"] < rmse["gyro"]
+    assert rmse["ekf"] < rmse["complementary"]
+    # The drive crosses +-180 deg and the wrapped error stays small there.
+    near = np.abs(wrapped(drive.true - np.pi)) < math.radians(10.0)
+    assert near.sum() > 100 and np.abs(np.degrees(drive.error("ekf")[near])).max() < 2.0
+
+
+def test_drive_nis_is_consistent(drive):
+    assert drive.nis_fraction_inside() >= 0.90  # chi2(1) 95 % interval [0.000982, 5.024]
+    undisturbed = drive.nis[~drive.disturbed]
+    assert undisturbed.mean() == pytest.approx(1.0, abs=0.15)  # E[chi2(1)] = 1
+
+
+def test_drive_gate_rejects_the_disturbances(drive):
+    assert drive.disturbed.sum() >= 20  # two structures passed, several updates each
+    assert not np.any(drive.accepted & drive.disturbed)
+    during = np.abs(drive.disturbance_error) > math.radians(3.0)
+    assert np.abs(np.degrees(drive.error("magnetometer")[during])).max() > 10.0
+    assert np.abs(np.degrees(drive.error("ekf")[during])).max() < 1.5
+    assert np.mean(~drive.accepted[~drive.disturbed]) < 0.03  # few good updates lost
+
+
+def test_drive_without_gate_is_pulled_by_the_disturbances(drive):
+    open_gate = simulate_heading_drive(seed=0, ekf_config=HeadingEKFConfig(gate=math.inf))
+    during = np.abs(drive.disturbance_error) > math.radians(3.0)
+    assert open_gate.accepted.all()
+    worst_gated = np.abs(drive.error("ekf")[during]).max()
+    assert np.abs(open_gate.error("ekf")[during]).max() > 2.0 * worst_gated
+
+
+def test_drive_is_deterministic_and_tracks_the_bias(drive):
+    a, b = simulate_heading_drive(seed=2, duration=20.0), simulate_heading_drive(seed=2, duration=20.0)
+    assert np.array_equal(a.ekf, b.ekf) and np.array_equal(a.nis, b.nis)
+    late = drive.t > 100.0
+    assert np.abs(np.degrees(drive.ekf_bias[late] - drive.true_bias[late])).max() < 0.02  # deg/s
+
+
+def test_custom_script_drives_the_circle_and_tilt_it_asks_for():
+    # Steering 0.25 commands 0.25 rad/s at the WHILL's 1.25 m/s (ipclab.vehicle): a circle of radius
+    # v / omega = 5 m once the ramp and the 0.6 s motor lag have settled. Pitch and roll follow the script.
+    script = ((20.0, 0.25, 1.0, -3.0, 2.5), (10.0, 0.0, 0.0, 0.0, 0.0))
+    d = simulate_imu_drive(seed=1, duration=20.0, script=script, disturbances=(), start_heading=0.3)
+    late = d.t > 10.0
+    assert np.allclose(d.yaw_rate[late], 0.25, atol=1e-6) and np.allclose(d.speed[late], 1.25, atol=1e-6)
+    h = d.heading[late]
+    centre = d.position[late] + 5.0 * np.column_stack([-np.cos(h), -np.sin(h)])  # 5 m to the left
+    assert np.abs(centre - centre[0]).max() < 1e-6
+    assert np.allclose(d.pitch[late], math.radians(-3.0)) and np.allclose(d.roll[late], math.radians(2.5))
+    assert d.heading[0] == pytest.approx(0.3, abs=0.01)
+
+
+def test_steel_structure_sits_beside_the_path_with_the_dipole_field():
+    d = simulate_imu_drive(seed=0, duration=75.0)  # only the first structure, at 70 s, 1.5 m to the left
+    assert len(d.anomalies) == 1
+    k = int(np.searchsorted(d.t, 70.0))
+    h, p = d.heading[k], d.position[k]
+    rel = d.anomalies[0].position[:2] - p
+    assert np.linalg.norm(rel) == pytest.approx(1.5)
+    forward = np.array([-math.sin(h), math.cos(h)])
+    assert forward[0] * rel[1] - forward[1] * rel[0] == pytest.approx(1.5)  # left: cross product +1.5 m
+    # Point-dipole magnitude (textbook): |B| = mu0/(4 pi) m / r^3 sqrt(1 + 3 cos^2 theta), theta between the
+    # moment (along the Earth's field, 400 A m^2) and the line from the dipole to the IMU, here horizontal.
+    u = np.append(-rel / 1.5, 0.0)
+    cos_theta = u @ earth_field_enu() / np.linalg.norm(earth_field_enu())
+    expected = 1e-7 * 400.0 / 1.5**3 * math.sqrt(1.0 + 3.0 * cos_theta**2) * 1e6  # uT
+    assert np.linalg.norm(d.disturbance[k]) == pytest.approx(expected, rel=1e-9)
+    assert 11.8 < expected < 23.8  # the 12-24 uT of DipoleAnomaly.steel_structure's docstring
+    assert np.linalg.norm(d.disturbance[d.t < 55.0], axis=1).max() < 0.2  # far away it hardly matters
+
+
+def test_imu_drive_is_deterministic():
+    a, b = simulate_imu_drive(seed=4, duration=5.0), simulate_imu_drive(seed=4, duration=5.0)
+    c = simulate_imu_drive(seed=5, duration=5.0)
+    assert np.array_equal(a.mag, b.mag) and np.array_equal(a.gyro, b.gyro)
+    assert np.array_equal(a.heading, c.heading) and not np.array_equal(a.gyro, c.gyro)
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"duration": 0.0}, "duration and rate must be finite and > 0"),
+    ({"rate": math.nan}, "duration and rate must be finite and > 0"),
+    ({"duration": 0.001}, "at least one sample"),
+    ({"script": ((0.0, 0.0, 1.0, 0.0, 0.0),)}, "duration > 0"),
+])
+def test_imu_drive_rejects_bad_input(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        simulate_imu_drive(**({"duration": 1.0} | kwargs))
+
+
+def test_heading_drive_rejects_bad_input():
+    with pytest.raises(ValueError, match="calibration must be one of"):
+        simulate_heading_drive(duration=1.0, calibration="magic")
+    with pytest.raises(ValueError, match="at least 2 IMU samples"):
+        simulate_heading_drive(duration=0.02)
+    with pytest.raises(ValueError, match="ramp"):
+        scripted_controls(np.zeros(2), ramp=-1.0)
+    with pytest.raises(ValueError, match="method must be one of"):
+        simulate_heading_drive(duration=1.0).error("kalman")
