@@ -23,9 +23,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING
 
-import control as ct
 import numpy as np
+
+if TYPE_CHECKING:  # python-control takes seconds to import; only the plant builders need it
+    import control as ct
 
 DT = 0.25  # control period of the recorded data and of Algorithm 1 [s] (4 Hz, paper Sec. IV-A)
 CRUISE_SPEED = 1.25  # speed the data set was driven at [m/s] (paper Sec. IV-A)
@@ -301,6 +304,8 @@ def step(
 
 def _hold_delay(dt: float, pade_order: int) -> ct.TransferFunction:
     """Pade approximation of the sample-and-hold's average delay dt / 2."""
+    import control as ct
+
     num, den = ct.pade(dt / 2.0, pade_order)
     return ct.tf(num, den)
 
@@ -348,6 +353,8 @@ def heading_plant(
     ct.TransferFunction
         Input steering [-], output [rad] (heading, or heading-plus-offset as seen at the aim point).
     """
+    import control as ct
+
     if output not in ("aim", "heading"):
         raise ValueError(f"output must be 'aim' or 'heading', got {output!r}")
     if not speed > 0 or not dt > 0:
@@ -383,6 +390,8 @@ def speed_plant(params: WhillC2 = WHILL_C2, dt: float = DT, pade_order: int = 3,
     ct.TransferFunction
         Input throttle [-], output forward speed [m/s].
     """
+    import control as ct
+
     if not dt > 0:
         raise ValueError(f"dt must be > 0, got {dt}")
     s = ct.tf("s")
@@ -411,6 +420,8 @@ def unicycle_nlsys(params: WhillC2 = WHILL_C2, name: str = "whill") -> ct.Nonlin
         States = outputs (5,): ``x, y`` [m], ``heading`` [rad], ``w_l, w_r`` [rad/s]; inputs (2,):
         ``steering, throttle`` [-], saturated as in :func:`controls_to_wheel_targets`.
     """
+    import control as ct
+
     tau = params.motor_time_constant
     if tau <= 0:
         raise ValueError("unicycle_nlsys needs motor_time_constant > 0 (the wheel speeds are states)")
