@@ -23,13 +23,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ipclab.projection import HDL32E_ELEVATIONS_DEG as _HDL32E_ELEVATIONS_DEG
 from ipclab.sim.geometry import CYLINDER, MATERIAL_LABEL, MATERIAL_POROSITY, MATERIAL_REFLECTIVITY, Primitives
 
-# Elevations of the 32 lasers in firing order [deg] (SPEC section 5).
-HDL32E_ELEVATIONS_DEG = np.array([
-    -30.67, -9.33, -29.33, -8.00, -28.00, -6.67, -26.67, -5.33, -25.33, -4.00, -24.00, -2.67, -22.67, -1.33,
-    -21.33, 0.00, -20.00, 1.33, -18.67, 2.67, -17.33, 4.00, -16.00, 5.33, -14.67, 6.67, -13.33, 8.00, -12.00,
-    9.33, -10.67, 10.67])
+# Elevations of the 32 lasers in firing order [deg] (SPEC section 5); one home: ipclab.projection.
+HDL32E_ELEVATIONS_DEG = np.asarray(_HDL32E_ELEVATIONS_DEG)
 REAL_AZIMUTH_STEP_DEG = 0.166  # [deg] the real sensor at 10 Hz: about 69,400 points a revolution
 # condition -> (range-noise factor, detection-range factor): solar background raising the noise floor
 SUN_EFFECT = {"noon": (1.5, 0.85), "evening": (1.15, 0.95), "night": (1.0, 1.0)}
