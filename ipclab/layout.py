@@ -124,10 +124,14 @@ def list_recordings(root: str | Path, splits: Iterable[str] = SPLITS) -> list[Re
         split_dir = root / split
         if not split_dir.is_dir():
             continue
-        for cond_dir in sorted(p for p in split_dir.iterdir() if p.is_dir()):
-            for route_dir in sorted(p for p in cond_dir.iterdir() if p.is_dir()):
+        for cond_dir in sorted(p for p in split_dir.iterdir() if _visible_dir(p)):
+            for route_dir in sorted(p for p in cond_dir.iterdir() if _visible_dir(p)):
                 recordings.append(Recording(root, split, cond_dir.name, route_dir.name))
     return recordings
+
+
+def _visible_dir(path: Path) -> bool:
+    return path.is_dir() and not path.name.startswith(".")
 
 
 def read_route(path: str | Path) -> tuple[np.ndarray, np.ndarray]:

@@ -1,0 +1,6 @@
+key: test_routes/evening1/route00
+frames: 24
+finished: true
+collisions: 0
+off_road: 0
+stops: 0

@@ -1,0 +1,50 @@
+ublox_latitude: 34.695777
+ublox_longitude: 137.4186314
+wit_EKF_rpy:
+- 0.024822952728931157
+- 0.07763443517977299
+- 112.52711673796189
+whill_local_position_xyz:
+- 0.013333332959182676
+- 2.6022683564607606e-06
+- 0.0
+whill_local_orientation_rpy:
+- 0.0
+- 0.0
+- 0.00046243537375367176
+whill_steering: 0.02
+whill_throttle: 0.4
+whill_LR_wheel_angular_velo:
+- 0.5481481481481482
+- 0.5777777777777778
+sim_time: 0.25
+ublox_fix_type: 3d_sbas
+ublox_h_acc: 0.8493
+wit_angular_velocity_xyz:
+- -0.0015452013058140633
+- -0.001698183708001081
+- 0.006626572474103829
+wit_linear_acceleration_xyz:
+- 0.28669721386921426
+- 0.004810131458875683
+- 9.8177176314891
+wit_magnetic_field_xyz:
+- 0.12801765708585583
+- -37.05054797104113
+- -31.428946150818234
+sim_true_position_xy:
+- -125.86977677965687
+- 87.78154786703611
+sim_true_heading: 1.978447602479621
+sim_true_latitude: 34.695791280322844
+sim_true_longitude: 137.41862624674275
+sim_true_wheel_angular_velo:
+- 0.5624801330824671
+- 0.5733844329160529
+sim_gnss_error_en:
+- 0.4736229968504291
+- -1.5863562705783738
+sim_target_speed: 1.1216743821221953
+sim_obstacle: ''
+sim_collision: false
+sim_off_road: false

@@ -1,0 +1,50 @@
+ublox_latitude: 34.6957745
+ublox_longitude: 137.4186273
+wit_EKF_rpy:
+- -0.029450892227083865
+- 0.15754528897731745
+- 112.80052660890676
+whill_local_position_xyz:
+- 0.14199934595668673
+- 0.0003751455020303661
+- 0.0
+whill_local_orientation_rpy:
+- 0.0
+- 0.0
+- 0.00507499204721422
+whill_steering: 0.02
+whill_throttle: 0.8
+whill_LR_wheel_angular_velo:
+- 2.674074074074074
+- 2.740740740740741
+sim_time: 0.75
+ublox_fix_type: 3d_sbas
+ublox_h_acc: 0.8493
+wit_angular_velocity_xyz:
+- -0.0009724221435073137
+- -0.00020560637211705147
+- 0.015963871170448816
+wit_linear_acceleration_xyz:
+- 0.5952685057794497
+- 0.0012523108811650589
+- 9.802451779146494
+wit_magnetic_field_xyz:
+- -0.0583926003058213
+- -36.93096520607074
+- -31.584689830712787
+sim_true_position_xy:
+- -125.98044408897047
+- 87.7334555145434
+sim_true_heading: 1.9828187767306193
+sim_true_latitude: 34.69579084679098
+sim_true_longitude: 137.41862503891764
+sim_true_wheel_angular_velo:
+- 2.6789649221396883
+- 2.7198896259679355
+sim_gnss_error_en:
+- 0.2109932090144153
+- -1.8088528184406805
+sim_target_speed: 1.1216743821221953
+sim_obstacle: ''
+sim_collision: false
+sim_off_road: false

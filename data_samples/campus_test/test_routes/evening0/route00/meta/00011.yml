@@ -1,0 +1,50 @@
+ublox_latitude: 34.6957684
+ublox_longitude: 137.4186086
+wit_EKF_rpy:
+- 0.08472477387723637
+- 0.03311624202804209
+- 113.52138047871777
+whill_local_position_xyz:
+- 1.9021032696625244
+- 0.02810864640608096
+- 0.0
+whill_local_orientation_rpy:
+- 0.0
+- 0.0
+- 0.017898426191802735
+whill_steering: 0.01
+whill_throttle: 0.85
+whill_LR_wheel_angular_velo:
+- 6.962962962962963
+- 6.955555555555556
+sim_time: 2.75
+ublox_fix_type: 3d_sbas
+ublox_h_acc: 0.8493
+wit_angular_velocity_xyz:
+- -0.0015980974413900948
+- -0.00179222253810077
+- 0.0016392590710629963
+wit_linear_acceleration_xyz:
+- 0.04988408813681211
+- 0.01477121410856054
+- 9.812428445391822
+wit_magnetic_field_xyz:
+- -0.030078061001045597
+- -36.558066082229104
+- -31.61170842462921
+sim_true_position_xy:
+- -127.57180937497526
+- 87.01778776324828
+sim_true_heading: 1.9955466789678065
+sim_true_latitude: 34.695784395359716
+sim_true_longitude: 137.41860767073211
+sim_true_wheel_angular_velo:
+- 6.957679364267912
+- 6.957388589497821
+sim_gnss_error_en:
+- 0.08882796729779863
+- -1.7788620283104093
+sim_target_speed: 1.0896483224259577
+sim_obstacle: ''
+sim_collision: false
+sim_off_road: false

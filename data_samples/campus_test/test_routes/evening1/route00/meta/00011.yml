@@ -1,0 +1,50 @@
+ublox_latitude: 34.6957755
+ublox_longitude: 137.4186168
+wit_EKF_rpy:
+- -0.026917224977698145
+- -0.10781499076694599
+- 113.90026692911664
+whill_local_position_xyz:
+- 1.880628468500865
+- 0.005672839937306935
+- 0.0
+whill_local_orientation_rpy:
+- 0.0
+- 0.0
+- 0.0009941003778623594
+whill_steering: 0.02
+whill_throttle: 0.86
+whill_LR_wheel_angular_velo:
+- 6.9185185185185185
+- 6.911111111111111
+sim_time: 2.75
+ublox_fix_type: 3d_sbas
+ublox_h_acc: 0.8493
+wit_angular_velocity_xyz:
+- 0.003286393069676545
+- 0.0004870619202424606
+- 0.0006860587176299141
+wit_linear_acceleration_xyz:
+- 0.04071661000076818
+- -0.0053012022634896065
+- 9.828401312392923
+wit_magnetic_field_xyz:
+- -0.6811883190197072
+- -36.91189201956455
+- -32.622166555358575
+sim_true_position_xy:
+- -127.56493900811627
+- 87.04370769713334
+sim_true_heading: 1.9792898033178394
+sim_true_latitude: 34.69578462901027
+sim_true_longitude: 137.41860774571194
+sim_true_wheel_angular_velo:
+- 6.939108310467607
+- 6.9321875391640315
+sim_gnss_error_en:
+- 0.834162261953669
+- -1.0120884279800348
+sim_target_speed: 1.0896483224259577
+sim_obstacle: ''
+sim_collision: false
+sim_off_road: false

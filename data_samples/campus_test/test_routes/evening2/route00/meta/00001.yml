@@ -1,0 +1,50 @@
+ublox_latitude: 34.6958133
+ublox_longitude: 137.4186298
+wit_EKF_rpy:
+- 0.13714729603112963
+- 0.13950269541395036
+- 113.23098881290812
+whill_local_position_xyz:
+- 0.013472221963768951
+- 2.228716464495644e-06
+- 0.0
+whill_local_orientation_rpy:
+- 0.0
+- 0.0
+- 0.0003781422788661141
+whill_steering: 0.0
+whill_throttle: 0.4
+whill_LR_wheel_angular_velo:
+- 0.5555555555555556
+- 0.5777777777777778
+sim_time: 0.25
+ublox_fix_type: 3d_sbas
+ublox_h_acc: 0.8493
+wit_angular_velocity_xyz:
+- 0.0011139939789464783
+- -0.00023727222249563375
+- 0.00030053962849353305
+wit_linear_acceleration_xyz:
+- 0.28718986494381027
+- 0.023665703435389387
+- 9.82475504984888
+wit_magnetic_field_xyz:
+- -0.15362262190805656
+- -35.56428824806765
+- -31.521912661529537
+sim_true_position_xy:
+- -125.86977677965687
+- 87.78154786703611
+sim_true_heading: 1.978447602479621
+sim_true_latitude: 34.695791280322844
+sim_true_longitude: 137.41862624674275
+sim_true_wheel_angular_velo:
+- 0.5624801330824671
+- 0.5733844329160529
+sim_gnss_error_en:
+- 0.32599865143279866
+- 2.4468383705977064
+sim_target_speed: 1.1216743821221953
+sim_obstacle: ''
+sim_collision: false
+sim_off_road: false

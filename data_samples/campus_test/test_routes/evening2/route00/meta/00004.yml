@@ -1,0 +1,50 @@
+ublox_latitude: 34.6958082
+ublox_longitude: 137.4186277
+wit_EKF_rpy:
+- 0.043177420794762715
+- -0.19025459413156517
+- 113.26552452263459
+whill_local_position_xyz:
+- 0.27411095299997007
+- 0.00028569292461753064
+- 0.0
+whill_local_orientation_rpy:
+- 0.0
+- 0.0
+- 0.0009134842023665987
+whill_steering: 0.0
+whill_throttle: 0.85
+whill_LR_wheel_angular_velo:
+- 4.007407407407408
+- 4.044444444444444
+sim_time: 1.0
+ublox_fix_type: 3d_sbas
+ublox_h_acc: 0.8493
+wit_angular_velocity_xyz:
+- 0.0014338196635594398
+- -0.0007075235772821631
+- -0.004244645766626119
+wit_linear_acceleration_xyz:
+- 0.6770657898184961
+- 0.006081753174042529
+- 9.823983595421844
+wit_magnetic_field_xyz:
+- 0.03703009166322058
+- -36.21456467481757
+- -32.057139769134714
+sim_true_position_xy:
+- -126.09831329055062
+- 87.68270221454004
+sim_true_heading: 1.9787542380644432
+sim_true_latitude: 34.69579038927168
+sim_true_longitude: 137.41862375249093
+sim_true_wheel_angular_velo:
+- 4.053333480967274
+- 4.04926905768181
+sim_gnss_error_en:
+- 0.3662106327040924
+- 1.978007467172141
+sim_target_speed: 1.0996770923730597
+sim_obstacle: ''
+sim_collision: false
+sim_off_road: false

@@ -1,0 +1,50 @@
+ublox_latitude: 34.6958056
+ublox_longitude: 137.4186245
+wit_EKF_rpy:
+- -0.02055762031198494
+- -0.19539191684022214
+- 113.18427448964567
+whill_local_position_xyz:
+- 0.8834997140438747
+- 0.0006743589293347698
+- 0.0
+whill_local_orientation_rpy:
+- 0.0
+- 0.0
+- 0.0007851312689279353
+whill_steering: 0.02
+whill_throttle: 0.86
+whill_LR_wheel_angular_velo:
+- 6.177777777777778
+- 6.281481481481482
+sim_time: 1.75
+ublox_fix_type: 3d_sbas
+ublox_h_acc: 0.8493
+wit_angular_velocity_xyz:
+- 0.00040478052219081076
+- -0.000714204482424865
+- -0.00011253943623615184
+wit_linear_acceleration_xyz:
+- 0.23348915929334066
+- -0.0016770889140486182
+- 9.820160199909115
+wit_magnetic_field_xyz:
+- 0.06571110991898915
+- -35.79434390738009
+- -31.58429100784952
+sim_true_position_xy:
+- -126.65298190805606
+- 87.44315920820783
+sim_true_heading: 1.9786659418735741
+sim_true_latitude: 34.69578822989391
+sim_true_longitude: 137.41861769882723
+sim_true_wheel_angular_velo:
+- 6.25688850718574
+- 6.266628330251569
+sim_gnss_error_en:
+- 0.6249662456178712
+- 1.9284227828497664
+sim_target_speed: 1.0896483224259577
+sim_obstacle: ''
+sim_collision: false
+sim_off_road: false

@@ -1,0 +1,50 @@
+ublox_latitude: 34.6957989
+ublox_longitude: 137.4186128
+wit_EKF_rpy:
+- 0.06956169713677171
+- 0.09234582824374755
+- 113.56413667931353
+whill_local_position_xyz:
+- 1.8890687726721087
+- 0.005405006830773979
+- 0.0
+whill_local_orientation_rpy:
+- 0.0
+- 0.0
+- 0.009211644497584551
+whill_steering: 0.01
+whill_throttle: 0.86
+whill_LR_wheel_angular_velo:
+- 6.874074074074074
+- 7.007407407407408
+sim_time: 2.75
+ublox_fix_type: 3d_sbas
+ublox_h_acc: 0.8493
+wit_angular_velocity_xyz:
+- 0.0010736789666686197
+- -0.0009208010625114783
+- 0.0066234362021017215
+wit_linear_acceleration_xyz:
+- 0.02863988565111117
+- 0.020281111269736984
+- 9.805890332769092
+wit_magnetic_field_xyz:
+- -0.895018502453172
+- -35.954581489673835
+- -31.72892967768387
+sim_true_position_xy:
+- -127.57623830783633
+- 87.03986275355719
+sim_true_heading: 1.9871947093476017
+sim_true_latitude: 34.69578459434945
+sim_true_longitude: 137.41860762239105
+sim_true_wheel_angular_velo:
+- 6.961571509079517
+- 6.99249123895053
+sim_gnss_error_en:
+- 0.47477326389852703
+- 1.5821887610829448
+sim_target_speed: 1.0896483224259577
+sim_obstacle: ''
+sim_collision: false
+sim_off_road: false

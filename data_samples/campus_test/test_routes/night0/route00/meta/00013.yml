@@ -1,0 +1,50 @@
+ublox_latitude: 34.6957863
+ublox_longitude: 137.4185986
+wit_EKF_rpy:
+- -0.11794329713266603
+- -0.020699509013997724
+- 113.19494054443766
+whill_local_position_xyz:
+- 2.3915949557328644
+- -0.0069906620400015905
+- 0.0
+whill_local_orientation_rpy:
+- 0.0
+- 0.0
+- -0.005331087391670519
+whill_steering: 0.04
+whill_throttle: 0.85
+whill_LR_wheel_angular_velo:
+- 6.955555555555556
+- 7.066666666666667
+sim_time: 3.25
+ublox_fix_type: 3d_sbas
+ublox_h_acc: 0.8493
+wit_angular_velocity_xyz:
+- -0.0007466344188230751
+- 0.003831431916523864
+- 0.002863522639700008
+wit_linear_acceleration_xyz:
+- 0.04800317837938374
+- -0.018093016598107664
+- 9.850474901012264
+wit_magnetic_field_xyz:
+- -0.062163999316049934
+- -35.6284425888437
+- -31.713615102088777
+sim_true_position_xy:
+- -128.03000356872826
+- 86.85665701927206
+sim_true_heading: 1.9732667744510053
+sim_true_latitude: 34.695782942823804
+sim_true_longitude: 137.41860266998725
+sim_true_wheel_angular_velo:
+- 6.986733130975962
+- 6.998601846962183
+sim_gnss_error_en:
+- -0.37438848711613787
+- 0.37485383766173397
+sim_target_speed: 1.0896483224259577
+sim_obstacle: ''
+sim_collision: false
+sim_off_road: false

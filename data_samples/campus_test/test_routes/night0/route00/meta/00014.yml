@@ -1,0 +1,50 @@
+ublox_latitude: 34.6957891
+ublox_longitude: 137.4185995
+wit_EKF_rpy:
+- -0.17225406151383887
+- 0.20549049240731884
+- 113.3846352851893
+whill_local_position_xyz:
+- 2.6551480206024674
+- -0.008118841594867785
+- 0.0
+whill_local_orientation_rpy:
+- 0.0
+- 0.0
+- -0.0027021616461164032
+whill_steering: 0.06
+whill_throttle: 0.85
+whill_LR_wheel_angular_velo:
+- 6.977777777777778
+- 7.111111111111112
+sim_time: 3.5
+ublox_fix_type: 3d_sbas
+ublox_h_acc: 0.8493
+wit_angular_velocity_xyz:
+- 0.00031447253761579205
+- 0.0026528542078011175
+- 0.015923428363194544
+wit_linear_acceleration_xyz:
+- -0.0019914937313331403
+- -0.013455049321224526
+- 9.849339764692086
+wit_magnetic_field_xyz:
+- -0.7774984942540794
+- -36.006483016294524
+- -31.235424771659993
+sim_true_position_xy:
+- -128.27173905082648
+- 86.75345280162385
+sim_true_heading: 1.9758468701095273
+sim_true_latitude: 34.69578201248114
+sim_true_longitude: 137.41860003168193
+sim_true_wheel_angular_velo:
+- 6.997841955386598
+- 7.0492834945273675
+sim_gnss_error_en:
+- -0.044500771848276284
+- 0.7917251323761842
+sim_target_speed: 1.0896483224259577
+sim_obstacle: ''
+sim_collision: false
+sim_off_road: false

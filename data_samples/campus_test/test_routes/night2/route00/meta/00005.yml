@@ -1,0 +1,50 @@
+ublox_latitude: 34.6957845
+ublox_longitude: 137.4186129
+wit_EKF_rpy:
+- 0.013016717319668188
+- 0.17281229457361297
+- 113.77855815658303
+whill_local_position_xyz:
+- 0.45141247582175537
+- 0.0017981628863373185
+- 0.0
+whill_local_orientation_rpy:
+- 0.0
+- 0.0
+- 0.006007560096718396
+whill_steering: 0.01
+whill_throttle: 0.85
+whill_LR_wheel_angular_velo:
+- 5.0888888888888895
+- 5.044444444444444
+sim_time: 1.25
+ublox_fix_type: 3d_sbas
+ublox_h_acc: 0.8493
+wit_angular_velocity_xyz:
+- 0.0010444781624272643
+- -0.003148439762976834
+- 0.005057242703030003
+wit_linear_acceleration_xyz:
+- 0.48148229628576555
+- 0.004821689772360492
+- 9.823380067181178
+wit_magnetic_field_xyz:
+- -0.31429001336401535
+- -34.966055065050725
+- -32.33355244881959
+sim_true_position_xy:
+- -126.25575410731635
+- 87.61327144473809
+sim_true_heading: 1.9836316562760414
+sim_true_latitude: 34.695789763383424
+sim_true_longitude: 137.41862203417907
+sim_true_wheel_angular_velo:
+- 5.051136650725256
+- 5.061059330311268
+sim_gnss_error_en:
+- -0.8411603026677895
+- -0.5798062348990026
+sim_target_speed: 1.0996770923730597
+sim_obstacle: ''
+sim_collision: false
+sim_off_road: false

@@ -1,0 +1,50 @@
+ublox_latitude: 34.6958044
+ublox_longitude: 137.4186352
+wit_EKF_rpy:
+- 0.22877310077268154
+- 0.09377649232534425
+- 114.47923916299867
+whill_local_position_xyz:
+- 0.013416665539837641
+- 4.882459289987434e-06
+- 0.0
+whill_local_orientation_rpy:
+- 0.0
+- 0.0
+- 0.000680575126157811
+whill_steering: 0.0
+whill_throttle: 0.4
+whill_LR_wheel_angular_velo:
+- 0.5555555555555556
+- 0.5703703703703704
+sim_time: 0.25
+ublox_fix_type: 3d_sbas
+ublox_h_acc: 0.8493
+wit_angular_velocity_xyz:
+- -0.0006430787802649505
+- -0.003914913224340318
+- 0.0009736689098249836
+wit_linear_acceleration_xyz:
+- 0.25063552577102555
+- 0.039168532132822675
+- 9.794656947558844
+wit_magnetic_field_xyz:
+- -0.4646344355488562
+- -36.34540796569832
+- -32.76420764333184
+sim_true_position_xy:
+- -125.86977677965687
+- 87.78154786703611
+sim_true_heading: 1.978447602479621
+sim_true_latitude: 34.695791280322844
+sim_true_longitude: 137.41862624674275
+sim_true_wheel_angular_velo:
+- 0.5624801330824671
+- 0.5733844329160529
+sim_gnss_error_en:
+- 0.8164205029764109
+- 1.4515722449494561
+sim_target_speed: 1.1216743821221953
+sim_obstacle: ''
+sim_collision: false
+sim_off_road: false

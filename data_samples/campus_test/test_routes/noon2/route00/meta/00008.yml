@@ -1,0 +1,50 @@
+ublox_latitude: 34.6958036
+ublox_longitude: 137.4186162
+wit_EKF_rpy:
+- 0.003598155375717539
+- 0.23856208829017564
+- 114.71758917389441
+whill_local_position_xyz:
+- 1.1342496127322275
+- 0.0008583444887270706
+- 0.0
+whill_local_orientation_rpy:
+- 0.0
+- 0.0
+- 0.0009133111448774433
+whill_steering: 0.01
+whill_throttle: 0.86
+whill_LR_wheel_angular_velo:
+- 6.592592592592593
+- 6.622222222222223
+sim_time: 2.0
+ublox_fix_type: 3d_sbas
+ublox_h_acc: 0.8493
+wit_angular_velocity_xyz:
+- -0.0021935636439624124
+- -0.0020759891577187685
+- 0.001618530479763386
+wit_linear_acceleration_xyz:
+- 0.11497726297515432
+- 0.004127193763725744
+- 9.745687092619027
+wit_magnetic_field_xyz:
+- -1.9963281937755901
+- -35.73238872661185
+- -32.8608052265732
+sim_true_position_xy:
+- -126.87742845337579
+- 87.34630495063698
+sim_true_heading: 1.9785915406792904
+sim_true_latitude: 34.69578735679408
+sim_true_longitude: 137.41861524921353
+sim_true_wheel_angular_velo:
+- 6.5961073877431815
+- 6.60624401717854
+sim_gnss_error_en:
+- 0.09049035083673687
+- 1.8043880873712768
+sim_target_speed: 1.0896483224259577
+sim_obstacle: ''
+sim_collision: false
+sim_off_road: false

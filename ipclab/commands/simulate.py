@@ -1,0 +1,56 @@
+"""``ipclab simulate``: record a driving data set on the simulated campus in the published layout.
+
+::
+
+    ipclab simulate --out data/campus                      # the default `campus` preset, seed 0
+    ipclab simulate --preset tiny --out /tmp/tiny --seed 3
+    ipclab simulate --preset paper --out data/paper --labels --azimuth-step 0.166
+
+Drives the presets' routes with the expert (:mod:`ipclab.sim.record`), writes SPEC section 9's folders, and
+resumes an interrupted run when started again with the same options. An output made with other options is
+only replaced with ``--overwrite``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from ipclab.sim.presets import DEFAULT_PRESET, PRESETS
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``simulate`` subcommand to the ``ipclab`` parser."""
+    parser = subparsers.add_parser(
+        "simulate",
+        help="record a driving data set on the simulated campus",
+        description=__doc__.splitlines()[0].split(": ", 1)[1],
+        epilog="presets: " + "; ".join(f"{p.name}: {p.description}" for p in PRESETS.values()),
+    )
+    parser.add_argument("--preset", choices=tuple(PRESETS), default=DEFAULT_PRESET,
+                        help=f"what to record (default {DEFAULT_PRESET})")
+    parser.add_argument("--out", type=Path, required=True, help="output folder (the data set root)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of worlds, routes and noise (default 0)")
+    parser.add_argument("--overwrite", action="store_true",
+                        help="replace an existing output (its train/val/test_routes folders)")
+    parser.add_argument("--labels", action="store_true", help="also write SemanticKITTI .label files")
+    parser.add_argument("--azimuth-step", type=float, metavar="DEG",
+                        help="LiDAR azimuth step in degrees instead of the preset's (real HDL-32E: 0.166)")
+    parser.add_argument("--quiet", action="store_true", help="no progress bars")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Record the data set; returns 0, or 1 if the expert collided or left the road somewhere."""
+    from ipclab.sim.record import simulate
+
+    if args.seed < 0:
+        raise ValueError(f"--seed must be >= 0, got {args.seed}")
+    report = simulate(args.preset, args.out, seed=args.seed, overwrite=args.overwrite,
+                      labels=True if args.labels else None, azimuth_step_deg=args.azimuth_step,
+                      progress=not args.quiet)
+    for line in report.problems:
+        print(f"ipclab simulate: warning: {line}", file=sys.stderr)
+    print(report.summary())
+    return 1 if report.problems else 0

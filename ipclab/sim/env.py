@@ -1,0 +1,328 @@
+"""A stepping interface to the simulated campus: ``reset(route, condition, seed)``, then ``step(st, th)``.
+
+One step is one frame of the data set (4 Hz, paper Section IV-A). Within it the joystick command is held
+while the WHILL (:func:`ipclab.vehicle.step`, the only vehicle model), the IMU, the heading EKF and the
+odometry run at :data:`ipclab.sim.sensors.IMU_RATE`; at the end of the frame the traffic moves, the LiDAR
+scans and the GNSS fixes. The :class:`Observation` holds what the vehicle's sensors report (the inputs of
+DeepIPCv2: scan, GNSS, EKF heading, wheel speeds) and what only a simulator knows (true pose, labels,
+collision and off-road flags).
+
+The recorder (:mod:`ipclab.sim.record`) drives it with :class:`ipclab.sim.expert.Expert`; a closed-loop test
+drives it with a trained model (:class:`ipclab.policy.DrivingAgent`) through the same two calls.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+import numpy as np
+
+from ipclab.layout import condition_group
+from ipclab.sim.expert import EGO_FRONT, EGO_HALF_WIDTH, Expert, ExpertAction
+from ipclab.sim.geometry import CYLINDER, MATERIAL_COLOR, Primitives, rectangle_corners
+from ipclab.sim.lidar import Lidar, LidarConfig
+from ipclab.sim.sensors import DEFAULT_GNSS_MODE, IMU_RATE, SensorReadings, SensorSuite
+from ipclab.sim.traffic import Traffic
+from ipclab.sim.world import World
+from ipclab.vehicle import DT, WHILL_C2, VehicleState, WhillC2
+from ipclab.vehicle import step as vehicle_step
+
+EGO_LENGTH = 0.985  # [m] WHILL Model C2 overall length (spec sheet)
+EGO_WIDTH = 2 * EGO_HALF_WIDTH  # [m] WHILL Model C2 overall width (0.554 m on the spec sheet)
+EGO_HEIGHT = 1.9  # [m] LiDAR mast top; anything whose bottom is lower can be hit
+EGO_CENTRE_FORWARD = EGO_FRONT - EGO_LENGTH / 2  # [m] footprint centre ahead of the pose point
+SUBSTEPS = round(DT * IMU_RATE)  # IMU periods per frame (5 at 20 Hz)
+FINISH_DISTANCE = 1.0  # [m] the route is done when the vehicle is this close to its end along the path
+FRAME_LIMIT_FACTOR = 3.0  # an expert drive stops after this many times its cruise-speed frame count (+ 40)
+STEEL_KINDS = ("car", "truck")  # actors (parked or moving) whose steel disturbs the magnetometer
+
+
+@dataclass
+class Observation:
+    """What one frame gives.
+
+    Attributes
+    ----------
+    frame : int
+        Frame index since :meth:`CampusEnv.reset` (0 = the reset observation).
+    time : float
+        Seconds since the start [s].
+    points : ndarray, shape (N, 4), float32
+        LiDAR points in the ego frame (x right, y forward, z up; origin at the LiDAR) and intensity.
+    labels : ndarray, shape (N,), uint32
+        SemanticKITTI raw label of each point.
+    classes : ndarray, shape (N,), int64
+        Learning class 0..19 of each point (the ``lidseg`` of the data set).
+    instances : ndarray, shape (N,), uint32
+        Object id of each point (0 = stuff).
+    sensors : SensorReadings
+        GNSS fix, IMU samples of the frame, EKF heading, measured wheels, odometry.
+    state : VehicleState
+        True pose and wheel speeds.
+    collision : bool
+        The WHILL's footprint touched a static object or an actor during the frame.
+    off_road : bool
+        A corner of the footprint is on ground other than road.
+    done : bool
+        Within :data:`FINISH_DISTANCE` of the route's end.
+    progress : float
+        Arc length of the route at the vehicle [m].
+    """
+
+    frame: int
+    time: float
+    points: np.ndarray
+    labels: np.ndarray
+    classes: np.ndarray
+    instances: np.ndarray
+    sensors: SensorReadings
+    state: VehicleState
+    collision: bool = False
+    off_road: bool = False
+    done: bool = False
+    progress: float = 0.0
+
+    @property
+    def latitude(self) -> float:
+        """GNSS latitude [deg]."""
+        return self.sensors.gnss.latitude
+
+    @property
+    def longitude(self) -> float:
+        """GNSS longitude [deg]."""
+        return self.sensors.gnss.longitude
+
+    @property
+    def heading(self) -> float:
+        """EKF heading [rad, CCW from north]: the theta_ro of Eq. 12."""
+        return self.sensors.ekf_heading
+
+    @property
+    def wheel_speeds(self) -> np.ndarray:
+        """Measured [w_l, w_r] [rad/s], shape (2,)."""
+        return self.sensors.wheels
+
+
+class CampusEnv:
+    """The campus, its traffic, the WHILL and its sensors, stepped at 4 Hz.
+
+    Parameters
+    ----------
+    world : World or str
+        A generated world, or an area name (``"train_val"``, ``"test"``) generated with ``world_seed``.
+    world_seed : int
+        Seed of the world when ``world`` is an area name.
+    lidar_config : LidarConfig, optional
+    gnss_mode : str
+        Key of :data:`ipclab.sim.sensors.GNSS_MODES`.
+    params : WhillC2
+    scan : bool
+        Cast LiDAR scans (False skips them: an empty cloud, for fast driving tests).
+    """
+
+    def __init__(self, world: World | str = "train_val", world_seed: int = 0,
+                 lidar_config: LidarConfig | None = None, gnss_mode: str = DEFAULT_GNSS_MODE,
+                 params: WhillC2 = WHILL_C2, scan: bool = True) -> None:
+        self.world = World.generate(world, world_seed) if isinstance(world, str) else world
+        self.lidar_config = lidar_config or LidarConfig()
+        self.gnss_mode = gnss_mode
+        self.params = params
+        self.scan_enabled = bool(scan)
+        self.route = None
+        self.traffic = None
+        self.state: VehicleState | None = None
+        self.frame = -1
+
+    # -- episode -------------------------------------------------------------------------------------------
+    def reset(self, route, condition: str = "noon", seed: int | np.random.SeedSequence = 0) -> Observation:
+        """Place the WHILL, standing, at the start of ``route`` and return the first observation.
+
+        Parameters
+        ----------
+        route : ipclab.sim.roads.Route
+            A route of this world (``world.make_routes``); its GNSS points are ``route.gnss()``.
+        condition : str
+            ``noon``, ``evening``, ``night`` or a test recording ``noon0`` .. ``night2`` (traffic density).
+        seed : int or SeedSequence
+            Seeds traffic, LiDAR noise and sensor noise (independent streams).
+
+        Returns
+        -------
+        Observation
+            Frame 0.
+        """
+        if not hasattr(route, "xy") or np.asarray(route.xy).ndim != 2:
+            raise ValueError(f"route must be a Route of this world (with .xy), got {type(route).__name__}")
+        if condition_group(condition) not in ("noon", "evening", "night"):
+            raise ValueError(f"condition must be noon, evening or night (optionally + a digit), "
+                             f"got {condition!r}")
+        seq = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(int(seed))
+        traffic_seq, lidar_seq, sensor_seq = seq.spawn(3)
+        self.route = route
+        self.condition = condition
+        self._path = np.asarray(route.xy, dtype=np.float64)
+        self._s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(self._path, axis=0).T))])
+        self._k = 0
+        x, y, heading = route.start_pose
+        self.state = VehicleState(x, y, heading, 0.0, 0.0, params=self.params)
+        self.traffic = Traffic(self.world, condition, seed=int(traffic_seq.generate_state(1)[0]),
+                               ego=(x, y, heading))
+        self.lidar = Lidar(self.lidar_config, seed=int(lidar_seq.generate_state(1)[0]))
+        self.sensors = SensorSuite(self.world.to_gnss, sensor_seq, self.gnss_mode, params=self.params)
+        self.sensors.start(self.state, self._steel())
+        self.frame = 0
+        self.time = 0.0
+        return self._observe(collision=self._collides(self.state))
+
+    def _steel(self) -> np.ndarray:
+        """(K, 2) positions of the vehicles around, for the magnetometer's disturbance."""
+        xy = [(a.x, a.y) for a in self.traffic.actors if a.kind in STEEL_KINDS]
+        return np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+
+    def step(self, steering: float, throttle: float) -> Observation:
+        """Hold (steering, throttle) for one frame (0.25 s) and return the next observation.
+
+        Parameters
+        ----------
+        steering : float
+            [-1, 1], positive = left (saturated by the vehicle).
+        throttle : float
+            [0, 1] (saturated).
+
+        Returns
+        -------
+        Observation
+        """
+        if self.state is None:
+            raise RuntimeError("call reset(route, condition, seed) before step()")
+        for name, value in (("steering", steering), ("throttle", throttle)):
+            if not math.isfinite(float(value)):
+                raise ValueError(f"{name} must be finite, got {value}")
+        dt = DT / SUBSTEPS
+        steel = self._steel()
+        collision = False
+        for _ in range(SUBSTEPS):
+            new = vehicle_step(self.state, float(steering), float(throttle), dt, self.params)
+            self.sensors.imu_step(self.state, new, dt, steel)
+            self.state = new
+            collision |= self._collides_static(new)
+        self.traffic.step(DT, ego=(self.state.x, self.state.y, self.state.heading))
+        collision |= self._collides(self.state)
+        self.frame += 1
+        self.time += DT
+        return self._observe(collision)
+
+    # -- checks --------------------------------------------------------------------------------------------
+    def footprint(self, state: VehicleState | None = None) -> tuple[float, float, float]:
+        """Centre (x, y) [m] and heading [rad] of the WHILL's footprint rectangle."""
+        s = self.state if state is None else state
+        c = EGO_CENTRE_FORWARD
+        return s.x - c * math.sin(s.heading), s.y + c * math.cos(s.heading), s.heading
+
+    def _collides_static(self, state: VehicleState) -> bool:
+        cx, cy, h = self.footprint(state)
+        return self.world.collides(cx, cy, h, EGO_LENGTH, EGO_WIDTH, height=EGO_HEIGHT)
+
+    def _collides(self, state: VehicleState) -> bool:
+        cx, cy, h = self.footprint(state)
+        return self._collides_static(state) or bool(self.traffic.collides(cx, cy, h, EGO_LENGTH, EGO_WIDTH))
+
+    def off_road(self, state: VehicleState | None = None) -> bool:
+        """Whether any corner of the footprint is on ground other than road (raw label 40)."""
+        corners = rectangle_corners(*self.footprint(state), EGO_LENGTH, EGO_WIDTH)
+        return not bool(np.all(self.world.on_road(corners[:, 0], corners[:, 1])))
+
+    def _progress(self) -> float:
+        lo, hi = max(self._k - 8, 0), min(self._k + 80, len(self._path))
+        d = np.hypot(self._path[lo:hi, 0] - self.state.x, self._path[lo:hi, 1] - self.state.y)
+        self._k = lo + int(np.argmin(d))
+        return float(self._s[self._k])
+
+    def _observe(self, collision: bool) -> Observation:
+        readings = self.sensors.frame(self.state)
+        s = self.state
+        if self.scan_enabled:
+            scan = self.lidar.scan(self.world, (s.x, s.y, s.heading), self.traffic, frame=self.frame,
+                                   condition=self.condition)
+            points, labels, classes, instances = scan.points, scan.labels, scan.classes, scan.instances
+        else:
+            points, labels = np.zeros((0, 4), np.float32), np.zeros(0, np.uint32)
+            classes, instances = np.zeros(0, np.int64), np.zeros(0, np.uint32)
+        progress = self._progress()
+        done = self._s[-1] - progress <= FINISH_DISTANCE
+        return Observation(self.frame, self.time, points, labels, classes, instances, readings, s,
+                           collision=bool(collision), off_road=self.off_road(), done=bool(done),
+                           progress=progress)
+
+
+def drive_expert(env: CampusEnv, route, condition: str = "noon", seed: int | np.random.SeedSequence = 0,
+                 max_frames: int | None = None) -> Iterator[tuple[Observation, ExpertAction]]:
+    """Drive ``route`` with the expert, yielding each frame's observation and the joystick output for it.
+
+    The expert reads the route only as GNSS points (:func:`ipclab.sim.expert.plan_path`). Streams: the
+    environment and the expert each get a child of ``seed``. Stops after the frame that reaches the end, after
+    ``max_frames``, or after :data:`FRAME_LIMIT_FACTOR` times the frames the route takes at cruise speed.
+
+    Yields
+    ------
+    (Observation, ExpertAction)
+        Frame k's observation and the expert's (steering, throttle) decided on it, applied until frame k + 1.
+    """
+    seq = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(int(seed))
+    env_seed, expert_seed = seq.spawn(2)
+    obs = env.reset(route, condition, seed=env_seed)
+    expert = Expert.from_gnss(env.world, *route.gnss(), params=env.params, seed=expert_seed)
+    limit = math.ceil(route.length / (env.params.max_speed * DT) * FRAME_LIMIT_FACTOR) + 40
+    if max_frames is not None:
+        limit = min(limit, int(max_frames))
+    for _ in range(limit):
+        action = expert.act(obs.state, env.world, env.traffic)
+        yield obs, action
+        if obs.done:
+            return
+        obs = env.step(action.steering, action.throttle)
+
+
+def top_view(world: World, resolution: float = 0.5, traffic=None) -> tuple[np.ndarray, tuple]:
+    """A north-up colour map of the campus: ground materials with every object's footprint painted on top.
+
+    Parameters
+    ----------
+    world : World
+    resolution : float
+        Cell size [m].
+    traffic : Traffic, optional
+        Also paint the actors.
+
+    Returns
+    -------
+    image : ndarray, shape (H, W, 3), uint8
+        Row 0 is the south edge (plot with ``origin="lower"``).
+    extent : (xmin, xmax, ymin, ymax)
+        For ``plt.imshow(..., extent=extent)`` [m].
+    """
+    xmin, ymin, xmax, ymax = world.bounds
+    xs = np.arange(xmin + resolution / 2, xmax, resolution)
+    ys = np.arange(ymin + resolution / 2, ymax, resolution)
+    gx, gy = np.meshgrid(xs, ys)
+    image = MATERIAL_COLOR[world.ground_material(gx, gy)].copy()
+    prims = world.static_primitives
+    if traffic is not None:
+        prims = Primitives.concat(prims, traffic.primitives())
+    for k in np.argsort(prims.z1, kind="stable"):  # low objects first, crowns and roofs on top
+        r = float(prims.radius[k])
+        i0, i1 = np.searchsorted(xs, [prims.cx[k] - r, prims.cx[k] + r])
+        j0, j1 = np.searchsorted(ys, [prims.cy[k] - r, prims.cy[k] + r])
+        if i1 <= i0 or j1 <= j0:
+            continue
+        dx, dy = gx[j0:j1, i0:i1] - prims.cx[k], gy[j0:j1, i0:i1] - prims.cy[k]
+        if prims.kind[k] == CYLINDER:
+            inside = np.hypot(dx, dy) <= prims.hl[k]
+        else:
+            u, v = dx * prims.ux[k] + dy * prims.uy[k], dy * prims.ux[k] - dx * prims.uy[k]
+            inside = (np.abs(u) <= max(prims.hl[k], resolution / 2)) & (np.abs(v) <= max(prims.hw[k],
+                                                                                      resolution / 2))
+        image[j0:j1, i0:i1][inside] = MATERIAL_COLOR[prims.material[k]]
+    return image, (xmin, xmax, ymin, ymax)

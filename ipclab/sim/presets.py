@@ -1,0 +1,161 @@
+"""Recording presets of ``ipclab simulate``: how many routes, how long, which LiDAR resolution.
+
+Every preset keeps the paper's split structure (Section IV-A, Table 2): a train-val area whose routes are
+recorded once per condition (noon, evening, night) and split into ``train_routes`` and ``val_routes``, and a
+separate test area whose routes are recorded three times per condition (``noon0..2``, ``evening0..2``,
+``night0..2``) with different traffic. They differ in size:
+
+========= =========== ============ ============ ======== =====================================================
+preset    train / val test routes  frames       LiDAR    use
+========= =========== ============ ============ ======== =====================================================
+tiny      1 / 1       1 (x1)       108          2.0 deg  tests: a few seconds
+samples   0 / 0       1 (x3)       216          1.0 deg  ``data_samples/campus_test`` (bundled, about 34 MB)
+campus    8 / 4       6 (x3)       ~14,600      1.0 deg  the default: a laptop-sized data set, about 2.3 GB
+paper     8 / 4       6 (x3)       ~58,900      0.4 deg  the paper's 19,781 / 9,695 / 29,123 samples, ~23 GB
+========= =========== ============ ============ ======== =====================================================
+
+Sizes: a binary_compressed PCD barely compresses (LZF finds little to repeat in float coordinates), so a
+frame costs about 16 bytes a point plus 1 byte of lidseg: 160 kB at 1.0 deg (9,000 points), 390 kB at 0.4 deg
+(22,700 points). Time: about 20 ms of one core a frame at 1.0 deg, 35 ms at 0.4 deg (scan, traffic, expert,
+writing), so ``campus`` takes about 5 minutes of CPU and ``paper`` about 35.
+
+Route lengths of ``paper`` follow from the sample counts: a train-val recording holds 19,781 / 24 = 824 and
+9,695 / 12 = 808 frames, a test recording 29,123 / 54 = 539; at 4 Hz and 1.25 m/s that is about 258 m and
+168 m of route, less what the expert's start and stop, turns and waits add (:data:`START_FRAMES`,
+:data:`SLOWDOWN`, measured over the ``campus`` and ``paper`` routes). ``campus`` keeps
+the paper's ratio of test to train-val route length (2 : 3) at a quarter of its lengths.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+from ipclab.vehicle import CRUISE_SPEED, DT
+
+FRAMES_PER_METRE = 1.0 / (CRUISE_SPEED * DT)  # [1/m] frames recorded per metre at cruise speed (3.2)
+SLOWDOWN = 1.02  # [-] measured frames per metre over FRAMES_PER_METRE on long routes (turns, stops)
+START_FRAMES = 9  # [frames] measured extra frames of each recording: starting from and ending at a standstill
+POINTS_PER_DEGREE = 9_070  # [points x deg] measured: a campus scan holds about this / azimuth step points
+BYTES_PER_POINT = 17  # [B] 16 in the PCD (4 float32, LZF finds little to compress) + 1 of lidseg (uint8)
+LABEL_BYTES_PER_POINT = 4  # [B] of a SemanticKITTI .label (uint32)
+META_BYTES = 1_200  # [B] one meta YAML
+PAPER_SAMPLES = {"train_routes": 19_781, "val_routes": 9_695, "test_routes": 29_123}  # Table 2
+
+
+@dataclass(frozen=True)
+class Preset:
+    """One recording plan.
+
+    Attributes
+    ----------
+    name : str
+    description : str
+    train_routes, val_routes : int
+        Routes of the train-val area assigned to each split (recorded once per condition).
+    test_routes : int
+        Routes of the test area (recorded ``test_repeats`` times per condition).
+    route_length : float
+        Length of each train-val route [m].
+    test_route_length : float
+        Length of each test route [m].
+    test_repeats : int
+        Recordings of each test route per condition, with different traffic seeds (3 in the paper).
+    max_frames : int or None
+        Stop a recording after this many frames even if the route goes on (None = drive to the end).
+    azimuth_step_deg : float
+        LiDAR azimuth step [deg] (the HDL-32E's own is 0.166 deg; coarser is faster and smaller).
+    labels : bool
+        Also write SemanticKITTI ``.label`` files.
+    first_turn_within : float or None
+        Only use routes whose first turn at an intersection lies within this arc length of the start [m]
+        (so that short recordings include a turn); None = any route.
+    """
+
+    name: str
+    description: str
+    train_routes: int
+    val_routes: int
+    test_routes: int
+    route_length: float
+    test_route_length: float
+    test_repeats: int = 3
+    max_frames: int | None = None
+    azimuth_step_deg: float = 0.4
+    labels: bool = False
+    first_turn_within: float | None = None
+
+    def __post_init__(self) -> None:
+        for name in ("train_routes", "val_routes", "test_routes", "test_repeats"):
+            if getattr(self, name) < 0:
+                raise ValueError(f"Preset.{name} must be >= 0, got {getattr(self, name)}")
+        if self.train_routes + self.val_routes + self.test_routes == 0:
+            raise ValueError("a preset needs at least one route")
+        for name in ("route_length", "test_route_length", "azimuth_step_deg"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError(f"Preset.{name} must be a finite number > 0, got {value}")
+        if self.first_turn_within is not None and not self.first_turn_within > 0:
+            raise ValueError(f"Preset.first_turn_within must be > 0 or None, got {self.first_turn_within}")
+        if self.max_frames is not None and self.max_frames < 1:
+            raise ValueError(f"Preset.max_frames must be >= 1 or None, got {self.max_frames}")
+
+    @property
+    def train_val_routes(self) -> int:
+        """Routes in the train-val area."""
+        return self.train_routes + self.val_routes
+
+    def recordings(self) -> dict[str, int]:
+        """Recordings per split: 3 per train-val route, 3 x ``test_repeats`` per test route."""
+        return {"train_routes": 3 * self.train_routes, "val_routes": 3 * self.val_routes,
+                "test_routes": 3 * self.test_repeats * self.test_routes}
+
+    def estimated_frames(self) -> dict[str, int]:
+        """Expected frames per split (route length, cruise speed, :data:`SLOWDOWN`, :data:`START_FRAMES`)."""
+        out = {}
+        for split, n in self.recordings().items():
+            length = self.test_route_length if split == "test_routes" else self.route_length
+            frames = math.ceil(length * FRAMES_PER_METRE * SLOWDOWN) + START_FRAMES
+            if self.max_frames is not None:
+                frames = min(frames, self.max_frames)
+            out[split] = n * frames
+        return out
+
+    def estimated_bytes(self) -> int:
+        """Expected size on disk [bytes], from :meth:`estimated_frames` and the measured sizes above."""
+        per_point = BYTES_PER_POINT + (LABEL_BYTES_PER_POINT if self.labels else 0)
+        per_frame = per_point * POINTS_PER_DEGREE / self.azimuth_step_deg + META_BYTES
+        return int(sum(self.estimated_frames().values()) * per_frame)
+
+    def to_dict(self) -> dict:
+        """Plain mapping of every field (written to the data set's manifest)."""
+        return asdict(self)
+
+
+def _paper_length(samples: int, recordings: int) -> float:
+    """Route length [m] that gives ``samples`` frames over ``recordings`` recordings."""
+    return round((samples / recordings - START_FRAMES) / (FRAMES_PER_METRE * SLOWDOWN), 1)
+
+
+PRESETS: dict[str, Preset] = {
+    "tiny": Preset("tiny", "one train, one val and one test route, 12 frames each; for tests", 1, 1, 1,
+                   route_length=40.0, test_route_length=40.0, test_repeats=1, max_frames=12,
+                   azimuth_step_deg=2.0),
+    "samples": Preset("samples", "the bundled test split data_samples/campus_test (1 route x 9)", 0, 0, 1,
+                      route_length=40.0, test_route_length=40.0, max_frames=24, azimuth_step_deg=1.0,
+                      first_turn_within=6.5),
+    "campus": Preset("campus", "a laptop-sized data set with the paper's splits (the default)", 8, 4, 6,
+                     route_length=60.0, test_route_length=40.0, azimuth_step_deg=1.0),
+    "paper": Preset("paper", "route lengths giving the paper's 19,781 / 9,695 / 29,123 samples", 8, 4, 6,
+                    route_length=_paper_length(PAPER_SAMPLES["train_routes"], 24),
+                    test_route_length=_paper_length(PAPER_SAMPLES["test_routes"], 54), azimuth_step_deg=0.4),
+}
+DEFAULT_PRESET = "campus"
+
+
+def get_preset(name: str) -> Preset:
+    """The preset called ``name``; raises ValueError naming the known ones otherwise."""
+    try:
+        return PRESETS[name]
+    except KeyError:
+        raise ValueError(f"unknown preset {name!r}; expected one of {', '.join(PRESETS)}") from None
