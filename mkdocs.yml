@@ -44,3 +44,51 @@ plugins:
 
 nav:
   - Home: index.md
+  - Tutorials:
+      - LiDAR projection: notebooks/01_lidar_projection.ipynb
+      - Route and commands: notebooks/02_route_and_commands.ipynb
+      - EKF heading: notebooks/03_ekf_heading.ipynb
+      - PID and Ziegler-Nichols: notebooks/04_pid_ziegler_nichols.ipynb
+      - Simulated campus: notebooks/05_simulated_campus.ipynb
+      - The DeepIPCv2 network: notebooks/06_deepipcv2_network.ipynb
+      - MGN training: notebooks/07_mgn_training.ipynb
+      - Offline metrics: notebooks/08_offline_metrics.ipynb
+  - API reference:
+      - Perception:
+          - ipclab.io: api/io.md
+          - ipclab.projection: api/projection.md
+          - ipclab.scenes: api/scenes.md
+      - Route and heading:
+          - ipclab.geo: api/geo.md
+          - ipclab.imu: api/imu.md
+          - ipclab.ekf: api/ekf.md
+          - ipclab.heading_drive: api/heading_drive.md
+      - Vehicle and control:
+          - ipclab.vehicle: api/vehicle.md
+          - ipclab.pid: api/pid.md
+          - ipclab.tuning: api/tuning.md
+          - ipclab.drive: api/drive.md
+      - Simulated campus:
+          - ipclab.layout: api/layout.md
+          - ipclab.check: api/check.md
+          - ipclab.sim.world: api/sim.world.md
+          - ipclab.sim.roads: api/sim.roads.md
+          - ipclab.sim.geometry: api/sim.geometry.md
+          - ipclab.sim.scenery: api/sim.scenery.md
+          - ipclab.sim.actors: api/sim.actors.md
+          - ipclab.sim.traffic: api/sim.traffic.md
+          - ipclab.sim.lidar: api/sim.lidar.md
+          - ipclab.sim.sensors: api/sim.sensors.md
+          - ipclab.sim.expert: api/sim.expert.md
+          - ipclab.sim.env: api/sim.env.md
+          - ipclab.sim.record: api/sim.record.md
+          - ipclab.sim.presets: api/sim.presets.md
+      - Network, training, evaluation:
+          - ipclab.model: api/model.md
+          - ipclab.mgn: api/mgn.md
+          - ipclab.policy: api/policy.md
+          - ipclab.dataset: api/dataset.md
+          - ipclab.train: api/train.md
+          - ipclab.metrics: api/metrics.md
+          - ipclab.reproduce: api/reproduce.md
+          - ipclab.report: api/report.md

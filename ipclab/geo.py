@@ -155,8 +155,7 @@ def gnss_to_local(lat: ArrayLike, lon: ArrayLike, origin_lat: ArrayLike, origin_
     heading : array_like, radians
         Vehicle heading theta_ro, counter-clockwise from north; with ``heading=0`` x, y are east, north.
     method : {"paper", "wgs84"}
-
-    All inputs broadcast together: route points (M,) with a scalar pose give (M,); poses (N, 1) give (N, M).
+        Eq. 10-11 as printed, or the exact WGS84 tangent plane.
 
     Returns
     -------
@@ -168,6 +167,10 @@ def gnss_to_local(lat: ArrayLike, lon: ArrayLike, origin_lat: ArrayLike, origin_
     ValueError
         Latitudes outside [-90, 90], non-finite input, unknown method, shapes that do not broadcast
         (TypeError for non-numeric input).
+
+    Notes
+    -----
+    All inputs broadcast together: route points (M,) with a scalar pose give (M,); poses (N, 1) give (N, M).
     """
     _check_method(method)
     lat, lon, lat0, lon0, h = _broadcast(

@@ -347,7 +347,7 @@ def waypoints_to_control(
     waypoints : ndarray, shape (K, 2), K >= 2
         Predicted waypoints in the ego frame (x right, y forward) [m]; wp1, wp2 are the first two.
     wheel_speeds : ndarray, shape (2,)
-        [w_l, w_r] [rad/s].
+        (w_l, w_r) in rad/s.
     steer_pid, throttle_pid : WindowPID or StandardPID
         The lateral and longitudinal controllers (see :func:`make_controllers`).
     wheel_radius : float

@@ -101,7 +101,7 @@ class Observation:
 
     @property
     def wheel_speeds(self) -> np.ndarray:
-        """Measured [w_l, w_r] [rad/s], shape (2,)."""
+        """Measured (w_l, w_r) in rad/s, shape (2,)."""
         return self.sensors.wheels
 
 

@@ -235,7 +235,7 @@ class WheelImuOdometry:
 
     @property
     def rpy(self) -> np.ndarray:
-        """[roll, pitch, yaw] [rad], shape (3,); the campus is flat, so roll and pitch are 0."""
+        """Roll, pitch, yaw in rad, shape (3,); the campus is flat, so roll and pitch are 0."""
         return np.array([0.0, 0.0, self.yaw])
 
 
@@ -260,7 +260,7 @@ def world_to_odometry(xy: np.ndarray, heading: np.ndarray, start_xy: np.ndarray,
     Returns
     -------
     position : ndarray, shape (N, 2)
-        [x forward, y left] [m].
+        (x forward, y left) in metres.
     yaw : ndarray, shape (N,)
         [rad], wrapped to [-pi, pi).
     """
