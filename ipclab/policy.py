@@ -1,0 +1,362 @@
+"""DeepIPCv2's control policy (paper Algorithm 1, lower half; SPEC section 6) and a deployable driving agent.
+
+Two controllers answer at every frame: the command-specific MLP of the network (steering, throttle
+directly) and two PIDs driving towards the predicted waypoints (:mod:`ipclab.pid`). Algorithm 1 blends them
+with the control weights
+
+    beta_00 = a1 / (a1 + a0),  beta_10 = 1 - beta_00,  beta_01 = a2 / (a2 + a0),  beta_11 = 1 - beta_01
+
+from the MGN loss weights a0 (waypoints), a1 (steering) and a2 (throttle): the better the network's own
+steering was trained relative to its waypoints, the more its steering counts.
+
+Reading the algorithm's nesting. Inside "both throttles >= 0.1" the paper prints ``if ... if ... else``: two
+separate ifs. Taken literally, the second if's else overwrites the first branch, so "only the MLP steers
+(|MLP_ST| >= 0.1, |PID_ST| < 0.1)" would still end in the blend and the first branch would be dead code.
+Its two conditions are mutually exclusive and mirror each other, and the outer chain is ``if / else if /
+else if / else``; the intent is an ``else if``: use whichever steering is decisive when only one is, blend
+when both or neither are. ipclab follows that intent (``literal=False``); ``literal=True`` reproduces the
+printed nesting for comparison.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, NamedTuple
+
+import numpy as np
+import torch
+
+from ipclab.geo import RouteTracker, route_command
+from ipclab.model import DeepIPCv2, fuse_for_inference
+from ipclab.pid import WHEEL_RADIUS, ControllerGains, PIDControl, make_controllers, waypoints_to_control
+from ipclab.projection import ProjectionConfig, project_bev, project_front, project_views
+
+THRESHOLD = 0.1  # Algorithm 1: a throttle or |steering| below this counts as "no action"
+STEERING_LIMITS = (-1.0, 1.0)  # final steering range, positive = left
+THROTTLE_LIMITS = (0.0, 1.0)  # final throttle range
+
+# Which case of Algorithm 1 produced the final control (AgentOutput.branch, PolicyOutput.branch).
+BRANCH_BLEND = "blend"  # both throttles and both (or neither) steerings active: beta-weighted
+BRANCH_BLEND_MLP_STEER = "blend throttle, MLP steering"  # only the MLP's steering is decisive
+BRANCH_BLEND_PID_STEER = "blend throttle, PID steering"  # only the PID's steering is decisive
+BRANCH_MLP = "MLP"  # only the MLP throttle is active: the MLP drives
+BRANCH_PID = "PID"  # only the PID throttle is active: the PID drives
+BRANCH_STOP = "stop"  # neither wants to move
+
+
+class Betas(NamedTuple):
+    """Algorithm 1's control weights beta (MLP weights first)."""
+
+    beta_00: float  # MLP steering weight, a1 / (a1 + a0)
+    beta_10: float  # PID steering weight, 1 - beta_00
+    beta_01: float  # MLP throttle weight, a2 / (a2 + a0)
+    beta_11: float  # PID throttle weight, 1 - beta_01
+
+
+def blend_betas(loss_weights: Any) -> Betas:
+    """Control weights beta from the MGN loss weights (Algorithm 1's notes).
+
+    Parameters
+    ----------
+    loss_weights : array_like, shape (3,)
+        a0 (waypoints), a1 (steering), a2 (throttle); finite, >= 0, with a0 + a1 > 0 and a0 + a2 > 0.
+
+    Returns
+    -------
+    Betas
+        (beta_00, beta_10, beta_01, beta_11). Equal weights (1, 1, 1) give (0.5, 0.5, 0.5, 0.5).
+    """
+    a = np.asarray(loss_weights, dtype=np.float64)
+    if a.shape != (3,):
+        raise ValueError(f"loss_weights must have shape (3,) [a0 waypoints, a1 steering, a2 throttle], "
+                         f"got {a.shape}")
+    if not np.all(np.isfinite(a)) or np.any(a < 0) or a[0] + a[1] <= 0 or a[0] + a[2] <= 0:
+        raise ValueError(f"loss_weights must be finite and >= 0 with a0 + a1 > 0 and a0 + a2 > 0, "
+                         f"got {a.tolist()}")
+    b00 = float(a[1] / (a[1] + a[0]))
+    b01 = float(a[2] / (a[2] + a[0]))
+    return Betas(b00, 1.0 - b00, b01, 1.0 - b01)
+
+
+class Blend(NamedTuple):
+    """Result of Algorithm 1's blending: the control and the case that produced it (a BRANCH_* name)."""
+
+    steering: float
+    throttle: float
+    branch: str
+
+
+def blend(mlp_steering: float, mlp_throttle: float, pid_steering: float, pid_throttle: float,
+          betas: Betas | tuple[float, float, float, float], threshold: float = THRESHOLD,
+          literal: bool = False) -> Blend:
+    """Algorithm 1's MLP/PID blending, with the case taken (see the module docstring on the nesting).
+
+    Parameters
+    ----------
+    mlp_steering, mlp_throttle : float
+        The command MLP's outputs.
+    pid_steering, pid_throttle : float
+        The PIDs' outputs.
+    betas : Betas or 4 floats
+        (beta_00, beta_10, beta_01, beta_11) from :func:`blend_betas`.
+    threshold : float
+        0.1 in the paper, on throttle and on |steering|.
+    literal : bool
+        Reproduce the printed ``if ... if ... else`` nesting (first steering case overwritten) instead of
+        the intended ``if ... else if ... else``.
+    """
+    values = (mlp_steering, mlp_throttle, pid_steering, pid_throttle)
+    if len(betas) != 4 or not all(math.isfinite(float(v)) for v in (*values, *betas, threshold)):
+        raise ValueError(f"controls, 4 betas and threshold must be finite numbers, got {values}, {betas}, "
+                         f"{threshold}")
+    mlp_st, mlp_th, pid_st, pid_th = (float(v) for v in values)
+    b00, b10, b01, b11 = (float(b) for b in betas)
+    mlp_moves, pid_moves = mlp_th >= threshold, pid_th >= threshold
+    if mlp_moves and pid_moves:
+        throttle = b01 * mlp_th + b11 * pid_th
+        mlp_steers, pid_steers = abs(mlp_st) >= threshold, abs(pid_st) >= threshold
+        if mlp_steers and not pid_steers and not literal:
+            return Blend(mlp_st, throttle, BRANCH_BLEND_MLP_STEER)
+        if pid_steers and not mlp_steers:
+            return Blend(pid_st, throttle, BRANCH_BLEND_PID_STEER)
+        return Blend(b00 * mlp_st + b10 * pid_st, throttle, BRANCH_BLEND)
+    if mlp_moves:
+        return Blend(mlp_st, mlp_th, BRANCH_MLP)
+    if pid_moves:
+        return Blend(pid_st, pid_th, BRANCH_PID)
+    return Blend(0.0, 0.0, BRANCH_STOP)
+
+
+def blend_controls(mlp_st: float, mlp_th: float, pid_st: float, pid_th: float,
+                   betas: Betas | tuple[float, float, float, float], threshold: float = THRESHOLD,
+                   literal: bool = False) -> tuple[float, float]:
+    """Algorithm 1's final (steering, throttle); :func:`blend` without the case name."""
+    out = blend(mlp_st, mlp_th, pid_st, pid_th, betas, threshold, literal)
+    return out.steering, out.throttle
+
+
+@dataclass(frozen=True)
+class PolicyOutput:
+    """One frame of :class:`ControlPolicy`: final control, both controllers' outputs and the case taken.
+
+    ``steering`` and ``throttle`` are clipped to [-1, 1] and [0, 1] (the MLP's ReLU head is unbounded above).
+    """
+
+    steering: float
+    throttle: float
+    mlp_steering: float
+    mlp_throttle: float
+    pid_steering: float
+    pid_throttle: float
+    branch: str
+    pid: PIDControl = field(repr=False)
+
+
+class ControlPolicy:
+    """The control half of Algorithm 1: PIDs on the waypoints, then the MLP/PID blend.
+
+    Parameters
+    ----------
+    loss_weights : array_like, shape (3,)
+        MGN loss weights (a0, a1, a2) of the trained model; they set the betas.
+    gains : str or ControllerGains
+        PID gains (:data:`ipclab.pid.GAIN_PRESETS` name); "paper" by default.
+    threshold : float
+        Algorithm 1's 0.1.
+    literal : bool
+        See :func:`blend`.
+    wheel_radius : float
+        r [m] for the measured speed nu.
+    """
+
+    def __init__(self, loss_weights: Any, gains: str | ControllerGains = "paper",
+                 threshold: float = THRESHOLD, literal: bool = False,
+                 wheel_radius: float = WHEEL_RADIUS) -> None:
+        self.betas = blend_betas(loss_weights)
+        self.loss_weights = np.asarray(loss_weights, dtype=np.float64).copy()
+        self.steer_pid, self.throttle_pid = make_controllers(gains)
+        self.threshold, self.literal, self.wheel_radius = float(threshold), literal, float(wheel_radius)
+
+    def reset(self) -> None:
+        """Clear both PIDs' memories (start of a recording or a drive)."""
+        self.steer_pid.reset()
+        self.throttle_pid.reset()
+
+    def act(self, waypoints: np.ndarray, mlp_steering: float, mlp_throttle: float,
+            wheel_speeds: np.ndarray) -> PolicyOutput:
+        """One control step.
+
+        Parameters
+        ----------
+        waypoints : ndarray, shape (3, 2)
+            Predicted waypoints, ego frame [m].
+        mlp_steering, mlp_throttle : float
+            The network's command-MLP outputs.
+        wheel_speeds : ndarray, shape (2,)
+            Measured (w_l, w_r) [rad/s].
+        """
+        pid = waypoints_to_control(waypoints, wheel_speeds, self.steer_pid, self.throttle_pid,
+                                   wheel_radius=self.wheel_radius)
+        out = blend(mlp_steering, mlp_throttle, pid.steering, pid.throttle, self.betas, self.threshold,
+                    self.literal)
+        steering = min(max(out.steering, STEERING_LIMITS[0]), STEERING_LIMITS[1])
+        throttle = min(max(out.throttle, THROTTLE_LIMITS[0]), THROTTLE_LIMITS[1])
+        return PolicyOutput(steering, throttle, float(mlp_steering), float(mlp_throttle), pid.steering,
+                            pid.throttle, out.branch, pid)
+
+
+@dataclass(frozen=True)
+class AgentOutput:
+    """Everything one :meth:`DrivingAgent.step` computed, for driving and for plotting.
+
+    Attributes
+    ----------
+    steering, throttle : float
+        Final control: steering in [-1, 1] (positive left), throttle in [0, 1].
+    waypoints : ndarray, shape (3, 2)
+        Predicted waypoints 1, 2, 3 s ahead, ego frame [m].
+    command : int
+        0 straight, 1 left, 2 right (Algorithm 1, from rp1 and rp2).
+    rp1, rp2 : ndarray, shape (2,)
+        Next two route points, ego frame [m].
+    route_index : int
+        Route index of rp1.
+    route_finished : bool
+        The route's last point has been reached.
+    mlp_steering, mlp_throttle, pid_steering, pid_throttle : float
+        Both controllers' outputs before blending.
+    branch : str
+        The case of Algorithm 1 taken (a ``BRANCH_*`` constant of this module).
+    pid : PIDControl
+        Aim point, heading error, desired and measured speed of the PID branch.
+    front, bev : ndarray or None
+        The projections fed to the network, (C, 64, 512) and (C, 128, 256); None for an unused view.
+    """
+
+    steering: float
+    throttle: float
+    waypoints: np.ndarray
+    command: int
+    rp1: np.ndarray
+    rp2: np.ndarray
+    route_index: int
+    route_finished: bool
+    mlp_steering: float
+    mlp_throttle: float
+    pid_steering: float
+    pid_throttle: float
+    branch: str
+    pid: PIDControl = field(repr=False)
+    front: np.ndarray | None = field(default=None, repr=False)
+    bev: np.ndarray | None = field(default=None, repr=False)
+
+
+class DrivingAgent:
+    """A trained DeepIPCv2 ready to drive: raw frame in, steering and throttle out (paper Fig. 2, Alg. 1).
+
+    Parameters
+    ----------
+    model : DeepIPCv2
+        The trained network. A BatchNorm-folded, channels-last copy is used (:func:`fuse_for_inference`)
+        unless ``fuse`` is False; ``model`` itself is left as it is.
+    loss_weights : array_like, shape (3,)
+        Its MGN loss weights (set the blending betas).
+    projection : ProjectionConfig, optional
+        Projection geometry; must match the one the model was trained with. The paper's by default.
+    gains : str or ControllerGains
+        PID gains preset.
+    device : str
+        Where the network runs ("cpu", "cuda", "mps").
+    fuse : bool
+        Fold BatchNorm for faster inference.
+    """
+
+    def __init__(self, model: DeepIPCv2, loss_weights: Any, projection: ProjectionConfig | None = None,
+                 gains: str | ControllerGains = "paper", device: str = "cpu", fuse: bool = True) -> None:
+        if not isinstance(model, DeepIPCv2):
+            raise TypeError(f"model must be a DeepIPCv2, got {type(model).__name__}")
+        self.config = model.config
+        self.projection = projection if projection is not None else ProjectionConfig()
+        p = self.projection
+        grids = ((p.front_rows, p.front_cols), (p.bev_rows, p.bev_cols))
+        if grids != (tuple(self.config.front_size), tuple(self.config.bev_size)):
+            raise ValueError(f"projection grids (front, bev) {grids} do not match the model's inputs "
+                             f"{(self.config.front_size, self.config.bev_size)}")
+        self.device = torch.device(device)
+        network = fuse_for_inference(model) if fuse else model.eval()
+        self.model = network.to(self.device)
+        self.policy = ControlPolicy(loss_weights, gains)
+        self.tracker: RouteTracker | None = None
+
+    @classmethod
+    def from_checkpoint(cls, path: str | Path, gains: str | ControllerGains = "paper", device: str = "cpu",
+                        projection: ProjectionConfig | None = None) -> DrivingAgent:
+        """Build an agent from an ``ipclab train`` checkpoint (model, loss weights and projection config)."""
+        from ipclab.train import load_checkpoint  # deferred: train imports the data pipeline
+
+        ckpt = load_checkpoint(path, device=device)
+        return cls(ckpt.model, ckpt.loss_weights, projection if projection is not None else ckpt.projection,
+                   gains=gains, device=device)
+
+    def set_route(self, lat: Any, lon: Any, reach_radius: float | None = None) -> None:
+        """Give the route to follow, (M,) latitudes and longitudes [deg]; restarts the PIDs too."""
+        kwargs = {} if reach_radius is None else {"reach_radius": reach_radius}
+        self.tracker = RouteTracker(lat, lon, **kwargs)
+        self.policy.reset()
+
+    def reset(self) -> None:
+        """Start again: route from its first point, PID memories cleared."""
+        if self.tracker is not None:
+            self.tracker.reset()
+        self.policy.reset()
+
+    def project(self, points: np.ndarray, classes: np.ndarray | None) -> tuple[np.ndarray | None, ...]:
+        """The (front, bev) projections the network needs for a scan (None for an unused view)."""
+        inputs, views = self.config.inputs, self.config.view_names
+        if classes is None and inputs != "dep":
+            raise ValueError(f"classes (per-point labels 0..19) are required for inputs={inputs!r}")
+        if views == ("front", "bev"):
+            return tuple(project_views(points, classes, inputs, self.projection))
+        if views == ("front",):
+            return project_front(points, classes, inputs, self.projection), None
+        return None, project_bev(points, classes, inputs, self.projection)
+
+    def step(self, points: np.ndarray, classes: np.ndarray | None, lat: float, lon: float, heading: float,
+             wheel_speeds: Any) -> AgentOutput:
+        """Drive one frame.
+
+        Parameters
+        ----------
+        points : ndarray, shape (N, 3) or (N, 4)
+            The LiDAR scan in the ego frame (x right, y forward, z up) [m] (:func:`ipclab.io.load_scan`).
+        classes : ndarray, shape (N,), or None
+            Per-point learning classes 0..19 (PolarNet's or recorded lidseg); None only for ``dep`` models.
+        lat, lon : float
+            GNSS fix [deg].
+        heading : float
+            Vehicle heading [rad], counter-clockwise from north.
+        wheel_speeds : array_like, shape (2,)
+            (w_l, w_r) [rad/s].
+        """
+        if self.tracker is None:
+            raise RuntimeError("no route: call set_route(lat, lon) before step()")
+        wheels = np.asarray(wheel_speeds, dtype=np.float64)
+        if wheels.shape != (2,) or not np.all(np.isfinite(wheels)):
+            raise ValueError(f"wheel_speeds must be 2 finite numbers (w_l, w_r) rad/s, got {wheel_speeds!r}")
+        rp1, rp2 = self.tracker.update(lat, lon, heading)
+        command = route_command(rp1, rp2)
+        front, bev = self.project(points, classes)
+
+        def tensor(x: np.ndarray | None) -> torch.Tensor | None:
+            return None if x is None else torch.as_tensor(x, dtype=torch.float32, device=self.device)[None]
+
+        with torch.inference_mode():
+            out = self.model(tensor(front), tensor(bev), tensor(rp1), tensor(rp2), tensor(wheels),
+                             torch.tensor([command], device=self.device))
+        waypoints = out.waypoints[0].double().cpu().numpy()
+        act = self.policy.act(waypoints, float(out.steering[0]), float(out.throttle[0]), wheels)
+        return AgentOutput(act.steering, act.throttle, waypoints, command, rp1, rp2, self.tracker.index,
+                           self.tracker.finished, act.mlp_steering, act.mlp_throttle, act.pid_steering,
+                           act.pid_throttle, act.branch, act.pid, front, bev)
