@@ -1,0 +1,44 @@
+"""``ipclab evaluate``: the offline test of a checkpoint, as the paper's Table 3 (Eq. 13-15)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser(
+        "evaluate",
+        help="offline test: MAE_WP, MAE_ST, MAE_TH and TM per condition (paper Table 3)",
+        description="Replay the test recordings in record order at batch 1 through the checkpoint's network "
+        "and Algorithm 1's MLP/PID blending; print a table shaped like the paper's Table 3 and "
+        "write it as <checkpoint stem>_eval.csv and .md beside the checkpoint.",
+    )
+    p.add_argument("--checkpoint", type=Path, required=True, help="a best.pt or last.pt from ipclab train")
+    p.add_argument("--data", type=Path, required=True, help="dataset root in the published layout")
+    p.add_argument("--split", default="test", choices=("train", "val", "test"), help="default test")
+    p.add_argument("--device", default="cpu", help="cpu, cuda, cuda:N or mps (default cpu)")
+    p.add_argument("--gains", default="paper", help="PID gain preset of the policy (default paper)")
+    p.add_argument(
+        "--batch-size",
+        type=int,
+        default=1,
+        help="frames per network call (default 1, the paper's; the PID always steps in record order)",
+    )
+    p.add_argument("--cache-dir", type=Path, help="projection cache folder (default <DATA>/.ipclab_cache)")
+    p.add_argument("--quiet", action="store_true", help="no progress bars")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from ipclab.metrics import evaluate_checkpoint  # torch and the model load only when the command runs
+
+    if not args.data.is_dir():
+        raise FileNotFoundError(f"dataset folder not found: {args.data}")
+    result = evaluate_checkpoint(args.checkpoint, args.data, split=args.split, device=args.device,
+                                 batch_size=args.batch_size, gains=args.gains, cache_dir=args.cache_dir,
+                                 progress=not args.quiet)
+    csv_path, md_path = result.save(args.checkpoint.parent, f"{args.checkpoint.stem}_eval")
+    print(result.to_markdown(), end="")
+    print(f"wrote {csv_path} and {md_path}")
+    return 0

@@ -1,0 +1,70 @@
+"""``ipclab train``: train DeepIPCv2 with MGN on a dataset in the published layout (paper Sec. III-D)."""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+from pathlib import Path
+
+from ipclab.cli import UserError
+from ipclab.dataset import VIEWS
+from ipclab.projection import INPUT_SETS
+from ipclab.train import LAST, PLATEAU_PATIENCE, PRESETS, PROJECTIONS, TrainConfig, train
+
+_DEFAULTS = TrainConfig()
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser(
+        "train",
+        help="train DeepIPCv2 (AdamW, plateau schedule, MGN loss weights, early stopping)",
+        description="Train DeepIPCv2 on <DATA>/train_routes, validate on <DATA>/val_routes. Writes last.pt "
+        "after every epoch, best.pt for the lowest validation loss and log.csv into --out. "
+        "A killed run continues with --resume (only the epoch in progress is repeated).",
+    )
+    p.add_argument("--data", type=Path, required=True, help="dataset root in the published layout")
+    p.add_argument("--out", type=Path, required=True, help="run folder (checkpoints and log.csv)")
+    p.add_argument("--inputs", choices=INPUT_SETS, help=f"projection channels (default {_DEFAULTS.inputs})")
+    p.add_argument("--views", choices=VIEWS, help=f"encoders (default {_DEFAULTS.views})")
+    p.add_argument("--preset", choices=PRESETS, help=f"network size (default {_DEFAULTS.preset})")
+    p.add_argument("--projection", choices=PROJECTIONS,
+                   help="projection config: paper (BEV from y = 0) or reference (from 1.25 m); default paper")
+    p.add_argument("--schedule", choices=tuple(PLATEAU_PATIENCE),
+                   help="lr plateau patience: paper 5 epochs, reference code 4 (default paper)")
+    p.add_argument("--epochs", type=int, help=f"epoch cap (default {_DEFAULTS.max_epochs}; early stopping "
+                   f"after {_DEFAULTS.early_stop_patience} epochs without improvement)")
+    p.add_argument("--batch-size", type=int, help=f"default {_DEFAULTS.batch_size}")
+    p.add_argument("--seed", type=int, help=f"default {_DEFAULTS.seed}")
+    p.add_argument("--device", help="cpu, cuda, cuda:N or mps (default cpu)")
+    p.add_argument("--num-workers", type=int, help="DataLoader workers (default 0)")
+    p.add_argument("--cache-dir", type=Path, help="projection cache folder (default <DATA>/.ipclab_cache)")
+    p.add_argument("--resume", action="store_true", help=f"continue the run in --out from its {LAST}")
+    p.add_argument("--quiet", action="store_true", help="no progress bars")
+    p.set_defaults(func=run)
+
+
+_FIELDS = {"inputs": "inputs", "views": "views", "preset": "preset", "projection": "projection",
+           "schedule": "schedule", "epochs": "max_epochs", "batch_size": "batch_size", "seed": "seed",
+           "device": "device", "num_workers": "num_workers"}
+
+
+def run(args: argparse.Namespace) -> int:
+    if not args.data.is_dir():
+        raise FileNotFoundError(f"dataset folder not found: {args.data}")
+    given = {field: getattr(args, arg) for arg, field in _FIELDS.items() if getattr(args, arg) is not None}
+    if args.resume:
+        if not (args.out / LAST).is_file():
+            raise UserError(f"nothing to resume: {args.out / LAST} does not exist")
+        from ipclab.train import load_checkpoint
+
+        saved = TrainConfig.from_dict(load_checkpoint(args.out / LAST).state["train_config"])
+        config = dataclasses.replace(saved, **given)
+    else:
+        config = TrainConfig(**given)
+    result = train(
+        args.data, args.out, config, resume=args.resume, progress=not args.quiet, cache_dir=args.cache_dir
+    )
+    how = "stopped early" if result.stopped_early else "reached the epoch cap"
+    print(f"trained {result.epochs} epochs ({how}); best validation L_MTL {result.best_val:.4f} at epoch "
+          f"{result.best_epoch}; checkpoints and log.csv in {result.out_dir}")
+    return 0

@@ -1,0 +1,503 @@
+"""Training samples from the published DeepIPCv2 layout (paper Sec. III-C, SPEC sections 8 and 9).
+
+One sample per recorded frame, built exactly as the paper describes its data:
+
+- the two views, front (C, 64, 512) and BEV (C, 128, 256), projected from the PCD scan (sensor frame,
+  converted to ego) and its per-point classes by :mod:`ipclab.projection` (Eq. 1-6);
+- rp1 and rp2, the next two route points in the ego frame, from :class:`ipclab.geo.RouteTracker` driven in
+  record order with the recorded GNSS fix and IMU heading (Eq. 10-12), and the command of Algorithm 1;
+- waypoint ground truth: the odometry position 4, 8 and 12 frames later (1, 2 and 3 s at 4 Hz) expressed in
+  the current ego frame; frames with fewer than 12 frames after them are skipped and counted;
+- steering, throttle and wheel speeds as recorded.
+
+Projections are cached on disk, one compressed ``.npz`` per frame and view, under a folder named by a hash
+of the projection config, the input set and a format version, so a changed config gets its own cache. Each
+file name carries a stamp of its source files (size and modification time), so a changed scan is projected
+again. Files are written atomically; an interrupted build keeps the finished frames and resumes.
+The per-recording index (route points, ground truth) is cached the same way.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import os
+from collections.abc import Iterable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch.utils.data import Dataset
+from tqdm.auto import tqdm
+
+import ipclab
+from ipclab._atomic import atomic_write
+from ipclab.geo import REACH_RADIUS, ROUTE_SPACING, RouteTracker, route_command
+from ipclab.io import load_scan
+from ipclab.layout import (
+    SPLITS,
+    Recording,
+    heading_from_meta,
+    list_recordings,
+    odometry_pose,
+    odometry_to_ego,
+    read_meta,
+    read_route,
+)
+from ipclab.projection import INPUT_SETS, ProjectionConfig, project_bev, project_front, project_views
+
+WAYPOINT_OFFSETS = (4, 8, 12)  # frames ahead of the current one: 1, 2, 3 s at the 4 Hz record rate
+VIEWS = ("front", "bev", "both")
+CACHE_VERSION = 1  # bump when the cached file format or the index computation changes (so does a release)
+_SPLIT_ALIASES = {"train": "train_routes", "val": "val_routes", "test": "test_routes"}
+
+
+@dataclass(frozen=True)
+class Sample:
+    """Where one sample comes from: its recording, frame name and position in record order."""
+
+    recording: Recording
+    frame: str
+    position: int  # index of the frame in the recording's record order
+
+
+@dataclass
+class _RecordingIndex:
+    """Per-recording arrays for the frames that have three future poses (n = frames - 12)."""
+
+    frames: list[str]
+    rp1: np.ndarray  # (n, 2) m, ego
+    rp2: np.ndarray  # (n, 2) m, ego
+    command: np.ndarray  # (n,) int64, 0 straight, 1 left, 2 right
+    waypoints: np.ndarray  # (n, 3, 2) m, ego
+    wheels: np.ndarray  # (n, 2) rad/s
+    steering: np.ndarray  # (n,)
+    throttle: np.ndarray  # (n,)
+    skipped: int
+
+
+def resolve_split(split: str) -> str:
+    """Map ``"train"``/``"val"``/``"test"`` (or the folder names) to the layout's split folder name."""
+    name = _SPLIT_ALIASES.get(split, split)
+    if name not in SPLITS:
+        raise ValueError(f"split must be one of {tuple(_SPLIT_ALIASES)} or {SPLITS}, got {split!r}")
+    return name
+
+
+def waypoint_targets(
+    positions: np.ndarray, yaws: np.ndarray, offsets: tuple[int, ...] = WAYPOINT_OFFSETS
+) -> np.ndarray:
+    """Waypoint ground truth of every frame that has all future poses (paper Sec. III-C).
+
+    Parameters
+    ----------
+    positions : ndarray, shape (T, 2)
+        Odometry positions [m] in record order (``whill_local_position_xyz`` x, y).
+    yaws : ndarray, shape (T,)
+        Odometry yaw [rad], counter-clockwise.
+    offsets : tuple of int
+        Frames ahead of the current frame, ascending (default 4, 8, 12: 1, 2, 3 s at 4 Hz).
+
+    Returns
+    -------
+    ndarray, shape (T - max(offsets), K, 2)
+        Future positions in each frame's ego frame (x right, y forward) [m]; the last ``max(offsets)``
+        frames have no complete target and are left out.
+    """
+    positions = np.asarray(positions, dtype=np.float64)
+    yaws = np.asarray(yaws, dtype=np.float64)
+    if positions.ndim != 2 or positions.shape[1] != 2 or yaws.shape != positions.shape[:1]:
+        raise ValueError(
+            f"positions must have shape (T, 2) and yaws (T,), got {positions.shape} and {yaws.shape}"
+        )
+    horizon = max(offsets)
+    n = max(positions.shape[0] - horizon, 0)
+    steps = np.asarray(offsets)
+    out = np.empty((n, len(offsets), 2))
+    for t in range(n):  # a loop over frames, not points: odometry_to_ego is the one home of the maths
+        out[t] = odometry_to_ego(positions[t], yaws[t], positions[t + steps])
+    return out
+
+
+def _stamp(paths: Iterable[Path]) -> str:
+    """Short hash of the size and modification time of files (changes when a file is rewritten)."""
+    h = hashlib.sha1()
+    for p in paths:
+        st = os.stat(p)
+        h.update(f"{p.name}:{st.st_size}:{st.st_mtime_ns};".encode())
+    return h.hexdigest()[:12]
+
+
+def _config_hash(payload: dict) -> str:
+    return hashlib.sha1(json.dumps(payload, sort_keys=True, default=repr).encode()).hexdigest()[:16]
+
+
+def _vector(meta: dict, key: str, size: int, where: Path) -> np.ndarray:
+    value = np.asarray(meta[key], dtype=np.float64).reshape(-1)
+    if value.size < size or not np.all(np.isfinite(value[:size])):
+        raise ValueError(f"{where}: {key} must hold {size} finite numbers, got {meta[key]!r}")
+    return value[:size]
+
+
+def index_recording(recording: Recording, reach_radius: float = REACH_RADIUS) -> _RecordingIndex:
+    """Read one recording's route and meta files and compute every sample's inputs and targets.
+
+    The route tracker is driven through *all* frames in record order (as the vehicle would have seen
+    them), so rp1/rp2 of a frame depend on the route points reached before it.
+    """
+    frames = recording.frames()
+    if not frames:
+        raise ValueError(f"{recording.path}: no frames in meta/ (expected meta/<frame>.yml files)")
+    lat_r, lon_r = read_route(recording.route_file)
+    tracker = RouteTracker(lat_r, lon_r, reach_radius=reach_radius)
+    n_all = len(frames)
+    rp = np.zeros((n_all, 2, 2))
+    pos, yaw = np.zeros((n_all, 2)), np.zeros(n_all)
+    wheels, controls = np.zeros((n_all, 2)), np.zeros((n_all, 2))
+    for i, frame in enumerate(frames):
+        where = recording.meta_path(frame)
+        meta = read_meta(where)
+        lat, lon = _vector(meta, "ublox_latitude", 1, where)[0], _vector(meta, "ublox_longitude", 1, where)[0]
+        _vector(meta, "wit_EKF_rpy", 3, where)
+        _vector(meta, "whill_local_position_xyz", 2, where)
+        _vector(meta, "whill_local_orientation_rpy", 3, where)
+        rp1, rp2 = tracker.update(lat, lon, heading_from_meta(meta))
+        rp[i] = rp1, rp2
+        pos[i], yaw[i] = odometry_pose(meta)
+        wheels[i] = _vector(meta, "whill_LR_wheel_angular_velo", 2, where)
+        controls[i] = (_vector(meta, "whill_steering", 1, where)[0],
+                       _vector(meta, "whill_throttle", 1, where)[0])
+    waypoints = waypoint_targets(pos, yaw)
+    n = waypoints.shape[0]
+    command = np.array([route_command(rp[i, 0], rp[i, 1]) for i in range(n)], dtype=np.int64)
+    return _RecordingIndex(frames[:n], rp[:n, 0], rp[:n, 1], command, waypoints, wheels[:n], controls[:n, 0],
+                           controls[:n, 1], skipped=n_all - n)
+
+
+class DrivingDataset(Dataset):
+    """PyTorch dataset of DeepIPCv2 samples over one split of the published layout (SPEC 9).
+
+    Parameters
+    ----------
+    root : str or Path
+        Dataset root holding ``train_routes/``, ``val_routes/``, ``test_routes/``.
+    split : {"train", "val", "test"} or a split folder name
+        Which split to read.
+    inputs : {"seg", "dep", "segdep"}
+        Projection channels (20 classes, 1 log depth, or both; SPEC 4).
+    views : {"front", "bev", "both"}
+        Which views each item carries; the other view's key is absent from the item.
+    projection : ProjectionConfig, optional
+        Projection geometry; the paper's defaults when ``None``.
+    cache_dir : str or Path, optional
+        Where projections and indexes are cached; ``<root>/.ipclab_cache`` when ``None``.
+    cache : bool
+        ``False`` projects every item on access and caches nothing (slow; for quick looks).
+    conditions : iterable of str, optional
+        Keep only these condition folders (e.g. ``("noon0", "noon1")``).
+    progress : bool
+        Show tqdm bars while indexing and projecting.
+
+    Attributes
+    ----------
+    samples : list of Sample
+        One per item, in record order within each recording.
+    skipped : int
+        Frames left out because fewer than 12 frames follow them in their recording.
+    built : int
+        View files projected while constructing this object (0 when the cache was complete).
+
+    Items are dicts of tensors: ``front`` (C, 64, 512) and/or ``bev`` (C, 128, 256) float32; ``rp1``, ``rp2``
+    (2,) m; ``wheels`` (2,) rad/s; ``command`` int64 (0 straight, 1 left, 2 right); ``waypoints`` (3, 2) m;
+    ``steering``, ``throttle`` float32 scalars; ``index`` int64 (position in :attr:`samples`).
+    """
+
+    def __init__(self, root: str | Path, split: str = "train", inputs: str = "seg", views: str = "both",
+                 projection: ProjectionConfig | None = None, cache_dir: str | Path | None = None,
+                 cache: bool = True, conditions: Iterable[str] | None = None, progress: bool = True) -> None:
+        if inputs not in INPUT_SETS:
+            raise ValueError(f"inputs must be one of {INPUT_SETS}, got {inputs!r}")
+        if views not in VIEWS:
+            raise ValueError(f"views must be one of {VIEWS}, got {views!r}")
+        self.root = Path(root)
+        self.split = resolve_split(split)
+        self.inputs, self.views = inputs, views
+        self.projection = projection if projection is not None else ProjectionConfig()
+        self.view_names = ("front", "bev") if views == "both" else (views,)
+        self.cache = cache
+        self.cache_dir = Path(cache_dir) if cache_dir is not None else self.root / ".ipclab_cache"
+        self.progress = progress
+        recordings = list_recordings(self.root, [self.split])
+        if conditions is not None:
+            wanted = set(conditions)
+            recordings = [r for r in recordings if r.condition in wanted]
+        if not recordings:
+            raise ValueError(f"no recordings under {self.root / self.split}"
+                             + (f" for conditions {sorted(wanted)}" if conditions is not None else "")
+                             + " (expected <split>/<condition>/<route>/meta/*.yml)")
+        self.recordings = recordings
+        parts = [self._load_index(r)
+                 for r in tqdm(recordings, desc=f"indexing {self.split}", disable=not progress, leave=False)]
+        self.samples = [Sample(r, f, i) for r, p in zip(recordings, parts) for i, f in enumerate(p.frames)]
+        if not self.samples:
+            raise ValueError(f"{self.root / self.split}: every recording is shorter than "
+                             f"{max(WAYPOINT_OFFSETS) + 1} frames, so no sample has waypoint ground truth")
+        self.skipped = sum(p.skipped for p in parts)
+        cat = {k: np.concatenate([getattr(p, k) for p in parts])
+               for k in ("rp1", "rp2", "command", "waypoints", "wheels", "steering", "throttle")}
+        self.rp1, self.rp2, self.command = cat["rp1"], cat["rp2"], cat["command"]
+        self.waypoints, self.wheels = cat["waypoints"], cat["wheels"]
+        self.steering, self.throttle = cat["steering"], cat["throttle"]
+        self.built = self.build_cache() if cache else 0
+
+    # ----------------------------------------------------------------------------------------- index
+    def _load_index(self, rec: Recording) -> _RecordingIndex:
+        if not self.cache:
+            return index_recording(rec)
+        metas = [rec.meta_path(f) for f in rec.frames()]
+        key = _config_hash({"sources": _stamp([rec.route_file, *metas]) if metas else "empty",
+                            "reach_radius": REACH_RADIUS, "ipclab": ipclab.__version__})
+        path = (
+            self.cache_dir / f"index-v{CACHE_VERSION}" / rec.split / rec.condition / f"{rec.route}-{key}.npz"
+        )
+        if path.is_file():
+            with np.load(path) as z:
+                fields = {f.name: z[f.name] for f in dataclasses.fields(_RecordingIndex)}
+            fields["frames"], fields["skipped"] = [str(f) for f in fields["frames"]], int(fields["skipped"])
+            return _RecordingIndex(**fields)
+        index = index_recording(rec)
+        with atomic_write(path) as f:
+            np.savez(f, **{k: np.asarray(v) for k, v in dataclasses.asdict(index).items()})
+        return index
+
+    # ---------------------------------------------------------------------------------------- views
+    @property
+    def cache_key(self) -> str:
+        """Hash of everything a cached projection depends on except its source files."""
+        return _config_hash({"projection": dataclasses.asdict(self.projection), "inputs": self.inputs,
+                             "version": CACHE_VERSION, "ipclab": ipclab.__version__})
+
+    def _view_path(self, sample: Sample, view: str) -> Path:
+        rec = sample.recording
+        stamp = _stamp([rec.pcd_path(sample.frame), rec.lidseg_path(sample.frame)])
+        return (self.cache_dir / f"proj-{self.cache_key}" / view / rec.split / rec.condition / rec.route
+                / f"{sample.frame}-{stamp}.npz")
+
+    def project(self, sample: Sample) -> dict[str, np.ndarray]:
+        """Read one sample's scan and classes and project them (Eq. 1-6), bypassing the cache.
+
+        Returns
+        -------
+        dict
+            ``front`` (C, 64, 512) and/or ``bev`` (C, 128, 256) float32, for the dataset's views.
+        """
+        rec = sample.recording
+        pcd, seg = rec.pcd_path(sample.frame), rec.lidseg_path(sample.frame)
+        for p in (pcd, seg):
+            if not p.is_file():
+                raise FileNotFoundError(
+                    f"{rec}: frame {sample.frame} has meta but no {p.relative_to(rec.path)}"
+                )
+        scan = load_scan(pcd, seg)
+        if self.views == "both":
+            views = project_views(scan.points, scan.classes, self.inputs, self.projection)
+            return {"front": views.front, "bev": views.bev}
+        fn = project_front if self.views == "front" else project_bev
+        return {self.views: fn(scan.points, scan.classes, self.inputs, self.projection)}
+
+    def build_cache(self) -> int:
+        """Project every frame whose cached views are missing or stale; returns how many files were written.
+
+        Safe to interrupt: each file is written atomically, and a later call resumes with the rest.
+        Stale files of a frame (an older source stamp) are removed once its new files are written.
+        """
+        todo = []
+        for i, s in enumerate(self.samples):
+            paths = {v: self._view_path(s, v) for v in self.view_names}
+            if not all(p.is_file() for p in paths.values()):
+                todo.append((i, paths))
+        built = 0
+        for i, paths in tqdm(todo, desc=f"projecting {self.split}", disable=not self.progress or not todo):
+            views = self.project(self.samples[i])
+            for v, path in paths.items():
+                if path.is_file():
+                    continue
+                with atomic_write(path) as f:
+                    np.savez_compressed(f, x=views[v])
+                built += 1
+                for old in path.parent.glob(f"{self.samples[i].frame}-*.npz"):
+                    if old != path:
+                        old.unlink(missing_ok=True)
+        return built
+
+    def _views(self, index: int) -> dict[str, np.ndarray]:
+        sample = self.samples[index]
+        if not self.cache:
+            return self.project(sample)
+        out = {}
+        for v in self.view_names:
+            path = self._view_path(sample, v)
+            try:
+                with np.load(path) as z:
+                    out[v] = z["x"]
+            except FileNotFoundError:
+                raise FileNotFoundError(f"projection cache file missing: {path}; call build_cache() "
+                                        "or construct the dataset again") from None
+            except (OSError, ValueError, KeyError) as exc:
+                raise ValueError(
+                    f"corrupt projection cache file {path} ({exc}); delete it to rebuild"
+                ) from exc
+        return out
+
+    # -------------------------------------------------------------------------------------- Dataset
+    def __len__(self) -> int:
+        return len(self.samples)
+
+    def __getitem__(self, index: int) -> dict[str, torch.Tensor]:
+        if not -len(self) <= index < len(self):
+            raise IndexError(f"index {index} out of range for a dataset of {len(self)} samples")
+        index = int(index) % len(self)
+        item = {v: torch.from_numpy(np.ascontiguousarray(x, dtype=np.float32))
+                for v, x in self._views(index).items()}
+        f32 = torch.float32
+        item.update(rp1=torch.as_tensor(self.rp1[index], dtype=f32),
+                    rp2=torch.as_tensor(self.rp2[index], dtype=f32),
+                    wheels=torch.as_tensor(self.wheels[index], dtype=f32),
+                    command=torch.as_tensor(self.command[index], dtype=torch.int64),
+                    waypoints=torch.as_tensor(self.waypoints[index], dtype=f32),
+                    steering=torch.as_tensor(self.steering[index], dtype=f32),
+                    throttle=torch.as_tensor(self.throttle[index], dtype=f32),
+                    index=torch.as_tensor(index, dtype=torch.int64))
+        return item
+
+    def recording_slices(self) -> list[tuple[Recording, slice]]:
+        """The item range of each recording, in order (for per-recording evaluation and PID resets)."""
+        out, start = [], 0
+        for i in range(1, len(self.samples) + 1):
+            if i == len(self.samples) or self.samples[i].recording != self.samples[start].recording:
+                out.append((self.samples[start].recording, slice(start, i)))
+                start = i
+        return out
+
+    def __repr__(self) -> str:
+        return (
+            f"DrivingDataset({self.root}, split={self.split!r}, inputs={self.inputs!r}, "
+            f"views={self.views!r}: "
+            f"{len(self)} samples from {len(self.recordings)} recordings, {self.skipped} skipped)"
+        )
+
+
+# ------------------------------------------------------------------------------------ synthetic data
+LIDAR_HEIGHT = 1.0  # [m] toy scene: ground plane below the sensor
+SCAN_RADIUS = 20.0  # [m] toy scene: ground points are drawn within this range
+SCAN_MIN_RANGE = 1.0  # [m] toy scene: no ground returns closer than this (the vehicle's own footprint)
+ROAD_HALF_WIDTH = 2.0  # [m] toy scene: road (class 9) this close to the path, then sidewalk (11)
+SIDEWALK_EDGE = 3.5  # [m] toy scene: sidewalk up to this distance from the path, terrain (17) beyond
+POLE_OFFSET = 4.0  # [m] toy scene: poles (class 18) stand this far beside the path ...
+POLE_SPACING = 6.0  # [m] ... every 6 m on each side, the two sides staggered by half of it
+POLE_TOP = 1.0  # [m] toy scene: pole points run from the ground up to this height above the sensor
+POLE_POINTS = 12  # points per pole
+PATH_STEP = 0.25  # [m] sampling of the path for the class distances
+_SYNTH_ROUTES = (  # split, condition, route, heading0 [rad], yaw rate [rad/s]
+    ("train_routes", "noon", "route_01", 0.0, 0.0),
+    ("train_routes", "night", "route_02", 0.5, 0.1),
+    ("val_routes", "noon", "route_03", -0.3, -0.1),
+    ("test_routes", "noon0", "route_04", 0.0, 0.05),
+    ("test_routes", "noon1", "route_04", 0.02, 0.05),
+    ("test_routes", "evening0", "route_04", -0.02, 0.05),
+)
+
+
+def _arc(heading0: float, speed: float, yaw_rate: float, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """East/north [m] after time ``t`` [s] of a unicycle at constant speed and yaw rate, from the origin."""
+    if abs(yaw_rate) < 1e-12:
+        return -np.sin(heading0) * speed * t, np.cos(heading0) * speed * t
+    h = heading0 + yaw_rate * t
+    radius = speed / yaw_rate
+    return radius * (np.cos(h) - np.cos(heading0)), radius * (np.sin(h) - np.sin(heading0))
+
+
+def write_synthetic_recording(root: str | Path, split: str, condition: str, route: str, n_frames: int = 20,
+                              heading0: float = 0.0, yaw_rate: float = 0.0, speed: float = 1.25,
+                              points: int = 1500, seed: int = 0) -> Recording:
+    """Write a toy recording in the published layout: a constant-speed, constant-yaw-rate drive.
+
+    Every file a real recording has (route YAML, meta YAML, PCD in the sensor frame, lidseg classes) is
+    written through :mod:`ipclab.layout` and :mod:`ipclab.io`, with exact GNSS (no noise) so that ground
+    truth can be computed by hand: odometry starts at (0, 0) facing its x axis, ``wit_EKF_rpy`` yaw is the
+    heading in degrees, route points lie on the path every 12 m from 12 m ahead of the start. The scene is
+    road (within 2 m of the path), sidewalk (to 3.5 m), terrain, and poles every 6 m beside the road.
+    The toy expert's controls follow :class:`ipclab.vehicle.WhillC2`: steering = yaw rate / max_yaw_rate,
+    throttle = speed / max_speed; wheel speeds from :func:`ipclab.vehicle.body_to_wheels`.
+    """
+    from ipclab.geo import CAMPUS_ORIGIN, local_to_gnss
+    from ipclab.io import ego_to_kitti, write_lidseg, write_pcd
+    from ipclab.layout import frame_name, write_meta, write_route
+    from ipclab.vehicle import DT, WHILL_C2, body_to_wheels
+
+    if n_frames < 1 or points < 1:
+        raise ValueError(f"n_frames and points must be >= 1, got {n_frames} and {points}")
+    rec = Recording(Path(root), resolve_split(split), condition, route)
+    rng = np.random.default_rng(seed)
+    t = np.arange(n_frames) * DT
+    heading = heading0 + yaw_rate * t
+    east, north = _arc(heading0, speed, yaw_rate, t)
+    n_route = int(np.ceil(speed * t[-1] / ROUTE_SPACING)) + 3
+    re, rn = _arc(heading0, speed, yaw_rate, ROUTE_SPACING * np.arange(1, n_route + 1) / speed)
+    write_route(rec.route_file, *local_to_gnss(re, rn, *CAMPUS_ORIGIN, 0.0))
+    lat, lon = local_to_gnss(east, north, *CAMPUS_ORIGIN, 0.0)
+    # dense path from 20 m behind the start to 20 m past the route's end, for road classes and poles
+    s = np.arange(-SCAN_RADIUS, ROUTE_SPACING * n_route + SCAN_RADIUS, PATH_STEP)
+    path = np.stack(_arc(heading0, speed, yaw_rate, s / speed), axis=1)
+    tangent = np.gradient(path, axis=0)
+    left = np.stack([-tangent[:, 1], tangent[:, 0]], axis=1) / np.linalg.norm(tangent, axis=1, keepdims=True)
+    every = round(POLE_SPACING / PATH_STEP)
+    poles = np.concatenate([path[::every] + POLE_OFFSET * left[::every],
+                            path[every // 2::every] - POLE_OFFSET * left[every // 2::every]])
+    pole_z = np.linspace(-LIDAR_HEIGHT, POLE_TOP, POLE_POINTS)
+    w_l, w_r = body_to_wheels(speed, yaw_rate, WHILL_C2)
+    for i in range(n_frames):
+        radius = rng.uniform(SCAN_MIN_RANGE, SCAN_RADIUS, points)  # density ~ 1/r, as a spinning LiDAR's
+        angle = rng.uniform(-np.pi, np.pi, points)
+        ground = np.stack([east[i] + radius * np.cos(angle), north[i] + radius * np.sin(angle)], axis=1)
+        lateral = np.min(np.linalg.norm(ground[:, None, :] - path[None, :, :], axis=2), axis=1)
+        classes = np.where(lateral < ROAD_HALF_WIDTH, 9, np.where(lateral < SIDEWALK_EDGE, 11, 17))
+        near = poles[np.linalg.norm(poles - [east[i], north[i]], axis=1) < SCAN_RADIUS]
+        pole_xy = np.repeat(near, pole_z.size, axis=0)
+        world = np.concatenate([ground, pole_xy])
+        z = np.concatenate([np.full(points, -LIDAR_HEIGHT), np.tile(pole_z, len(near))])
+        classes = np.concatenate([classes, np.full(len(pole_xy), 18)])  # 18 = pole
+        de, dn = world[:, 0] - east[i], world[:, 1] - north[i]
+        c, s_ = np.cos(heading[i]), np.sin(heading[i])
+        ego = np.stack([c * de + s_ * dn, -s_ * de + c * dn, z, rng.random(len(z))], axis=1)
+        ego = ego.astype(np.float32)
+        frame = frame_name(i)
+        write_pcd(rec.pcd_path(frame), ego_to_kitti(ego))
+        write_lidseg(rec.lidseg_path(frame), classes)
+        de0, dn0 = east[i] - east[0], north[i] - north[0]
+        c0, s0 = np.cos(heading0), np.sin(heading0)
+        write_meta(
+            rec.meta_path(frame),
+            {"ublox_latitude": float(lat[i]), "ublox_longitude": float(lon[i]),
+             "wit_EKF_rpy": [0.0, 0.0, float(np.degrees(heading[i]))],
+             "whill_local_position_xyz": [float(-s0 * de0 + c0 * dn0), float(-c0 * de0 - s0 * dn0), 0.0],
+             "whill_local_orientation_rpy": [0.0, 0.0, float(heading[i] - heading0)],
+             "whill_steering": float(np.clip(yaw_rate / WHILL_C2.max_yaw_rate, -1, 1)),
+             "whill_throttle": float(np.clip(speed / WHILL_C2.max_speed, 0, 1)),
+             "whill_LR_wheel_angular_velo": [float(w_l), float(w_r)]},
+        )
+    return rec
+
+
+def write_synthetic_dataset(root: str | Path, n_frames: int = 20, points: int = 1500,
+                            seed: int = 0) -> list[Recording]:
+    """Write a tiny toy data set in the published layout: 2 train, 1 val and 3 test recordings.
+
+    Train: straight north (noon) and a left arc (night); val: a right arc; test: the same gentle left arc
+    as ``noon0``, ``noon1`` and ``evening0``. Meant for tests, notebooks and trying the pipeline without
+    the simulator; see :func:`write_synthetic_recording` for what is in each recording.
+    """
+    return [write_synthetic_recording(root, sp, cond, route, n_frames, h0, w, points=points, seed=seed + k)
+            for k, (sp, cond, route, h0, w) in enumerate(_SYNTH_ROUTES)]

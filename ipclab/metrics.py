@@ -1,0 +1,345 @@
+"""Offline evaluation of DeepIPCv2 (paper Sec. III-E and IV-A, Eq. 13-15; SPEC section 8).
+
+The offline test replays expert recordings: batch 1 in record order, so the PID controllers inside
+:class:`ipclab.policy.ControlPolicy` keep their state from frame to frame (reset at each recording's
+start), and the steering and throttle that are scored are the *blended* outputs of Algorithm 1, with the
+blending weights beta taken from the checkpoint's MGN loss weights. Per frame:
+
+- MAE_WP: mean |error| over the 3 x 2 waypoint coordinates (Eq. 13),
+- MAE_ST, MAE_TH: |error| of the final steering and throttle (Eq. 14),
+- TM = MAE_WP + MAE_ST + MAE_TH (Eq. 15).
+
+A test *run* is one condition folder (``noon0``: every test route driven once); its score is the mean over
+all its frames. A condition (noon, evening, night) reports the mean and the standard deviation over its runs
+(``noon0..2``), as the paper's Table 3 does. The standard deviation is the population one (ddof = 0); the
+paper does not say which it used.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch.utils.data import DataLoader
+from tqdm.auto import tqdm
+
+from ipclab._atomic import atomic_write
+from ipclab.dataset import DrivingDataset
+from ipclab.layout import TRAIN_CONDITIONS, condition_group
+from ipclab.model import DeepIPCv2
+from ipclab.policy import ControlPolicy
+from ipclab.train import Checkpoint, load_checkpoint, resolve_device
+
+METRICS = ("tm", "mae_wp", "mae_st", "mae_th")
+
+
+@dataclass(frozen=True)
+class PaperScore:
+    """One cell group of the paper's Tables 3-4: TM mean and std over runs, and the three MAEs."""
+
+    tm: float
+    tm_std: float
+    mae_wp: float
+    mae_st: float
+    mae_th: float
+
+
+def _scores(*rows: tuple[float, ...]) -> dict[str, PaperScore]:
+    return {c: PaperScore(*r) for c, r in zip(TRAIN_CONDITIONS, rows)}
+
+
+# Paper Table 3 (offline test, ablation and comparison), keyed (model, variant) -> condition; each row is
+# (TM, TM std, MAE_WP, MAE_ST, MAE_TH) for noon, evening, night.
+PAPER_TABLE3 = {
+    ("TransFuser", "Late Fusion"): _scores((0.211, 0.007, 0.087, 0.097, 0.027),
+                                           (0.213, 0.006, 0.089, 0.097, 0.027),
+                                           (0.218, 0.002, 0.090, 0.099, 0.029)),
+    ("TransFuser", "Transformer"): _scores((0.192, 0.006, 0.073, 0.093, 0.026),
+                                           (0.193, 0.008, 0.073, 0.094, 0.026),
+                                           (0.197, 0.003, 0.075, 0.094, 0.028)),
+    ("DeepIPCv2", "dep"): _scores((0.276, 0.004, 0.116, 0.123, 0.037),
+                                  (0.281, 0.007, 0.119, 0.126, 0.036),
+                                  (0.278, 0.005, 0.115, 0.125, 0.038)),
+    ("DeepIPCv2", "seg"): _scores((0.168, 0.005, 0.059, 0.085, 0.024),
+                                  (0.167, 0.006, 0.059, 0.084, 0.023),
+                                  (0.170, 0.002, 0.059, 0.086, 0.026)),
+    ("DeepIPCv2", "segdep"): _scores((0.196, 0.007, 0.074, 0.095, 0.026),
+                                     (0.199, 0.008, 0.076, 0.097, 0.026),
+                                     (0.198, 0.004, 0.072, 0.097, 0.028)),
+}
+# Paper Table 4 (DeepIPCv2 on segmentation input, one or both perspectives), keyed views -> condition.
+PAPER_TABLE4 = {
+    "front": _scores((0.258, 0.006, 0.062, 0.173, 0.023), (0.258, 0.014, 0.063, 0.173, 0.022),
+                     (0.263, 0.005, 0.061, 0.177, 0.025)),
+    "bev": _scores((0.171, 0.006, 0.063, 0.084, 0.024), (0.171, 0.005, 0.062, 0.085, 0.023),
+                   (0.174, 0.004, 0.062, 0.086, 0.026)),
+    "both": PAPER_TABLE3[("DeepIPCv2", "seg")],
+}
+VARIANT_NAMES = {"seg": "Segmentation", "dep": "Logarithmic Depth",
+                 "segdep": "Segmentation + Logarithmic Depth"}
+PERSPECTIVE_NAMES = {"front": "Front", "bev": "BEV", "both": "Front + BEV"}
+
+
+def paper_reference(inputs: str, views: str, condition: str) -> tuple[str, PaperScore] | None:
+    """The paper's row for the same DeepIPCv2 variant, as (``"Table 3"``/``"Table 4"``, score), or None."""
+    if views == "both" and ("DeepIPCv2", inputs) in PAPER_TABLE3:
+        return (("Table 3", PAPER_TABLE3[("DeepIPCv2", inputs)].get(condition))
+                if condition in TRAIN_CONDITIONS else None)
+    if inputs == "seg" and views in PAPER_TABLE4 and condition in TRAIN_CONDITIONS:
+        return "Table 4", PAPER_TABLE4[views][condition]
+    return None
+
+
+def frame_errors(
+    pred_waypoints, true_waypoints, pred_steering, true_steering, pred_throttle, true_throttle
+) -> np.ndarray:
+    """Per-frame errors of Eq. 13-15.
+
+    Parameters
+    ----------
+    pred_waypoints, true_waypoints : array_like, shape (N, 3, 2)
+        Predicted and ground-truth waypoints [m].
+    pred_steering, true_steering, pred_throttle, true_throttle : array_like, shape (N,)
+        Final (blended) and recorded steering and throttle.
+
+    Returns
+    -------
+    ndarray, shape (N, 4)
+        Columns TM, MAE_WP (mean |error| over the 6 coordinates), MAE_ST, MAE_TH (see :data:`METRICS`).
+    """
+    pw, tw = np.asarray(pred_waypoints, dtype=np.float64), np.asarray(true_waypoints, dtype=np.float64)
+    if pw.ndim != 3 or pw.shape[1:] != (3, 2) or pw.shape != tw.shape:
+        raise ValueError(f"waypoints must both have shape (N, 3, 2), got {pw.shape} and {tw.shape}")
+    rest = [
+        np.asarray(a, dtype=np.float64) for a in (pred_steering, true_steering, pred_throttle, true_throttle)
+    ]
+    if any(a.shape != (pw.shape[0],) for a in rest):
+        raise ValueError(
+            f"steering and throttle must have shape ({pw.shape[0]},), got {[a.shape for a in rest]}"
+        )
+    if not all(np.all(np.isfinite(a)) for a in (pw, tw, *rest)):
+        raise ValueError("predictions and ground truth must be finite (found NaN or inf)")
+    wp = np.abs(pw - tw).mean(axis=(1, 2))
+    st, th = np.abs(rest[0] - rest[1]), np.abs(rest[2] - rest[3])
+    return np.stack([wp + st + th, wp, st, th], axis=1)
+
+
+@dataclass(frozen=True)
+class Score:
+    """Mean metrics of a group of frames (a recording or a run), or of runs (a condition) with their std."""
+
+    name: str  # recording "noon0/route_04", run "noon0" or condition "noon"
+    frames: int
+    runs: int
+    mean: dict[str, float]  # keys METRICS
+    std: dict[str, float]  # over runs (0 for one run, recordings and runs)
+
+
+def summarize(errors: np.ndarray, runs: list[str]) -> tuple[list[Score], list[Score]]:
+    """Per-run means of per-frame errors and per-condition mean and std over runs (Table 3's layout).
+
+    Parameters
+    ----------
+    errors : ndarray, shape (N, 4)
+        :func:`frame_errors` output.
+    runs : list of str, length N
+        Run (test condition folder, e.g. ``"noon1"``) of each frame.
+
+    Returns
+    -------
+    run_scores, condition_scores : list of Score
+        Conditions in the order noon, evening, night, then any others alphabetically.
+    """
+    errors = np.asarray(errors, dtype=np.float64)
+    if errors.ndim != 2 or errors.shape[1] != len(METRICS) or len(runs) != errors.shape[0] or not len(runs):
+        raise ValueError(
+            f"errors must have shape (N, 4) with N = len(runs) > 0, got {errors.shape} and {len(runs)}"
+        )
+    labels = np.asarray(runs)
+    zero = dict.fromkeys(METRICS, 0.0)
+    run_scores = [
+        Score(r, int((labels == r).sum()), 1, dict(zip(METRICS, errors[labels == r].mean(axis=0))), zero)
+        for r in sorted(set(runs), key=_condition_order)
+    ]
+    conditions = []
+    for group in sorted({condition_group(r.name) for r in run_scores}, key=_condition_order):
+        members = [r for r in run_scores if condition_group(r.name) == group]
+        table = np.array([[r.mean[m] for m in METRICS] for r in members])
+        mean, std = dict(zip(METRICS, table.mean(axis=0))), dict(zip(METRICS, table.std(axis=0)))
+        conditions.append(Score(group, sum(r.frames for r in members), len(members), mean, std))
+    return run_scores, conditions
+
+
+def _condition_order(name: str) -> tuple[int, str]:
+    group = condition_group(name)
+    return (TRAIN_CONDITIONS.index(group) if group in TRAIN_CONDITIONS else len(TRAIN_CONDITIONS), name)
+
+
+@dataclass
+class EvaluationResult:
+    """Offline-test scores of one model on one split, with the per-frame values behind them."""
+
+    model_name: str
+    inputs: str
+    views: str
+    conditions: list[Score]
+    runs: list[Score]
+    recordings: list[Score]
+    errors: np.ndarray = field(repr=False)  # (N, 4) per frame, columns METRICS
+    steering: np.ndarray = field(repr=False)  # (N,) blended steering
+    throttle: np.ndarray = field(repr=False)  # (N,) blended throttle
+    waypoints: np.ndarray = field(repr=False)  # (N, 3, 2) predicted waypoints [m]
+
+    def rows(self) -> list[dict]:
+        """Table rows: ours and, where the paper has the same variant, the paper's, per condition."""
+        variant = VARIANT_NAMES[self.inputs] + (
+            "" if self.views == "both" else f", {PERSPECTIVE_NAMES[self.views]}"
+        )
+        out = []
+        for c in self.conditions:
+            out.append({"level": "condition", "name": c.name, "model": self.model_name, "variant": variant,
+                        "runs": c.runs, "frames": c.frames, **{m: c.mean[m] for m in METRICS},
+                        **{f"{m}_std": c.std[m] for m in METRICS}})
+            ref = paper_reference(self.inputs, self.views, c.name)
+            if ref is not None:
+                table, p = ref
+                out.append({"level": "paper", "name": c.name, "model": f"DeepIPCv2 (paper {table})",
+                            "variant": variant, "runs": 3, "frames": "", "tm": p.tm, "mae_wp": p.mae_wp,
+                            "mae_st": p.mae_st, "mae_th": p.mae_th, "tm_std": p.tm_std, "mae_wp_std": "",
+                            "mae_st_std": "", "mae_th_std": ""})
+        for level, scores in (("run", self.runs), ("recording", self.recordings)):
+            out += [{"level": level, "name": s.name, "model": self.model_name, "variant": variant,
+                     "runs": s.runs, "frames": s.frames, **{m: s.mean[m] for m in METRICS},
+                     **{f"{m}_std": "" for m in METRICS}} for s in scores]
+        return out
+
+    def to_markdown(self) -> str:
+        """A table shaped like the paper's Table 3 (conditions, TM mean +- std over runs, three MAEs)."""
+        lines = ["| Condition | Model | Variant | Total Metric ↓ | MAE_WP ↓ | MAE_ST ↓ | MAE_TH ↓ |",
+                 "|---|---|---|---|---|---|---|"]
+        for r in self.rows():
+            if r["level"] in ("condition", "paper"):
+                lines.append(
+                    f"| {r['name'].capitalize()} | {r['model']} | {r['variant']} | {r['tm']:.3f} ± "
+                    f"{r['tm_std']:.3f} | {r['mae_wp']:.3f} | {r['mae_st']:.3f} | {r['mae_th']:.3f} |"
+                )
+        return "\n".join(lines) + "\n"
+
+    def to_csv(self) -> str:
+        """All rows (conditions, the paper's, runs, recordings) as CSV text."""
+        buf = io.StringIO()
+        rows = self.rows()
+        writer = csv.DictWriter(buf, fieldnames=list(rows[0]), lineterminator="\n")
+        writer.writeheader()
+        for r in rows:
+            writer.writerow({k: (f"{v:.6f}" if isinstance(v, float) else v) for k, v in r.items()})
+        return buf.getvalue()
+
+    def save(self, directory: str | Path, stem: str = "eval") -> tuple[Path, Path]:
+        """Write ``<stem>.csv`` and ``<stem>.md`` into ``directory`` atomically; returns both paths."""
+        paths = Path(directory) / f"{stem}.csv", Path(directory) / f"{stem}.md"
+        for path, text in zip(paths, (self.to_csv(), self.to_markdown())):
+            with atomic_write(path, "w") as f:
+                f.write(text)
+        return paths
+
+
+def evaluate_model(model: DeepIPCv2, loss_weights, dataset: DrivingDataset, gains: str = "paper",
+                   device: str = "cpu", batch_size: int = 1, model_name: str = "DeepIPCv2 (ipclab)",
+                   progress: bool = True) -> EvaluationResult:
+    """Run the offline test (Eq. 13-15) of ``model`` on ``dataset`` in record order.
+
+    Parameters
+    ----------
+    model : DeepIPCv2
+    loss_weights : array_like, shape (3,)
+        MGN weights (a0, a1, a2) that set Algorithm 1's blending betas.
+    dataset : DrivingDataset
+        Usually the test split; its views must match the model's.
+    gains : str
+        PID gain preset for :class:`ipclab.policy.ControlPolicy`.
+    device : str
+        Where the network runs.
+    batch_size : int
+        Frames per network call. 1 is the paper's protocol; the network is in eval mode, so larger batches
+        give the same outputs faster. The PID always steps frame by frame in record order.
+    model_name : str
+        Label of the model in the tables.
+    progress : bool
+        Show a tqdm bar.
+
+    Returns
+    -------
+    EvaluationResult
+        Per-condition mean and std over runs, per-run and per-recording means, and the per-frame errors
+        (N, 4), blended steering and throttle (N,) and predicted waypoints (N, 3, 2) in dataset order.
+    """
+    if batch_size < 1:
+        raise ValueError(f"batch_size must be >= 1, got {batch_size}")
+    dev = resolve_device(device)
+    model = model.to(dev).eval()
+    policy = ControlPolicy(np.asarray(loss_weights, dtype=np.float64), gains=gains)
+    n = len(dataset)
+    waypoints, steering, throttle = np.zeros((n, 3, 2)), np.zeros(n), np.zeros(n)
+    previous = None
+    loader = DataLoader(dataset, batch_size=batch_size, shuffle=False)
+    with torch.inference_mode():
+        for batch in tqdm(loader, desc="evaluating", disable=not progress, leave=False):
+            b = {k: v.to(dev) for k, v in batch.items()}
+            out = model(b.get("front"), b.get("bev"), b["rp1"], b["rp2"], b["wheels"], b["command"])
+            wps, sts, ths = (t.double().cpu().numpy() for t in (out.waypoints, out.steering, out.throttle))
+            for j, index in enumerate(batch["index"].tolist()):
+                recording = dataset.samples[index].recording
+                if recording != previous:
+                    policy.reset()
+                    previous = recording
+                action = policy.act(wps[j], float(sts[j]), float(ths[j]), dataset.wheels[index])
+                waypoints[index], steering[index], throttle[index] = wps[j], action.steering, action.throttle
+    errors = frame_errors(
+        waypoints, dataset.waypoints, steering, dataset.steering, throttle, dataset.throttle
+    )
+    runs, conditions = summarize(errors, [s.recording.condition for s in dataset.samples])
+    recordings = [Score(f"{rec.condition}/{rec.route}", sl.stop - sl.start, 1,
+                        dict(zip(METRICS, errors[sl].mean(axis=0))), dict.fromkeys(METRICS, 0.0))
+                  for rec, sl in dataset.recording_slices()]
+    cfg = model.config
+    return EvaluationResult(
+        model_name, cfg.inputs, cfg.views, conditions, runs, recordings, errors, steering, throttle, waypoints
+    )
+
+
+def evaluate_checkpoint(checkpoint: str | Path | Checkpoint, data_root: str | Path, split: str = "test",
+                        device: str = "cpu", batch_size: int = 1, gains: str = "paper",
+                        cache_dir: str | Path | None = None, progress: bool = True) -> EvaluationResult:
+    """Offline test of a training checkpoint on a dataset in the published layout (paper Table 3).
+
+    The checkpoint alone sets the network, its input set and views, the projection config and the loss
+    weights that blend MLP and PID outputs.
+
+    Parameters
+    ----------
+    checkpoint : str, Path or Checkpoint
+        A ``best.pt``/``last.pt`` of :func:`ipclab.train.train`, or one already loaded.
+    data_root : str or Path
+        Dataset root in the published layout.
+    split : {"test", "val", "train"}
+        Which recordings to replay (the paper's offline test uses ``test``).
+    device, batch_size, gains, progress
+        As for :func:`evaluate_model`.
+    cache_dir : str or Path, optional
+        Projection cache folder; ``<data_root>/.ipclab_cache`` when None.
+
+    Returns
+    -------
+    EvaluationResult
+    """
+    ck = checkpoint if isinstance(checkpoint, Checkpoint) else load_checkpoint(checkpoint, device)
+    dataset = DrivingDataset(data_root, split, inputs=ck.config.inputs, views=ck.config.views,
+                             projection=ck.projection, cache_dir=cache_dir, progress=progress)
+    name = f"DeepIPCv2 (ipclab, {ck.train_config.preset}, epoch {ck.epoch})"
+    return evaluate_model(ck.model, ck.loss_weights, dataset, gains=gains, device=device,
+                          batch_size=batch_size, model_name=name, progress=progress)

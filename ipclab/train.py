@@ -1,0 +1,463 @@
+"""Multi-task training of DeepIPCv2 with MGN (paper Sec. III-D and Eq. 8; SPEC section 8).
+
+The loss is L_MTL = a0 L_WP + a1 L_ST + a2 L_TH (Eq. 8), each an L1 loss (Eq. 13-14), with the weights a_i
+set by MGN (:class:`ipclab.mgn.MGN`) at the model's shared layer (the fusion 1x1 conv). The optimiser is
+AdamW (lr 1e-4, decoupled weight decay 1e-3) at batch 10; the learning rate halves when the validation
+L_MTL has not improved for 5 epochs (4 in the reference code: ``schedule="reference"``), and training stops
+after 30 epochs without improvement. The validation L_MTL is Eq. 8 on the validation set with the weights
+at the end of the epoch; it drives the schedule, early stopping and ``best.pt``. The schedule is torch's
+``ReduceLROnPlateau(patience=5)``: the rate halves on the 6th epoch in a row that does not beat the best by
+its relative threshold of 1e-4 (the paper's "not dropping in 5 epochs in a row" allows both readings).
+
+Every epoch ends with ``last.pt`` (and ``best.pt`` when the validation L_MTL is the lowest so far), written
+atomically, holding everything needed to rebuild the model (its config) and to resume bit for bit (optimiser,
+scheduler, MGN and RNG states); ``log.csv`` is rewritten from the history stored in the checkpoint, so the two
+never disagree. A run killed mid-epoch resumes from ``last.pt`` and repeats only that epoch. The shuffling
+of epoch e is seeded by (seed, e) alone, which is what makes a resumed run equal an uninterrupted one.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import math
+import random
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch.utils.data import DataLoader
+from tqdm.auto import tqdm
+
+import ipclab
+from ipclab._atomic import atomic_write
+from ipclab.dataset import VIEWS, DrivingDataset
+from ipclab.mgn import MGN, multitask_losses
+from ipclab.model import DeepIPCv2, DeepIPCv2Config
+from ipclab.projection import INPUT_SETS, ProjectionConfig
+
+PLATEAU_PATIENCE = {"paper": 5, "reference": 4}  # [epochs] without val improvement before the lr halves
+PRESETS = ("lite", "paper")
+PROJECTIONS = ("paper", "reference")  # ProjectionConfig() (BEV from y = 0) or .reference() (from 1.25 m)
+TASKS = ("wp", "st", "th")  # waypoints, steering, throttle: the order of the loss weights a0, a1, a2
+LAST, BEST, LOG = "last.pt", "best.pt", "log.csv"
+CHECKPOINT_FORMAT = "ipclab.deepipcv2"
+CHECKPOINT_VERSION = 1
+LOG_COLUMNS = ("epoch", *(f"train_{t}" for t in TASKS), "train_total", *(f"val_{t}" for t in TASKS),
+               "val_total", "val_metric", "lr", *(f"a_{t}" for t in TASKS), "epoch_time_s")
+_RESUMABLE_CHANGES = ("max_epochs", "device", "num_workers")  # may differ between a run and its resume
+
+
+@dataclass
+class TrainConfig:
+    """Options of one training run; the defaults are the paper's (Sec. III-D) except the network preset."""
+
+    inputs: str = "seg"  # projection channels: the paper's best variant
+    views: str = "both"  # front + BEV, the paper's best (Table 4)
+    preset: str = "lite"  # network size: "paper" is SPEC 7; "lite" trains on a laptop CPU
+    projection: str = "paper"  # see PROJECTIONS
+    batch_size: int = 10  # paper
+    max_epochs: int = 300  # a cap; early stopping usually ends the run first
+    lr: float = 1e-4  # AdamW initial learning rate (paper)
+    weight_decay: float = 1e-3  # AdamW decoupled weight decay (paper)
+    lr_factor: float = 0.5  # the lr halves on a plateau (paper)
+    schedule: str = "paper"  # plateau patience preset, see PLATEAU_PATIENCE
+    early_stop_patience: int = 30  # [epochs] without val improvement before stopping (paper)
+    mgn_alpha: float = 1.5  # MGN restoring-force exponent (SPEC 8)
+    mgn_lr: float | None = None  # learning rate of the loss weights; None = ipclab.mgn's default
+    seed: int = 0
+    device: str = "cpu"  # "cpu", "cuda", "cuda:N" or "mps"
+    num_workers: int = 0  # DataLoader worker processes
+
+    def __post_init__(self) -> None:
+        for name, options in (("inputs", INPUT_SETS), ("views", VIEWS), ("preset", PRESETS),
+                              ("projection", PROJECTIONS), ("schedule", tuple(PLATEAU_PATIENCE))):
+            if getattr(self, name) not in options:
+                raise ValueError(f"{name} must be one of {options}, got {getattr(self, name)!r}")
+        for name in ("batch_size", "max_epochs", "early_stop_patience"):
+            if not isinstance(getattr(self, name), int) or getattr(self, name) < 1:
+                raise ValueError(f"{name} must be an integer >= 1, got {getattr(self, name)!r}")
+        if not isinstance(self.num_workers, int) or self.num_workers < 0:
+            raise ValueError(f"num_workers must be an integer >= 0, got {self.num_workers!r}")
+        for name in ("lr", "weight_decay", "lr_factor", "mgn_alpha"):
+            if not (math.isfinite(getattr(self, name)) and getattr(self, name) >= 0):
+                raise ValueError(f"{name} must be a finite number >= 0, got {getattr(self, name)!r}")
+        if not 0 < self.lr_factor < 1:
+            raise ValueError(f"lr_factor must be in (0, 1), got {self.lr_factor}")
+
+    @property
+    def lr_patience(self) -> int:
+        """Epochs without validation improvement before the learning rate is multiplied by ``lr_factor``."""
+        return PLATEAU_PATIENCE[self.schedule]
+
+    def model_config(self) -> DeepIPCv2Config:
+        """The network this run trains (:meth:`DeepIPCv2Config.lite` or ``.paper``)."""
+        return getattr(DeepIPCv2Config, self.preset)(inputs=self.inputs, views=self.views)
+
+    def projection_config(self) -> ProjectionConfig:
+        return ProjectionConfig() if self.projection == "paper" else ProjectionConfig.reference()
+
+    def to_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+    @classmethod
+    def from_dict(cls, data: dict) -> TrainConfig:
+        names = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(data) - names)
+        if unknown:
+            raise ValueError(f"unknown TrainConfig keys {unknown}; expected some of {sorted(names)}")
+        return cls(**data)
+
+
+@dataclass
+class Checkpoint:
+    """A loaded checkpoint: the rebuilt model (eval mode) and what was saved with it."""
+
+    model: DeepIPCv2
+    config: DeepIPCv2Config
+    loss_weights: np.ndarray  # (3,) MGN weights a0 (waypoints), a1 (steering), a2 (throttle)
+    epoch: int  # completed epochs
+    train_config: TrainConfig
+    projection: ProjectionConfig
+    history: list[dict]
+    best_val: float
+    path: Path
+    state: dict = field(repr=False)  # the raw saved mapping (optimizer, scheduler, MGN and RNG states)
+
+
+@dataclass
+class TrainResult:
+    """What :func:`train` returns."""
+
+    out_dir: Path
+    epochs: int  # completed epochs, including those of earlier sessions of a resumed run
+    best_epoch: int
+    best_val: float  # lowest validation L_MTL
+    stopped_early: bool
+    history: list[dict]
+
+
+def resolve_device(name: str) -> torch.device:
+    """A torch device for ``"cpu"``, ``"cuda"``/``"cuda:N"`` or ``"mps"``, checked to be available."""
+    if name == "cpu":
+        return torch.device("cpu")
+    if name == "cuda" or name.startswith("cuda:"):
+        if not torch.cuda.is_available():
+            raise ValueError(
+                f"device {name!r} asked for, but this torch ({torch.__version__}) sees no CUDA GPU"
+            )
+        return torch.device(name)
+    if name == "mps":
+        if not torch.backends.mps.is_available():
+            raise ValueError("device 'mps' asked for, but torch.backends.mps.is_available() is False")
+        return torch.device("mps")
+    raise ValueError(f"device must be 'cpu', 'cuda', 'cuda:N' or 'mps', got {name!r}")
+
+
+def seed_everything(seed: int) -> None:
+    """Seed Python, numpy and torch (all devices) and ask cuDNN for deterministic kernels."""
+    random.seed(seed)
+    np.random.seed(seed % 2**32)  # noqa: NPY002 (the legacy global RNG, for code that still uses it)
+    torch.manual_seed(seed)
+    torch.backends.cudnn.deterministic = True
+    torch.backends.cudnn.benchmark = False
+
+
+def _rng_state() -> dict:
+    name, keys, pos, has_gauss, gauss = np.random.get_state()  # noqa: NPY002
+    numpy_state = {"name": name, "keys": torch.from_numpy(keys.astype(np.int64)), "pos": int(pos),
+                   "has_gauss": int(has_gauss), "gauss": float(gauss)}  # plain: weights_only
+    state = {"python": random.getstate(), "torch": torch.get_rng_state(), "numpy": numpy_state}
+    if torch.cuda.is_available():
+        state["cuda"] = torch.cuda.get_rng_state_all()
+    return state
+
+
+def _set_rng_state(state: dict) -> None:
+    random.setstate(_tuples(state["python"]))
+    torch.set_rng_state(state["torch"])
+    n = state["numpy"]
+    keys = n["keys"].numpy().astype(np.uint32)
+    np.random.set_state((n["name"], keys, n["pos"], n["has_gauss"], n["gauss"]))  # noqa: NPY002
+    if "cuda" in state and torch.cuda.is_available():
+        torch.cuda.set_rng_state_all(state["cuda"])
+
+
+def _tuples(x):
+    return tuple(_tuples(v) for v in x) if isinstance(x, (list, tuple)) else x
+
+
+def save_checkpoint(path: str | Path, state: dict) -> None:
+    """Write a checkpoint mapping atomically (a crash leaves the previous file intact)."""
+    with atomic_write(path) as f:
+        torch.save(state, f)
+
+
+def load_checkpoint(path: str | Path, device: str = "cpu") -> Checkpoint:
+    """Load a training checkpoint and rebuild its model from the stored config alone.
+
+    Uses ``torch.load(..., weights_only=True)``: checkpoints hold only tensors and plain Python values.
+
+    Raises
+    ------
+    FileNotFoundError
+        If ``path`` does not exist.
+    ValueError
+        If the file is not a readable ipclab checkpoint (truncated, corrupt, foreign or missing keys).
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"checkpoint not found: {path}")
+    try:
+        state = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as exc:  # truncated zip, foreign pickle, ...: all mean "not a checkpoint"
+        reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise ValueError(f"{path}: not a readable ipclab checkpoint ({reason[:200]})") from exc
+    if not isinstance(state, dict) or state.get("format") != CHECKPOINT_FORMAT:
+        raise ValueError(
+            f"{path}: not an ipclab DeepIPCv2 checkpoint (expected format {CHECKPOINT_FORMAT!r})"
+        )
+    if state.get("version", 0) > CHECKPOINT_VERSION:
+        raise ValueError(f"{path}: checkpoint version {state['version']} is newer than this ipclab reads")
+    required = ("model_config", "model_state", "loss_weights", "epoch", "train_config", "projection_config",
+                "history", "best_val")
+    missing = [k for k in required if k not in state]
+    if missing:
+        raise ValueError(f"{path}: checkpoint lacks keys {missing}")
+    config = DeepIPCv2Config.from_dict(state["model_config"])
+    model = DeepIPCv2(config)
+    try:
+        model.load_state_dict(state["model_state"])
+    except RuntimeError as exc:
+        raise ValueError(
+            f"{path}: weights do not fit the stored model config ({str(exc).splitlines()[0]})"
+        ) from exc
+    model.to(resolve_device(device)).eval()
+    weights = np.asarray(state["loss_weights"], dtype=np.float64)
+    if weights.shape != (3,) or not np.all(np.isfinite(weights)):
+        raise ValueError(f"{path}: loss_weights must be 3 finite numbers, got {state['loss_weights']!r}")
+    return Checkpoint(model, config, weights, int(state["epoch"]),
+                      TrainConfig.from_dict(state["train_config"]),
+                      ProjectionConfig(**state["projection_config"]), list(state["history"]),
+                      float(state["best_val"]), path, state)
+
+
+def read_log(run_dir: str | Path) -> dict[str, np.ndarray]:
+    """Read a run's ``log.csv`` into one float array per column (see :data:`LOG_COLUMNS`)."""
+    path = Path(run_dir) / LOG if Path(run_dir).is_dir() else Path(run_dir)
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        raise ValueError(f"{path}: the training log has no epochs yet")
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+def _seed_worker(worker_id: int) -> None:
+    seed = torch.initial_seed() % 2**32
+    np.random.seed(seed)  # noqa: NPY002
+    random.seed(seed)
+
+
+class Trainer:
+    """One training run: datasets, model, AdamW, plateau scheduler, MGN, checkpoints and the CSV log.
+
+    Parameters
+    ----------
+    data_root : str or Path
+        Dataset in the published layout (``train_routes/`` and ``val_routes/`` are used).
+    out_dir : str or Path
+        Run folder for ``last.pt``, ``best.pt`` and ``log.csv``.
+    config : TrainConfig
+    progress : bool
+        Show tqdm bars (projection cache build, each epoch).
+    cache_dir : str or Path, optional
+        Projection cache folder (:class:`ipclab.dataset.DrivingDataset`); ``<data_root>/.ipclab_cache``
+        when None.
+    """
+
+    def __init__(self, data_root: str | Path, out_dir: str | Path, config: TrainConfig, progress: bool = True,
+                 cache_dir: str | Path | None = None) -> None:
+        self.config, self.out_dir, self.progress = config, Path(out_dir), progress
+        self.device = resolve_device(config.device)
+        seed_everything(config.seed)
+        projection = config.projection_config()
+        kw = dict(inputs=config.inputs, views=config.views, projection=projection, cache_dir=cache_dir,
+                  progress=progress)
+        self.train_data = DrivingDataset(data_root, "train", **kw)
+        self.val_data = DrivingDataset(data_root, "val", **kw)
+        self.projection = projection
+        self.model = DeepIPCv2(config.model_config(), seed=config.seed).to(self.device)
+        self.optimizer = torch.optim.AdamW(
+            self.model.parameters(), lr=config.lr, weight_decay=config.weight_decay
+        )
+        self.scheduler = torch.optim.lr_scheduler.ReduceLROnPlateau(
+            self.optimizer, mode="min", factor=config.lr_factor, patience=config.lr_patience
+        )
+        mgn_kw = {} if config.mgn_lr is None else {"lr": config.mgn_lr}
+        self.mgn = MGN(num_tasks=len(TASKS), alpha=config.mgn_alpha, **mgn_kw)
+        self.epoch, self.best_val, self.best_epoch, self.bad_epochs = 0, math.inf, 0, 0
+        self.stopped_early, self.history = False, []
+
+    # ----------------------------------------------------------------------------------- state
+    def state_dict(self) -> dict:
+        return {"format": CHECKPOINT_FORMAT, "version": CHECKPOINT_VERSION,
+                "ipclab_version": ipclab.__version__, "model_config": self.model.to_dict(),
+                "model_state": self.model.state_dict(), "optimizer_state": self.optimizer.state_dict(),
+                "scheduler_state": self.scheduler.state_dict(), "mgn_state": self.mgn.state_dict(),
+                "loss_weights": self.loss_weights.tolist(), "epoch": self.epoch,
+                "train_config": self.config.to_dict(),
+                "projection_config": dataclasses.asdict(self.projection), "rng": _rng_state(),
+                "history": self.history, "best_val": self.best_val, "best_epoch": self.best_epoch,
+                "bad_epochs": self.bad_epochs, "stopped_early": self.stopped_early}
+
+    def load_state_dict(self, state: dict) -> None:
+        self.model.load_state_dict(state["model_state"])
+        self.optimizer.load_state_dict(state["optimizer_state"])
+        self.scheduler.load_state_dict(state["scheduler_state"])
+        self.mgn.load_state_dict(state["mgn_state"])
+        self.epoch, self.history = int(state["epoch"]), list(state["history"])
+        self.best_val, self.best_epoch = float(state["best_val"]), int(state["best_epoch"])
+        self.bad_epochs, self.stopped_early = int(state["bad_epochs"]), bool(state["stopped_early"])
+        _set_rng_state(state["rng"])
+
+    @property
+    def loss_weights(self) -> np.ndarray:
+        """Current MGN loss weights (a0, a1, a2), shape (3,)."""
+        return self.mgn.weights.detach().cpu().double().numpy().copy()
+
+    # ----------------------------------------------------------------------------------- epochs
+    def _loader(self, dataset: DrivingDataset, shuffle: bool) -> DataLoader:
+        generator = torch.Generator().manual_seed(self.config.seed * 100_003 + self.epoch)
+        return DataLoader(dataset, batch_size=self.config.batch_size, shuffle=shuffle, generator=generator,
+                          num_workers=self.config.num_workers, worker_init_fn=_seed_worker,
+                          pin_memory=self.device.type == "cuda")
+
+    def _forward(self, batch: dict) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        batch = {k: v.to(self.device, non_blocking=True) for k, v in batch.items()}
+        out = self.model(batch.get("front"), batch.get("bev"), batch["rp1"], batch["rp2"], batch["wheels"],
+                         batch["command"])
+        return multitask_losses(out, batch)
+
+    def train_epoch(self) -> tuple[np.ndarray, float]:
+        """One pass over the training set with MGN; returns mean task losses (3,) and mean weighted L_MTL."""
+        self.model.train()
+        self.mgn.start_epoch()
+        sums, total, n = np.zeros(3), 0.0, 0
+        bar = tqdm(self._loader(self.train_data, shuffle=True),
+                   desc=f"epoch {self.epoch}/{self.config.max_epochs}", disable=not self.progress,
+                   leave=False)
+        for batch in bar:
+            losses = self._forward(batch)
+            self.optimizer.zero_grad(set_to_none=True)
+            weighted = self.mgn.backward(losses, self.model.shared_layer)  # a.L into the model, then MGN on a
+            self.optimizer.step()
+            values = np.array([float(v.detach()) for v in losses])
+            b = int(batch["index"].shape[0])
+            sums, total, n = sums + values * b, total + weighted * b, n + b
+            bar.set_postfix(loss=f"{total / n:.4f}")
+        return sums / n, total / n
+
+    @torch.no_grad()
+    def validate(self) -> np.ndarray:
+        """Mean task losses (3,) over the validation set, the network's own outputs (no PID blending)."""
+        self.model.eval()
+        sums, n = np.zeros(3), 0
+        for batch in self._loader(self.val_data, shuffle=False):
+            b = int(batch["index"].shape[0])
+            sums, n = sums + np.array([float(v) for v in self._forward(batch)]) * b, n + b
+        return sums / n
+
+    def fit(self) -> TrainResult:
+        """Train until early stopping or ``max_epochs``, checkpointing and logging after every epoch."""
+        cfg = self.config
+        while self.epoch < cfg.max_epochs and not self.stopped_early:
+            self.epoch += 1
+            start = time.perf_counter()
+            lr = self.optimizer.param_groups[0]["lr"]
+            train_losses, train_total = self.train_epoch()
+            val_losses = self.validate()
+            weights = self.loss_weights
+            val_total = float(weights @ val_losses)  # the validation L_MTL of Eq. 8 with the current weights
+            self.scheduler.step(val_total)
+            improved = val_total < self.best_val
+            if improved:
+                self.best_val, self.best_epoch, self.bad_epochs = val_total, self.epoch, 0
+            else:
+                self.bad_epochs += 1
+            self.stopped_early = self.bad_epochs >= cfg.early_stop_patience
+            row = {"epoch": self.epoch, **{f"train_{t}": float(v) for t, v in zip(TASKS, train_losses)},
+                   "train_total": train_total, **{f"val_{t}": float(v) for t, v in zip(TASKS, val_losses)},
+                   "val_total": val_total, "val_metric": float(val_losses.sum()), "lr": lr,
+                   **{f"a_{t}": float(v) for t, v in zip(TASKS, weights)},
+                   "epoch_time_s": time.perf_counter() - start}
+            self.history.append(row)
+            state = self.state_dict()
+            save_checkpoint(self.out_dir / LAST, state)
+            if improved:
+                save_checkpoint(self.out_dir / BEST, state)
+            self._write_log()
+        return TrainResult(
+            self.out_dir, self.epoch, self.best_epoch, self.best_val, self.stopped_early, list(self.history)
+        )
+
+    def _write_log(self) -> None:
+        with atomic_write(self.out_dir / LOG, "w") as f:
+            writer = csv.DictWriter(f, fieldnames=LOG_COLUMNS, lineterminator="\n")
+            writer.writeheader()
+            for row in self.history:
+                writer.writerow({k: (f"{v:.8g}" if isinstance(v, float) else v) for k, v in row.items()})
+
+
+def train(data_root: str | Path, out_dir: str | Path, config: TrainConfig | None = None, resume: bool = False,
+          progress: bool = True, cache_dir: str | Path | None = None) -> TrainResult:
+    """Train DeepIPCv2 on a dataset in the published layout (paper Sec. III-D).
+
+    Parameters
+    ----------
+    data_root : str or Path
+        Dataset root (``train_routes/``, ``val_routes/``).
+    out_dir : str or Path
+        Run folder. A fresh run refuses a folder that already holds ``last.pt``.
+    config : TrainConfig, optional
+        Options; defaults to ``TrainConfig()``. When resuming, ``None`` takes the run's own config, and a
+        given one may differ from it only in ``max_epochs``, ``device`` and ``num_workers``.
+    resume : bool
+        Continue from ``out_dir/last.pt`` (the epoch in progress when a run was killed is repeated).
+    progress : bool
+        Show tqdm bars.
+    cache_dir : str or Path, optional
+        Projection cache folder; ``<data_root>/.ipclab_cache`` when None.
+
+    Returns
+    -------
+    TrainResult
+    """
+    out_dir = Path(out_dir)
+    last = out_dir / LAST
+    if not resume:
+        if last.exists():
+            raise ValueError(
+                f"{out_dir} already holds a run ({LAST}); pass resume=True (--resume) to continue "
+                "it or choose another output folder"
+            )
+        trainer = Trainer(data_root, out_dir, config or TrainConfig(), progress, cache_dir)
+        return trainer.fit()
+    if not last.is_file():
+        raise FileNotFoundError(f"nothing to resume: {last} does not exist")
+    saved = load_checkpoint(last).state
+    run_config = TrainConfig.from_dict(saved["train_config"])
+    if config is not None:
+        differ = [
+            f.name
+            for f in dataclasses.fields(TrainConfig)
+            if f.name not in _RESUMABLE_CHANGES and getattr(config, f.name) != getattr(run_config, f.name)
+        ]
+        if differ:
+            raise ValueError(f"cannot resume {out_dir} with different {differ}: the run was started with "
+                             + ", ".join(f"{k}={getattr(run_config, k)!r}" for k in differ))
+        run_config = dataclasses.replace(run_config, **{k: getattr(config, k) for k in _RESUMABLE_CHANGES})
+    trainer = Trainer(data_root, out_dir, run_config, progress, cache_dir)
+    trainer.load_state_dict(saved)
+    return trainer.fit()

@@ -1,0 +1,52 @@
+"""Shared fixtures: a tiny synthetic data set in the published layout and a tiny trained checkpoint.
+
+``synthetic_root`` is written once per session by :func:`ipclab.dataset.write_synthetic_dataset` (through
+ipclab.layout and ipclab.io): 2 train, 1 val and 3 test recordings of 20 frames (8 samples each once the
+last 12 frames are skipped), 800 ground points a scan. ``trained_run`` trains the lite preset on it for two
+epochs through ``ipclab train`` and gives the run folder (``last.pt``, ``best.pt``, ``log.csv``).
+Tests that modify files must use ``synthetic_copy``, a private copy.
+"""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import pytest
+import torch
+
+SYNTH_FRAMES = 20  # frames per synthetic recording (8 samples after the 12 skipped at the end)
+SYNTH_POINTS = 800  # ground points per synthetic scan: enough to fill the views, cheap to project
+TRAIN_EPOCHS = 2
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _one_thread():
+    torch.set_num_threads(1)
+
+
+@pytest.fixture(scope="session")
+def synthetic_root(tmp_path_factory) -> Path:
+    from ipclab.dataset import write_synthetic_dataset
+
+    root = tmp_path_factory.mktemp("synthetic") / "data"
+    write_synthetic_dataset(root, n_frames=SYNTH_FRAMES, points=SYNTH_POINTS, seed=0)
+    return root
+
+
+@pytest.fixture
+def synthetic_copy(synthetic_root, tmp_path) -> Path:
+    dst = tmp_path / "data"
+    shutil.copytree(synthetic_root, dst, ignore=shutil.ignore_patterns(".ipclab_cache"))
+    return dst
+
+
+@pytest.fixture(scope="session")
+def trained_run(synthetic_root, tmp_path_factory) -> Path:
+    from ipclab import cli
+
+    out = tmp_path_factory.mktemp("run") / "lite"
+    rc = cli.main(["train", "--data", str(synthetic_root), "--out", str(out), "--preset", "lite",
+                   "--epochs", str(TRAIN_EPOCHS), "--seed", "0", "--quiet"])
+    assert rc == 0, "ipclab train failed on the synthetic data set"
+    return out
