@@ -1,0 +1,90 @@
+"""``ipclab reproduce``: the paper's offline study (Tables 1, 3, 4) from bundled checkpoints, or from nothing.
+
+::
+
+    ipclab reproduce                                  # bundled checkpoints/ on data_samples/campus_test
+    ipclab reproduce --checkpoints runs/mine --data data/campus --out reports/mine
+    ipclab reproduce --from-scratch                   # simulate campus, train five variants, evaluate
+    ipclab reproduce --from-scratch --data /data/deepipcv2 --epochs 30 --device cuda   # the paper's data
+
+Prints per condition the Table 3 and Table 4 analogues beside the paper's numbers, the orderings of the
+variants (here and in the paper), and the Table 1 parameter counts; writes the report folder (tables as
+markdown and CSV, figures, ``versions.json``, ``README.md``). ``--from-scratch`` resumes where it stopped.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shlex
+import sys
+from pathlib import Path
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``reproduce`` subcommand to the ``ipclab`` parser."""
+    from ipclab import reproduce as r
+    from ipclab.sim.presets import PRESETS
+
+    p = subparsers.add_parser(
+        "reproduce",
+        help="re-run the paper's offline study (Tables 1, 3, 4) and write a report",
+        description="Re-run " + __doc__.splitlines()[0].split(": ", 1)[1],
+        epilog="Defaults without --from-scratch: --checkpoints checkpoints --data data_samples/campus_test "
+        f"--out {r.DEFAULT_OUT}; with it: --data {r.SCRATCH_DATA} --checkpoints {r.SCRATCH_CHECKPOINTS} "
+        f"--out {r.SCRATCH_OUT}.",
+    )
+    p.add_argument("--checkpoints", type=Path, help="folder with one subfolder per variant holding best.pt")
+    p.add_argument("--data", type=Path, help="data set root in the published layout")
+    p.add_argument("--out", type=Path, help="report folder")
+    p.add_argument("--variants", nargs="+", metavar="NAME",
+                   help=f"variant folders to evaluate (default: {' '.join(r.VARIANTS)})")
+    p.add_argument("--split", default="test", choices=("train", "val", "test"), help="default test")
+    p.add_argument("--device", default="cpu", help="cpu, cuda, cuda:N or mps (default cpu)")
+    p.add_argument("--batch-size", type=int, default=1,
+                   help="frames per network call (default 1, the paper's; the PID always steps in order)")
+    p.add_argument("--gains", default="paper", help="PID gain preset of the policy (default paper)")
+    p.add_argument("--frames", type=int, default=3, metavar="N",
+                   help="frames per condition drawn over the BEV (default 3)")
+    p.add_argument("--cache-dir", type=Path, help="projection cache folder (default <DATA>/.ipclab_cache)")
+    p.add_argument("--recompute", action="store_true", help="ignore the cached evaluations in <OUT>/.cache")
+    p.add_argument("--threads", type=int, metavar="N",
+                   help="torch CPU threads (default torch's; 1 is often faster on a busy machine)")
+    g = p.add_argument_group("--from-scratch", "simulate, train and evaluate; resumes an interrupted run")
+    g.add_argument("--from-scratch", action="store_true", help="make data and checkpoints first")
+    g.add_argument("--preset", default=r.SCRATCH_PRESET, choices=tuple(PRESETS),
+                   help=f"simulator preset (default {r.SCRATCH_PRESET})")
+    g.add_argument("--seed", type=int, default=0, help="simulation and training seed (default 0)")
+    g.add_argument("--epochs", type=int, default=r.SCRATCH_EPOCHS,
+                   help=f"epoch cap per variant (default {r.SCRATCH_EPOCHS}; early stopping may end sooner)")
+    g.add_argument("--network", default=r.SCRATCH_NETWORK, choices=("lite", "paper"),
+                   help=f"network preset to train (default {r.SCRATCH_NETWORK})")
+    p.add_argument("--quiet", action="store_true", help="no progress bars")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Evaluate (and with --from-scratch first make) the checkpoints; print the summary; write the report."""
+    from ipclab import reproduce as r
+    from ipclab.report import summary_text
+
+    if args.batch_size < 1 or args.frames < 0 or args.seed < 0 or (args.threads or 1) < 1:
+        raise ValueError(f"--batch-size and --threads must be >= 1, --frames and --seed >= 0, got "
+                         f"{args.batch_size}, {args.threads}, {args.frames} and {args.seed}")
+    if args.threads:
+        import torch
+
+        torch.set_num_threads(args.threads)
+    command = "ipclab " + shlex.join(sys.argv[1:]) if sys.argv[1:2] == ["reproduce"] else None
+    common = dict(variants=args.variants, split=args.split, device=args.device, batch_size=args.batch_size,
+                  gains=args.gains, cache_dir=args.cache_dir, recompute=args.recompute, frames=args.frames,
+                  command=command, progress=not args.quiet)
+    if args.from_scratch:
+        repro = r.from_scratch(args.data or r.SCRATCH_DATA, args.checkpoints or r.SCRATCH_CHECKPOINTS,
+                               args.out or r.SCRATCH_OUT, preset=args.preset, seed=args.seed,
+                               epochs=args.epochs, network=args.network, **common)
+    else:
+        repro = r.reproduce(args.checkpoints or r.DEFAULT_CHECKPOINTS, args.data or r.DEFAULT_DATA,
+                            args.out or r.DEFAULT_OUT, **common)
+    print(summary_text(repro), end="")
+    print(f"\nreport: {repro.out_dir / 'README.md'} ({len(repro.files)} files)")
+    return 0
