@@ -247,3 +247,17 @@ def test_prepare_data_records_the_simulator_once(tmp_path, synthetic_root):
     shutil.copytree(synthetic_root / "test_routes", partial / "test_routes")
     with pytest.raises(FileNotFoundError, match=r"holds no recordings in \['train_routes', 'val_routes'\]"):
         prepare_data(partial, progress=False)
+
+
+def test_from_scratch_on_the_simulated_tiny_preset(tmp_path):
+    """The whole pipeline as a user runs it: simulate, train the five variants, evaluate, report."""
+    from ipclab.cli import main
+
+    data, runs, out = tmp_path / "data", tmp_path / "runs", tmp_path / "report"
+    code = main(["reproduce", "--from-scratch", "--preset", "tiny", "--epochs", "1", "--threads", "1",
+                 "--data", str(data), "--checkpoints", str(runs), "--out", str(out), "--quiet"])
+    assert code == 0
+    for variant in ("seg_both", "segdep_both", "dep_both", "seg_front", "seg_bev"):
+        assert (runs / variant / "best.pt").is_file()
+        assert "ipclab train" in (runs / variant / "command.txt").read_text()
+    assert any(out.glob("*.md")) and any(out.glob("*.csv")) and any(out.rglob("*.png"))

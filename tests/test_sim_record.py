@@ -52,7 +52,7 @@ def test_tiny_has_the_paper_split_structure_and_passes_check_dataset(tiny):
     assert all(len(r.frames()) == TINY.max_frames for r in recs)
     report = check_dataset(tiny)
     assert report.ok, report.problems
-    assert report.frames == {"train_routes": 36, "val_routes": 36, "test_routes": 36}
+    assert report.frames == {"train_routes": 48, "val_routes": 48, "test_routes": 48}
     assert cli.main(["check-dataset", str(tiny), "--quiet"]) == 0
     size = sum(p.stat().st_size for p in tiny.rglob("*") if p.is_file())
     assert TINY.estimated_bytes() == pytest.approx(size, rel=0.15)
@@ -108,7 +108,7 @@ def test_resume_after_interruption_gives_byte_identical_files(tiny, tmp_path, mo
 
     def interrupted(*args, **kwargs):
         calls["n"] += 1
-        if calls["n"] == 30:  # in the third recording
+        if calls["n"] == 40:  # in the third recording (16 frames each)
             raise KeyboardInterrupt
         return real(*args, **kwargs)
 

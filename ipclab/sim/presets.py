@@ -8,7 +8,7 @@ separate test area whose routes are recorded three times per condition (``noon0.
 ========= =========== ============ ============ ======== =====================================================
 preset    train / val test routes  frames       LiDAR    use
 ========= =========== ============ ============ ======== =====================================================
-tiny      1 / 1       1 (x1)       108          2.0 deg  tests: a few seconds
+tiny      1 / 1       1 (x1)       144          2.0 deg  tests: a few seconds
 samples   0 / 0       1 (x3)       216          1.0 deg  ``data_samples/campus_test`` (bundled, about 34 MB)
 campus    8 / 4       6 (x3)       ~14,600      1.0 deg  the default: a laptop-sized data set, about 2.3 GB
 paper     8 / 4       6 (x3)       ~58,900      0.4 deg  the paper's 19,781 / 9,695 / 29,123 samples, ~23 GB
@@ -138,8 +138,9 @@ def _paper_length(samples: int, recordings: int) -> float:
 
 
 PRESETS: dict[str, Preset] = {
-    "tiny": Preset("tiny", "one train, one val and one test route, 12 frames each; for tests", 1, 1, 1,
-                   route_length=40.0, test_route_length=40.0, test_repeats=1, max_frames=12,
+    "tiny": Preset("tiny", "one train, one val and one test route, 16 frames each (4 with waypoint ground "
+                   "truth); for tests", 1, 1, 1,
+                   route_length=40.0, test_route_length=40.0, test_repeats=1, max_frames=16,
                    azimuth_step_deg=2.0),
     "samples": Preset("samples", "the bundled test split data_samples/campus_test (1 route x 9)", 0, 0, 1,
                       route_length=40.0, test_route_length=40.0, max_frames=24, azimuth_step_deg=1.0,
