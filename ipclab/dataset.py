@@ -46,10 +46,11 @@ from ipclab.layout import (
     read_meta,
     read_route,
 )
+from ipclab.model import VIEWS as MODEL_VIEWS
 from ipclab.projection import INPUT_SETS, ProjectionConfig, project_bev, project_front, project_views
 
 WAYPOINT_OFFSETS = (4, 8, 12)  # frames ahead of the current one: 1, 2, 3 s at the 4 Hz record rate
-VIEWS = ("front", "bev", "both")
+VIEWS = MODEL_VIEWS  # one home: ipclab.model
 CACHE_VERSION = 1  # bump when the cached file format or the index computation changes (so does a release)
 _SPLIT_ALIASES = {"train": "train_routes", "val": "val_routes", "test": "test_routes"}
 

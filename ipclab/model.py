@@ -140,8 +140,9 @@ class DeepIPCv2Config:
         64, heads 64 -> 32 -> 2.
 
         Trainable parameters, both views: seg 184,632; dep 181,896; segdep 184,776 (front or BEV alone:
-        seg 105,824). A training step at batch 10 costs about a 16th to a 20th of the paper preset's on
-        a 2-core CPU (benchmarks/bench_model.py measures it).
+        seg 105,824). Measured CPU time of a training step at batch 10 (forward, MGN backward, AdamW) on
+        one core of the development machine: 0.20 s against the paper preset's 4.46 s, 1/22 (NCHW memory
+        0.32 s against 5.46 s, 1/17); about 50 samples/s. ``benchmarks/bench_model.py`` measures it.
         """
         return cls(inputs=inputs, views=views, channels=(8, 16, 32, 64), kernel_sizes=(3, 3, 3, 3),
                    paddings=(0, 2, 1, 1), convs_per_block=(1, 2, 2, 2), fusion_channels=64, latent_size=64,

@@ -172,8 +172,12 @@ def test_agent_errors(lite_model):
 
 
 def test_agent_from_checkpoint(trained_run):
+    from ipclab.train import load_checkpoint
+
     agent = DrivingAgent.from_checkpoint(trained_run / "best.pt")
-    assert agent.policy.betas == blend_betas(agent.policy.loss_weights)
+    ckpt = load_checkpoint(trained_run / "best.pt")
+    assert agent.policy.betas == blend_betas(ckpt.loss_weights)  # the checkpoint's MGN weights set beta
+    assert agent.config == ckpt.config and agent.projection == ckpt.projection
     agent.set_route(*_route([0.0, 0.0], [12.0, 24.0]))
     points, classes = _scan(2)
     out = agent.step(points, classes, *ORIGIN, 0.0, [4.0, 4.0])
