@@ -227,6 +227,27 @@ def fit_ellipsoid(mag: ArrayLike, field_ut: float = CAMPUS_FIELD_NT * 1e-3) -> M
     return MagCalibration(centre, w)
 
 
+def dipole_field(offset: np.ndarray, moment: np.ndarray) -> np.ndarray:
+    """Field of a point magnetic dipole: B = mu0/(4 pi) (3 (m.u) u - m) / r^3 (textbook magnetostatics).
+
+    Parameters
+    ----------
+    offset : ndarray, shape (..., 3)
+        Field points minus the dipole's position [m] (any frame; the result is in the same frame).
+    moment : ndarray, shape (3,) or (..., 3)
+        Dipole moment m [A m^2].
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        Flux density [uT].
+    """
+    d = np.linalg.norm(offset, axis=-1, keepdims=True)
+    u = offset / d
+    mu = np.sum(u * moment, axis=-1, keepdims=True)
+    return MU0_OVER_4PI * (3.0 * mu * u - moment) / d**3 * 1e6
+
+
 @dataclass(frozen=True, eq=False)
 class DipoleAnomaly:
     """A local magnetic disturbance: the field of a magnetic dipole (a steel structure, a parked car).
@@ -260,9 +281,7 @@ class DipoleAnomaly:
         d = np.linalg.norm(r, axis=-1, keepdims=True)
         if np.any(d < 1e-3):
             raise ValueError("DipoleAnomaly.field: a point coincides with the dipole (the field is singular)")
-        u = r / d
-        mu = np.sum(u * self.moment, axis=-1, keepdims=True)
-        return MU0_OVER_4PI * (3.0 * mu * u - self.moment) / d**3 * 1e6
+        return dipole_field(r, self.moment)
 
 
 class Imu9Axis:

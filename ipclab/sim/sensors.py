@@ -24,7 +24,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from ipclab.ekf import HeadingEKF, heading_to_wit_rpy
-from ipclab.imu import MU0_OVER_4PI, Imu9Axis, ImuConfig, ImuSample, earth_field_enu, fit_ellipsoid
+from ipclab.imu import Imu9Axis, ImuConfig, ImuSample, dipole_field, earth_field_enu, fit_ellipsoid
 from ipclab.vehicle import WHILL_C2, VehicleState, WhillC2, wrap_angle
 
 # ZED-F9P horizontal accuracy (u-blox ZED-F9P data sheet, UBX-17051259): 1.5 m CEP standalone, 1.0 m CEP
@@ -316,11 +316,8 @@ def steel_field(position: np.ndarray, steel_xy: np.ndarray, moment: float = STEE
     keep = (d < STEEL_RANGE) & (d > 0.3)
     if not np.any(keep):
         return np.zeros(3)
-    r, d = r[keep], d[keep, None]
     b = earth_field_enu()
-    m = moment * b / np.linalg.norm(b)
-    u = r / d
-    return (MU0_OVER_4PI * (3.0 * (u @ m)[:, None] * u - m) / d**3 * 1e6).sum(axis=0)
+    return dipole_field(r[keep], moment * b / np.linalg.norm(b)).sum(axis=0)
 
 
 class SensorSuite:
