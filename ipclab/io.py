@@ -18,7 +18,7 @@ import struct
 from dataclasses import dataclass
 from pathlib import Path
 
-import lzf  # pypcd4's LZF codec (python-lzf, installed with pypcd4)
+import lzf  # the LZF codec of pypcd4 (package python-neo-lzf, a declared dependency)
 import numpy as np
 import pypcd4
 
