@@ -30,8 +30,8 @@ import numpy as np
 if TYPE_CHECKING:  # python-control takes seconds to import; only the plant builders need it
     import control as ct
 
-DT = 0.25  # control period of the recorded data and of Algorithm 1 [s] (4 Hz, paper Sec. IV-A)
-CRUISE_SPEED = 1.25  # speed the data set was driven at [m/s] (paper Sec. IV-A)
+DT = 0.25  # control period of the recorded data and of Algorithm 1 [s] (4 Hz, paper Sec. III-B)
+CRUISE_SPEED = 1.25  # speed the data set was driven at [m/s] (paper Sec. III-B)
 AIM_LOOKAHEAD_TIME = 1.5  # aim point = mean of the 1 s and 2 s waypoints (Alg. 1) -> 1.5 s ahead [s]
 
 _GL_NODES, _GL_WEIGHTS = np.polynomial.legendre.leggauss(8)  # quadrature for the transient part of a step

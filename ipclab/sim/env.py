@@ -1,6 +1,6 @@
 """A stepping interface to the simulated campus: ``reset(route, condition, seed)``, then ``step(st, th)``.
 
-One step is one frame of the data set (4 Hz, paper Section IV-A). Within it the joystick command is held
+One step is one frame of the data set (4 Hz, paper Section III-B). Within it the joystick command is held
 while the WHILL (:func:`ipclab.vehicle.step`, the only vehicle model), the IMU, the heading EKF and the
 odometry run at :data:`ipclab.sim.sensors.IMU_RATE`; at the end of the frame the traffic moves, the LiDAR
 scans and the GNSS fixes. The :class:`Observation` holds what the vehicle's sensors report (the inputs of

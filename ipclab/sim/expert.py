@@ -1,4 +1,4 @@
-"""The expert driver whose joystick the data set records (paper Section IV-A: "expert driving records").
+"""The expert driver whose joystick the data set records (paper Section III-B: "expert driving records").
 
 The paper's expert is a person with a joystick who follows GNSS route points 12 m apart (Section III-B),
 keeps to the left lane (Japan), turns at intersections and waits for pedestrians and cars. This one does the

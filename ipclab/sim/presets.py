@@ -1,6 +1,6 @@
 """Recording presets of ``ipclab simulate``: how many routes, how long, which LiDAR resolution.
 
-Every preset keeps the paper's split structure (Section IV-A, Table 2): a train-val area whose routes are
+Every preset keeps the paper's split structure (Section III-B, Table 2): a train-val area whose routes are
 recorded once per condition (noon, evening, night) and split into ``train_routes`` and ``val_routes``, and a
 separate test area whose routes are recorded three times per condition (``noon0..2``, ``evening0..2``,
 ``night0..2``) with different traffic. They differ in size:

@@ -1,4 +1,4 @@
-"""Record driving data in the published DeepIPCv2 layout (SPEC section 9; paper Section IV-A, Table 2).
+"""Record driving data in the published DeepIPCv2 layout (SPEC section 9; paper Section III-B, Table 2).
 
 :func:`simulate` drives every route of a :mod:`preset <ipclab.sim.presets>` with the expert through
 :class:`~ipclab.sim.env.CampusEnv` and writes, through :mod:`ipclab.layout` and :mod:`ipclab.io`::

@@ -1,6 +1,6 @@
 """The simulated vehicle's own sensors: GNSS, wheel encoders, 9-axis IMU with heading EKF, and odometry.
 
-The paper (Section IV-A, Table 1) records, at 4 Hz, a u-blox ZED-F9P GNSS fix, a WitMotion HWT905 9-axis IMU
+The paper (Section III-B, Table 1) records, at 4 Hz, a u-blox ZED-F9P GNSS fix, a WitMotion HWT905 9-axis IMU
 (its EKF heading is the ``wit_EKF_rpy`` of the data set and the theta_ro of Eq. 12), the WHILL's two wheel
 speeds, and the WHILL's "built-in IMU-based odometry", whose future poses are the waypoint ground truth
 (SPEC section 9). This module models each of them from the true vehicle state of :mod:`ipclab.vehicle`:
