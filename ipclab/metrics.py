@@ -1,4 +1,4 @@
-"""Offline evaluation of DeepIPCv2 (paper Sec. III-E and IV-A, Eq. 13-15; SPEC section 8).
+"""Offline evaluation of DeepIPCv2 (paper Sec. III-D and IV-A, Eq. 13-15; SPEC section 8).
 
 The offline test replays expert recordings: batch 1 in record order, so the PID controllers inside
 :class:`ipclab.policy.ControlPolicy` keep their state from frame to frame (reset at each recording's
