@@ -1,4 +1,4 @@
-"""Training samples from the published DeepIPCv2 layout (paper Sec. III-C, SPEC sections 8 and 9).
+"""Training samples from the published DeepIPCv2 layout (paper Sec. III-B, SPEC sections 8 and 9).
 
 One sample per recorded frame, built exactly as the paper describes its data:
 
@@ -90,7 +90,7 @@ def resolve_split(split: str) -> str:
 def waypoint_targets(
     positions: np.ndarray, yaws: np.ndarray, offsets: tuple[int, ...] = WAYPOINT_OFFSETS
 ) -> np.ndarray:
-    """Waypoint ground truth of every frame that has all future poses (paper Sec. III-C).
+    """Waypoint ground truth of every frame that has all future poses (paper Sec. III-B).
 
     Parameters
     ----------

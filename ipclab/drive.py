@@ -1,4 +1,4 @@
-"""Closed-loop drives of the WHILL C2 along a route, and its two PID loops tuned (paper Sec. III-B, Alg. 1).
+"""Closed-loop drives of the WHILL C2 along a route, and its two PID loops tuned (paper Sec. III-A, Alg. 1).
 
 The maths lives in :mod:`ipclab.vehicle` (the unicycle and its plants), :mod:`ipclab.pid` (Algorithm 1's PID
 branch) and :mod:`ipclab.tuning` (Ziegler-Nichols); this module applies them to the WHILL (notebook 04):

@@ -1,4 +1,4 @@
-"""The PID branch of DeepIPCv2's controller (paper Sec. III-B, Algorithm 1; SPEC section 6).
+"""The PID branch of DeepIPCv2's controller (paper Sec. III-A, Algorithm 1; SPEC section 6).
 
 Two PIDs turn predicted waypoints into steering and throttle: a lateral one on the heading error to an aim
 point, a longitudinal one on the speed error. The reference code uses a *window* PID (TransFuser's): it keeps

@@ -1,4 +1,4 @@
-"""The WHILL Model C2 as a differential-drive unicycle (SPEC sections 1 and 5; paper Sec. III-B).
+"""The WHILL Model C2 as a differential-drive unicycle (SPEC sections 1 and 5; paper Sec. III-A).
 
 The paper's controllers "assume the model of the robotic vehicle as a nonholonomic unicycle since it has
 motorised rear wheels and omnidirectional front wheels". This module is the one source of that model for the

@@ -83,7 +83,7 @@ GNSS_MODES = {
     "sbas": GnssMode("3d_sbas", cep=1.0, tau=120.0, white_fraction=0.05),
     "rtk": GnssMode("rtk_fixed", cep=0.011, tau=20.0, white_fraction=0.3),  # 0.01 m + 1 ppm at 1 km
 }
-DEFAULT_GNSS_MODE = "sbas"  # the paper mentions no base station, and calls its GNSS inaccurate (Sec. III-C)
+DEFAULT_GNSS_MODE = "sbas"  # the paper mentions no RTK base station, so no RTK corrections are assumed
 
 
 @dataclass(frozen=True)
