@@ -14,7 +14,7 @@ drives it with a trained model (:class:`ipclab.policy.DrivingAgent`) through the
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -24,9 +24,10 @@ from ipclab.sim.expert import EGO_FRONT, EGO_HALF_WIDTH, Expert, ExpertAction
 from ipclab.sim.geometry import CYLINDER, MATERIAL_COLOR, Primitives, rectangle_corners
 from ipclab.sim.lidar import Lidar, LidarConfig
 from ipclab.sim.sensors import DEFAULT_GNSS_MODE, IMU_RATE, SensorReadings, SensorSuite
+from ipclab.sim.situations import Situation, place_situations
 from ipclab.sim.traffic import Traffic
 from ipclab.sim.world import World
-from ipclab.vehicle import DT, WHILL_C2, VehicleState, WhillC2
+from ipclab.vehicle import DT, WHILL_C2, VehicleState, WhillC2, wrap_angle
 from ipclab.vehicle import step as vehicle_step
 
 EGO_LENGTH = 0.985  # [m] WHILL Model C2 overall length (spec sheet)
@@ -69,6 +70,10 @@ class Observation:
         Within :data:`FINISH_DISTANCE` of the route's end.
     progress : float
         Arc length of the route at the vehicle [m].
+    lateral_offset : float
+        Signed distance of the pose point from the route's lane-centre path [m], positive to the left.
+    heading_error : float
+        Vehicle heading minus the path's heading there [rad], wrapped to [-pi, pi).
     """
 
     frame: int
@@ -83,6 +88,8 @@ class Observation:
     off_road: bool = False
     done: bool = False
     progress: float = 0.0
+    lateral_offset: float = 0.0
+    heading_error: float = 0.0
 
     @property
     def latitude(self) -> float:
@@ -136,7 +143,8 @@ class CampusEnv:
         self.frame = -1
 
     # -- episode -------------------------------------------------------------------------------------------
-    def reset(self, route, condition: str = "noon", seed: int | np.random.SeedSequence = 0) -> Observation:
+    def reset(self, route, condition: str = "noon", seed: int | np.random.SeedSequence = 0,
+              situations: Sequence[Situation] = ()) -> Observation:
         """Place the WHILL, standing, at the start of ``route`` and return the first observation.
 
         Parameters
@@ -147,6 +155,9 @@ class CampusEnv:
             ``noon``, ``evening``, ``night`` or a test recording ``noon0`` .. ``night2`` (traffic density).
         seed : int or SeedSequence
             Seeds traffic, LiDAR noise and sensor noise (independent streams).
+        situations : sequence of Situation
+            Staged encounters along the route ([`ipclab.sim.situations`][ipclab.sim.situations]), added to the
+            traffic.
 
         Returns
         -------
@@ -164,11 +175,15 @@ class CampusEnv:
         self.condition = condition
         self._path = np.asarray(route.xy, dtype=np.float64)
         self._s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(self._path, axis=0).T))])
+        seg = np.diff(self._path, axis=0)
+        self._path_heading = np.arctan2(-seg[:, 0], seg[:, 1])  # heading of segment k -> k + 1
         self._k = 0
         x, y, heading = route.start_pose
         self.state = VehicleState(x, y, heading, 0.0, 0.0, params=self.params)
         self.traffic = Traffic(self.world, condition, seed=int(traffic_seq.generate_state(1)[0]),
                                ego=(x, y, heading))
+        self.situations = tuple(situations)
+        place_situations(self.traffic, route, self.situations)
         self.lidar = Lidar(self.lidar_config, seed=int(lidar_seq.generate_state(1)[0]))
         self.sensors = SensorSuite(self.world.to_gnss, sensor_seq, self.gnss_mode, params=self.params)
         self.sensors.start(self.state, self._steel())
@@ -229,15 +244,72 @@ class CampusEnv:
         cx, cy, h = self.footprint(state)
         return self._collides_static(state) or bool(self.traffic.collides(cx, cy, h, EGO_LENGTH, EGO_WIDTH))
 
+    def predict(self, steering: float, throttle: float, state: VehicleState | None = None) -> VehicleState:
+        """The vehicle one frame after ``state`` (default now) under (steering, throttle), nothing else moved.
+
+        The same vehicle model and substeps as [`step`][ipclab.sim.env.CampusEnv.step], without sensors or
+        traffic: what a safety driver foresees of a command before it takes effect.
+        """
+        s = self.state if state is None else state
+        dt = DT / SUBSTEPS
+        for _ in range(SUBSTEPS):
+            s = vehicle_step(s, float(steering), float(throttle), dt, self.params)
+        return s
+
+    def obstacle_within(self, clearance: float, state: VehicleState | None = None) -> str | None:
+        """What comes within ``clearance`` [m] of the footprint's front and sides, or None.
+
+        The footprint is grown by ``clearance`` on both sides and at the front (not at the back: what
+        follows the vehicle is not in its way). Returns ``"static"`` for a static object whose bottom is
+        below [`EGO_HEIGHT`][ipclab.sim.env.EGO_HEIGHT], an actor's kind (``"car"``, ``"person"``, ...) for a
+        road user.
+        """
+        s = self.state if state is None else state
+        cx, cy, h = self.footprint(s)
+        cx, cy = cx - 0.5 * clearance * math.sin(h), cy + 0.5 * clearance * math.cos(h)
+        length, width = EGO_LENGTH + clearance, EGO_WIDTH + 2 * clearance
+        if self.world.collides(cx, cy, h, length, width, height=EGO_HEIGHT):
+            return "static"
+        for actor in self.traffic.actors:
+            if math.hypot(actor.x - cx, actor.y - cy) > 0.5 * (actor.length + length + width):
+                continue
+            if self.traffic.collides_actor(actor, cx, cy, h, length, width):
+                return actor.kind
+        return None
+
+    def route_offset(self, state: VehicleState | None = None) -> tuple[float, float]:
+        """(lateral offset [m], positive left; heading error [rad]) of ``state`` from the route's path.
+
+        Searched near the vehicle's current progress along the path, so a route that passes a place twice
+        is measured against the stretch being driven.
+        """
+        s = self.state if state is None else state
+        return self._offset(s, self._nearest(s, self._k))
+
+    def _nearest(self, s: VehicleState, k: int) -> int:
+        lo, hi = max(k - 8, 0), min(k + 80, len(self._path))
+        d = np.hypot(self._path[lo:hi, 0] - s.x, self._path[lo:hi, 1] - s.y)
+        return lo + int(np.argmin(d))
+
+    def _offset(self, s: VehicleState, k: int) -> tuple[float, float]:
+        j = min(k, len(self._path_heading) - 1)
+        h = float(self._path_heading[j])
+        dx, dy = s.x - self._path[j, 0], s.y - self._path[j, 1]
+        along = -dx * math.sin(h) + dy * math.cos(h)
+        if j > 0 and along < 0.0:  # behind this segment's start: measure against the previous segment
+            j -= 1
+            h = float(self._path_heading[j])
+            dx, dy = s.x - self._path[j, 0], s.y - self._path[j, 1]
+        lateral = -(dx * math.cos(h) + dy * math.sin(h))  # left normal of heading h is (-cos h, -sin h)
+        return float(lateral), float(wrap_angle(s.heading - h))
+
     def off_road(self, state: VehicleState | None = None) -> bool:
         """Whether any corner of the footprint is on ground other than road (raw label 40)."""
         corners = rectangle_corners(*self.footprint(state), EGO_LENGTH, EGO_WIDTH)
         return not bool(np.all(self.world.on_road(corners[:, 0], corners[:, 1])))
 
     def _progress(self) -> float:
-        lo, hi = max(self._k - 8, 0), min(self._k + 80, len(self._path))
-        d = np.hypot(self._path[lo:hi, 0] - self.state.x, self._path[lo:hi, 1] - self.state.y)
-        self._k = lo + int(np.argmin(d))
+        self._k = self._nearest(self.state, self._k)
         return float(self._s[self._k])
 
     def _observe(self, collision: bool) -> Observation:
@@ -252,9 +324,10 @@ class CampusEnv:
             classes, instances = np.zeros(0, np.int64), np.zeros(0, np.uint32)
         progress = self._progress()
         done = self._s[-1] - progress <= FINISH_DISTANCE
+        lateral, heading_error = self._offset(s, self._k)
         return Observation(self.frame, self.time, points, labels, classes, instances, readings, s,
                            collision=bool(collision), off_road=self.off_road(), done=bool(done),
-                           progress=progress)
+                           progress=progress, lateral_offset=lateral, heading_error=heading_error)
 
 
 def drive_expert(env: CampusEnv, route, condition: str = "noon", seed: int | np.random.SeedSequence = 0,

@@ -12,8 +12,9 @@ Behaviour, kept simple and safe for the ego vehicle (the WHILL):
 - Pedestrians and bicyclists go back and forth along sidewalks (Japanese bicyclists ride there too).
 - Crossing pedestrians wait beside a zebra crossing and start across only while the ego is more than
   :data:`CROSS_CLEARANCE` away; once on the road they keep walking, so the ego has to wait for them. Half of
-  them (:data:`CROSS_EAGER`) step out as soon as the ego comes within :data:`CROSS_EAGER_RANGE`, as people
-  do at a zebra crossing where they have the right of way: that is when the expert has to stop.
+  them (:data:`CROSS_EAGER`) step out as soon as the ego comes within
+  [`CROSS_EAGER_RANGE`][ipclab.sim.traffic.CROSS_EAGER_RANGE], as people do at a zebra crossing where they
+  have the right of way: that is when the expert has to stop.
 
 Shapes and labels of the actors live in :mod:`ipclab.sim.actors` (moving labels while they move).
 """
@@ -113,6 +114,33 @@ class Traffic:
                   materials[int(rng.integers(len(materials)))], len(self.actors) + 1, role, track,
                   v_des=v_des)
         self.actors.append(a)
+        return a
+
+    def add_parked(self, kind: str, x: float, y: float, heading: float) -> Actor:
+        """Add a standing vehicle or object of ``kind`` (a [`SHAPES`][ipclab.sim.actors.SHAPES] key).
+
+        Centred at (x, y) [m], long axis along ``heading`` [rad CCW from north]; it never moves (a stopped
+        truck, a parked car).
+        """
+        if kind not in SHAPES:
+            raise ValueError(f"kind must be one of {sorted(SHAPES)}, got {kind!r}")
+        return self._add(kind, x, y, heading)
+
+    def add_crossing(self, start: np.ndarray, end: np.ndarray, speed: float, eager: bool = True,
+                     wait: float = 1e9) -> Actor:
+        """Add a pedestrian who waits at ``start`` (x, y) [m] and walks to ``end`` at ``speed`` [m/s].
+
+        With ``eager`` the pedestrian steps out as soon as the ego comes within :data:`CROSS_EAGER_RANGE`
+        (and is farther than [`CROSS_CLEARANCE`][ipclab.sim.traffic.CROSS_CLEARANCE]); otherwise after
+        ``wait`` seconds.
+        """
+        track = np.array([start, end], dtype=np.float64)
+        if track.shape != (2, 2) or not np.all(np.isfinite(track)) or not speed > 0:
+            raise ValueError(f"start and end must be finite (x, y) points and speed > 0, got {track}, "
+                             f"{speed}")
+        a = self._add("person", *track[0], 0.0, "crossing", track, float(speed))
+        a.heading = pose_on(track, a.s_track, 0.0)[2]
+        a.wait, a.eager = float(wait), bool(eager)
         return a
 
     def _spawn_car(self, rng, ego_xy, kind) -> None:
@@ -298,6 +326,11 @@ class Traffic:
         if not self.actors:
             return False
         return bool(np.any(footprints(self.actors).overlaps_rectangle(x, y, heading, length, width)))
+
+    def collides_actor(self, actor: Actor, x: float, y: float, heading: float, length: float,
+                       width: float) -> bool:
+        """Whether an oriented rectangle (centre x, y [m]) touches ``actor``'s footprint."""
+        return bool(np.any(footprints([actor]).overlaps_rectangle(x, y, heading, length, width)))
 
     def counts(self) -> dict[str, int]:
         """Number of actors per kind, parked ones as "parked-<kind>"."""
