@@ -44,6 +44,8 @@ BRANCH_BLEND_PID_STEER = "blend throttle, PID steering"  # only the PID's steeri
 BRANCH_MLP = "MLP"  # only the MLP throttle is active: the MLP drives
 BRANCH_PID = "PID"  # only the PID throttle is active: the PID drives
 BRANCH_STOP = "stop"  # neither wants to move
+# Which controller drives (ControlPolicy.mode): Algorithm 1's blend, or one of its halves alone (ablations).
+MODES = ("blend", "mlp", "pid")
 
 
 class Betas(NamedTuple):
@@ -169,11 +171,17 @@ class ControlPolicy:
         See :func:`blend`.
     wheel_radius : float
         r [m] for the measured speed nu.
+    mode : str
+        ``"blend"`` (Algorithm 1), ``"mlp"`` (the command MLP alone) or ``"pid"`` (the waypoint PIDs alone);
+        the PIDs step in every mode, so their memories are the same when the mode changes.
     """
 
     def __init__(self, loss_weights: Any, gains: str | ControllerGains = "paper",
                  threshold: float = THRESHOLD, literal: bool = False,
-                 wheel_radius: float = WHEEL_RADIUS) -> None:
+                 wheel_radius: float = WHEEL_RADIUS, mode: str = "blend") -> None:
+        if mode not in MODES:
+            raise ValueError(f"mode must be one of {MODES}, got {mode!r}")
+        self.mode = mode
         self.betas = blend_betas(loss_weights)
         self.loss_weights = np.asarray(loss_weights, dtype=np.float64).copy()
         self.steer_pid, self.throttle_pid = make_controllers(gains)
@@ -199,8 +207,13 @@ class ControlPolicy:
         """
         pid = waypoints_to_control(waypoints, wheel_speeds, self.steer_pid, self.throttle_pid,
                                    wheel_radius=self.wheel_radius)
-        out = blend(mlp_steering, mlp_throttle, pid.steering, pid.throttle, self.betas, self.threshold,
-                    self.literal)
+        if self.mode == "mlp":
+            out = Blend(float(mlp_steering), float(mlp_throttle), BRANCH_MLP)
+        elif self.mode == "pid":
+            out = Blend(pid.steering, pid.throttle, BRANCH_PID)
+        else:
+            out = blend(mlp_steering, mlp_throttle, pid.steering, pid.throttle, self.betas, self.threshold,
+                        self.literal)
         steering = min(max(out.steering, STEERING_LIMITS[0]), STEERING_LIMITS[1])
         throttle = min(max(out.throttle, THROTTLE_LIMITS[0]), THROTTLE_LIMITS[1])
         return PolicyOutput(steering, throttle, float(mlp_steering), float(mlp_throttle), pid.steering,
@@ -271,10 +284,14 @@ class DrivingAgent:
         Where the network runs ("cpu", "cuda", "mps").
     fuse : bool
         Fold BatchNorm for faster inference.
+    mode : str
+        Which controller drives: ``"blend"`` (Algorithm 1), ``"mlp"`` or ``"pid"``
+        ([`ControlPolicy`][ipclab.policy.ControlPolicy]).
     """
 
     def __init__(self, model: DeepIPCv2, loss_weights: Any, projection: ProjectionConfig | None = None,
-                 gains: str | ControllerGains = "paper", device: str = "cpu", fuse: bool = True) -> None:
+                 gains: str | ControllerGains = "paper", device: str = "cpu", fuse: bool = True,
+                 mode: str = "blend") -> None:
         if not isinstance(model, DeepIPCv2):
             raise TypeError(f"model must be a DeepIPCv2, got {type(model).__name__}")
         self.config = model.config
@@ -287,18 +304,18 @@ class DrivingAgent:
         self.device = torch.device(device)
         network = fuse_for_inference(model) if fuse else model.eval()
         self.model = network.to(self.device)
-        self.policy = ControlPolicy(loss_weights, gains)
+        self.policy = ControlPolicy(loss_weights, gains, mode=mode)
         self.tracker: RouteTracker | None = None
 
     @classmethod
     def from_checkpoint(cls, path: str | Path, gains: str | ControllerGains = "paper", device: str = "cpu",
-                        projection: ProjectionConfig | None = None) -> DrivingAgent:
+                        projection: ProjectionConfig | None = None, mode: str = "blend") -> DrivingAgent:
         """Build an agent from an ``ipclab train`` checkpoint (model, loss weights and projection config)."""
         from ipclab.train import load_checkpoint  # deferred: train imports the data pipeline
 
         ckpt = load_checkpoint(path, device=device)
         return cls(ckpt.model, ckpt.loss_weights, projection if projection is not None else ckpt.projection,
-                   gains=gains, device=device)
+                   gains=gains, device=device, mode=mode)
 
     def set_route(self, lat: Any, lon: Any, reach_radius: float | None = None) -> None:
         """Give the route to follow, (M,) latitudes and longitudes [deg]; restarts the PIDs too."""
