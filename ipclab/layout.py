@@ -222,6 +222,35 @@ def odometry_to_ego(position: np.ndarray, yaw: float, future: np.ndarray) -> np.
     return np.stack([-left, forward], axis=1)
 
 
+SIMULATION_MANIFEST = Path(".ipclab") / "simulation.yml"  # written by ipclab simulate in the data set root
+LABELS_ORACLE = "oracle"  # the lidseg files hold the simulator's exact classes (no segmenter in between)
+
+
+def sensor_settings(root: str | Path) -> dict:
+    """The sensor settings a data set was recorded with, as a plain mapping stored in checkpoints.
+
+    For an ``ipclab simulate`` output (it has ``.ipclab/simulation.yml``): ``source`` ``"ipclab simulate"``,
+    the ``preset`` name, its ``azimuth_step_deg`` (the LiDAR's azimuth step [deg]), the simulation ``seed``
+    and ``labels`` ``"oracle"`` (the recorded lidseg are the simulator's exact classes). For any other data
+    (the paper's own recordings, for example): ``{"source": "external"}``, nothing assumed.
+
+    Raises
+    ------
+    ValueError
+        If the manifest exists but is not readable YAML with a preset mapping.
+    """
+    path = Path(root) / SIMULATION_MANIFEST
+    if not path.is_file():
+        return {"source": "external"}
+    data = _read_yaml(path)
+    preset = data.get("preset") if isinstance(data, dict) else None
+    if not isinstance(preset, dict) or "azimuth_step_deg" not in preset:
+        raise ValueError(f"{path}: expected a simulation manifest with a preset mapping, got {data!r:.80}")
+    return {"source": "ipclab simulate", "preset": str(preset.get("name")),
+            "azimuth_step_deg": float(preset["azimuth_step_deg"]), "seed": int(data.get("seed", 0)),
+            "labels": LABELS_ORACLE}
+
+
 def _read_yaml(path: str | Path):
     path = Path(path)
     try:

@@ -29,6 +29,7 @@ from tqdm.auto import tqdm
 
 import ipclab
 from ipclab._atomic import atomic_write
+from ipclab._hash import sha256_file
 from ipclab.dataset import DrivingDataset, resolve_split
 from ipclab.layout import SPLITS, list_recordings
 from ipclab.metrics import EvaluationResult, Score, evaluate_checkpoint
@@ -92,6 +93,7 @@ class Reproduction:
     out_dir: Path
     settings: dict  # evaluation settings, data fingerprint and environment (versions.json)
     files: list[Path] = field(default_factory=list)
+    online: object = None  # ipclab.online.study.OnlineStudy with --online, the Table 5 analogue
 
 
 # ------------------------------------------------------------------------------------------- checkpoints
@@ -105,15 +107,6 @@ def variant_spec(name: str) -> tuple[str, str]:
             return spec
     raise ValueError(f"unknown variant {name!r}; expected one of {', '.join(VARIANTS)}, optionally with a "
                      "suffix such as seg_both_paper")
-
-
-def sha256_file(path: str | Path) -> str:
-    """Hex SHA-256 of a file's bytes."""
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
 
 
 def read_provenance(folder: str | Path) -> dict | None:
@@ -267,7 +260,8 @@ def reproduce(checkpoints: str | Path = DEFAULT_CHECKPOINTS, data: str | Path = 
               out: str | Path = DEFAULT_OUT, variants: list[str] | None = None, split: str = "test",
               device: str = "cpu", batch_size: int = 1, gains: str = "paper",
               cache_dir: str | Path | None = None, recompute: bool = False, frames: int = 3,
-              command: str | None = None, progress: bool = True) -> Reproduction:
+              command: str | None = None, online: str | None = None, online_seed: int = 0,
+              progress: bool = True) -> Reproduction:
     """Evaluate the variants' checkpoints and write the report (paper Tables 1, 3 and 4).
 
     Parameters
@@ -288,6 +282,12 @@ def reproduce(checkpoints: str | Path = DEFAULT_CHECKPOINTS, data: str | Path = 
         Frames per condition drawn with their waypoints over the BEV.
     command : str, optional
         The command line that asked for this, for ``versions.json``.
+    online : {None, "full", "quick"}
+        Also run the online test (paper Table 5) of ``seg_both`` (or the first variant) beside the GNSS
+        route follower and the expert ([`online_study`][ipclab.online.study.online_study]), into
+        ``<out>/online``.
+    online_seed : int
+        Seed of the online test's routes and traffic.
     progress : bool
         tqdm bars.
 
@@ -317,6 +317,14 @@ def reproduce(checkpoints: str | Path = DEFAULT_CHECKPOINTS, data: str | Path = 
                 "split": split_name, "frames_drawn": frames, "data": data_fingerprint(data, split),
                 "cache_dir": cache_dir and str(cache_dir), "environment": report.environment()}
     repro = Reproduction(runs, results, Path(data), split_name, out_dir, settings)
+    if online is not None:
+        if online not in ("full", "quick"):
+            raise ValueError(f"online must be None, 'full' or 'quick', got {online!r}")
+        from ipclab.online.study import online_study
+
+        best = next((r for r in runs if r.name == "seg_both"), runs[0])
+        repro.online = online_study(best.path, best.name, out_dir / "online", quick=online == "quick",
+                                    seed=online_seed, device=device, progress=progress)
     repro.files = report.write_report(repro, frames=frames, cache_dir=cache_dir, progress=progress)
     return repro
 

@@ -34,6 +34,7 @@ from tqdm.auto import tqdm
 import ipclab
 from ipclab._atomic import atomic_write
 from ipclab.dataset import VIEWS, DrivingDataset
+from ipclab.layout import sensor_settings
 from ipclab.mgn import MGN, multitask_losses
 from ipclab.model import DeepIPCv2, DeepIPCv2Config
 from ipclab.projection import INPUT_SETS, ProjectionConfig
@@ -125,6 +126,7 @@ class Checkpoint:
     best_val: float
     path: Path
     state: dict = field(repr=False)  # the raw saved mapping (optimizer, scheduler, MGN and RNG states)
+    sensor: dict | None = None  # training data sensor settings (layout.sensor_settings); None: older file
 
 
 @dataclass
@@ -241,7 +243,15 @@ def load_checkpoint(path: str | Path, device: str = "cpu") -> Checkpoint:
     return Checkpoint(model, config, weights, int(state["epoch"]),
                       TrainConfig.from_dict(state["train_config"]),
                       ProjectionConfig(**state["projection_config"]), list(state["history"]),
-                      float(state["best_val"]), path, state)
+                      float(state["best_val"]), path, state, _sensor(state.get("sensor"), path))
+
+
+def _sensor(value, path: Path) -> dict | None:
+    if value is None:
+        return None
+    if not isinstance(value, dict) or "source" not in value:
+        raise ValueError(f"{path}: sensor settings must be a mapping with a 'source', got {value!r:.80}")
+    return dict(value)
 
 
 def read_log(run_dir: str | Path) -> dict[str, np.ndarray]:
@@ -288,6 +298,7 @@ class Trainer:
         self.train_data = DrivingDataset(data_root, "train", **kw)
         self.val_data = DrivingDataset(data_root, "val", **kw)
         self.projection = projection
+        self.sensor = sensor_settings(data_root)
         self.model = DeepIPCv2(config.model_config(), seed=config.seed).to(self.device)
         self.optimizer = torch.optim.AdamW(
             self.model.parameters(), lr=config.lr, weight_decay=config.weight_decay
@@ -310,7 +321,7 @@ class Trainer:
                 "train_config": self.config.to_dict(),
                 "projection_config": dataclasses.asdict(self.projection), "rng": _rng_state(),
                 "history": self.history, "best_val": self.best_val, "best_epoch": self.best_epoch,
-                "bad_epochs": self.bad_epochs, "stopped_early": self.stopped_early}
+                "bad_epochs": self.bad_epochs, "stopped_early": self.stopped_early, "sensor": self.sensor}
 
     def load_state_dict(self, state: dict) -> None:
         self.model.load_state_dict(state["model_state"])
