@@ -16,7 +16,7 @@ from collections.abc import Sequence
 import ipclab
 
 # Order here is the order in ``ipclab --help``.
-COMMANDS = ("project", "simulate", "check-dataset", "train", "evaluate", "reproduce")
+COMMANDS = ("project", "simulate", "check-dataset", "train", "evaluate", "online", "reproduce")
 
 
 class UserError(Exception):

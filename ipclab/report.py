@@ -454,6 +454,8 @@ def summary_text(repro) -> str:
              for t, rows in tables.items() if any(r["source"] == "ipclab" for r in rows)]
     parts.append("## Orderings (lowest TM first)\n\n" + _orderings_markdown(repro))
     parts.append("## Table 1 analogue: trainable parameters\n\n" + parameters_markdown(parameter_rows(repro)))
+    if getattr(repro, "online", None) is not None:
+        parts.append(repro.online.markdown().rstrip())
     return "\n\n".join(parts) + "\n"
 
 

@@ -58,6 +58,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help=f"epoch cap per variant (default {r.SCRATCH_EPOCHS}; early stopping may end sooner)")
     g.add_argument("--network", default=r.SCRATCH_NETWORK, choices=("lite", "paper"),
                    help=f"network preset to train (default {r.SCRATCH_NETWORK})")
+    o = p.add_argument_group("--online", "also the online test (Table 5): seg_both, the GNSS route follower "
+                             "and the expert drive the simulated campus in closed loop")
+    o.add_argument("--online", action="store_true",
+                   help="6 routes x 3 conditions x 3 runs per driver (about half an hour on one core)")
+    o.add_argument("--online-quick", action="store_true",
+                   help="one drive per condition and driver, no figures")
+    o.add_argument("--online-seed", type=int, default=0,
+                   help="routes and traffic of the online test (default 0)")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.set_defaults(func=run)
 
@@ -70,6 +78,10 @@ def run(args: argparse.Namespace) -> int:
     if args.batch_size < 1 or args.frames < 0 or args.seed < 0 or (args.threads or 1) < 1:
         raise ValueError(f"--batch-size and --threads must be >= 1, --frames and --seed >= 0, got "
                          f"{args.batch_size}, {args.threads}, {args.frames} and {args.seed}")
+    if args.online and args.online_quick:
+        raise ValueError("--online and --online-quick exclude each other: choose one")
+    if not 0 <= args.online_seed < 2**63:
+        raise ValueError(f"--online-seed must be from 0 to 2**63 - 1, got {args.online_seed}")
     if args.threads:
         import torch
 
@@ -77,7 +89,9 @@ def run(args: argparse.Namespace) -> int:
     command = "ipclab " + shlex.join(sys.argv[1:]) if sys.argv[1:2] == ["reproduce"] else None
     common = dict(variants=args.variants, split=args.split, device=args.device, batch_size=args.batch_size,
                   gains=args.gains, cache_dir=args.cache_dir, recompute=args.recompute, frames=args.frames,
-                  command=command, progress=not args.quiet)
+                  command=command, progress=not args.quiet,
+                  online="full" if args.online else "quick" if args.online_quick else None,
+                  online_seed=args.online_seed)
     if args.from_scratch:
         repro = r.from_scratch(args.data or r.SCRATCH_DATA, args.checkpoints or r.SCRATCH_CHECKPOINTS,
                                args.out or r.SCRATCH_OUT, preset=args.preset, seed=args.seed,

@@ -1,0 +1,124 @@
+"""``ipclab online``: the paper's online test (Table 5): a driver in closed loop on the simulated campus.
+
+::
+
+    ipclab online --checkpoint checkpoints/seg_both/best.pt          # 6 routes x 3 conditions x 3 runs
+    ipclab online --checkpoint checkpoints/seg_both/best.pt --quick  # one drive per condition
+    ipclab online --driver expert --out reports/online/expert        # the sanity check
+    ipclab online --driver route-follower                            # GNSS route points only, no LiDAR
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from ipclab.cli import UserError
+
+DEFAULT_OUT = Path("reports") / "online"
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``online`` subcommand to the ``ipclab`` parser."""
+    from ipclab.online.campaign import DRIVER_KINDS
+    from ipclab.online.routes import CONDITIONS, ROUTES, RUNS
+    from ipclab.online.safety import SafetyRule
+    from ipclab.pid import GAIN_PRESETS
+    from ipclab.policy import MODES
+
+    rule = SafetyRule()
+    p = subparsers.add_parser(
+        "online",
+        help="online test (paper Table 5): drive the simulated campus in closed loop, count interventions",
+        description="Drive the test routes of the simulated campus with a DeepIPCv2 checkpoint (or the "
+        "expert, or a GNSS-only route follower) while a safety driver takes over when needed; count "
+        "interventions and their time per route, per condition, beside the paper's Table 5. Resumes an "
+        "interrupted run.",
+    )
+    who = p.add_mutually_exclusive_group(required=True)
+    who.add_argument("--checkpoint", type=Path, help="a best.pt from ipclab train")
+    who.add_argument("--driver", choices=[k for k in DRIVER_KINDS if k != "checkpoint"],
+                     help="a driver without a checkpoint: the expert, or the GNSS route follower")
+    p.add_argument("--mode", default="blend", choices=MODES,
+                   help="a checkpoint's controller: Algorithm 1's blend, or the MLP or the PIDs alone")
+    p.add_argument("--gains", default="paper", choices=tuple(GAIN_PRESETS), help="PID gains (default paper)")
+    p.add_argument("--routes", nargs="+", metavar="ROUTE",
+                   help=f"route indices 0..{ROUTES - 1} or names route00.. (default all {ROUTES})")
+    p.add_argument("--conditions", nargs="+", choices=CONDITIONS, help="default noon evening night")
+    p.add_argument("--runs", type=int, default=RUNS, help=f"runs per route and condition, 1..{RUNS} "
+                   f"(default {RUNS})")
+    p.add_argument("--seed", type=int, default=0, help="draws routes, situations and traffic (default 0)")
+    p.add_argument("--quick", action="store_true",
+                   help="one drive per condition (routes 0, 1, 2), no figures: about a minute")
+    p.add_argument("--out", type=Path, help=f"output folder (default {DEFAULT_OUT}/<driver>)")
+    p.add_argument("--azimuth-step", type=float, metavar="DEG",
+                   help="LiDAR azimuth step [deg] (default: the checkpoint's training data's)")
+    p.add_argument("--clearance", type=float, default=rule.clearance,
+                   help=f"safety driver's clearance [m] (default {rule.clearance})")
+    p.add_argument("--lateral-limit", type=float, default=rule.lateral_limit,
+                   help=f"safety driver's largest offset from the lane centre [m] "
+                   f"(default {rule.lateral_limit})")
+    p.add_argument("--no-figures", action="store_true", help="no route figures and no animation")
+    p.add_argument("--overwrite", action="store_true", help="replace an online test with other settings")
+    p.add_argument("--device", default="cpu", help="cpu, cuda, cuda:N or mps (default cpu)")
+    p.add_argument("--threads", type=int, metavar="N", help="torch CPU threads (default 1: one core)")
+    p.add_argument("--quiet", action="store_true", help="no progress bars")
+    p.set_defaults(func=run)
+
+
+def parse_routes(values: list[str] | None) -> tuple[int, ...]:
+    """Route indices from ``0``, ``5`` or ``route03`` style names."""
+    from ipclab.online.routes import ROUTES
+
+    if not values:
+        return tuple(range(ROUTES))
+    out = []
+    for v in values:
+        text = v[5:] if v.startswith("route") else v
+        if not text.isdigit() or not 0 <= int(text) < ROUTES:
+            raise UserError(f"unknown route {v!r}; expected 0..{ROUTES - 1} or "
+                            f"route00..route{ROUTES - 1:02d}")
+        out.append(int(text))
+    return tuple(dict.fromkeys(out))
+
+
+def run(args: argparse.Namespace) -> int:
+    """Validate every argument, then run (or resume) the online test and print its Table 5 analogue."""
+    from ipclab.online.campaign import DriverSpec, load_driver, plan_drives, run_online
+    from ipclab.online.routes import CONDITIONS
+    from ipclab.online.safety import SafetyRule
+
+    routes = parse_routes(args.routes)
+    conditions = tuple(args.conditions or CONDITIONS)
+    plan_drives(routes, conditions, args.runs)  # raises on a bad combination before any work
+    if args.seed < 0 or args.seed >= 2**63:
+        raise UserError(f"--seed must be from 0 to 2**63 - 1, got {args.seed}")
+    if args.threads is not None and args.threads < 1:
+        raise UserError(f"--threads must be >= 1, got {args.threads}")
+    if args.azimuth_step is not None and not 0 < args.azimuth_step <= 10:
+        raise UserError(f"--azimuth-step must be in (0, 10] deg, got {args.azimuth_step}")
+    rule = SafetyRule(clearance=args.clearance, lateral_limit=args.lateral_limit)
+    if args.checkpoint is not None:
+        if not args.checkpoint.is_file():
+            raise UserError(f"checkpoint not found: {args.checkpoint}")
+        spec = DriverSpec("checkpoint", str(args.checkpoint), mode=args.mode, gains=args.gains)
+        load_driver(spec, args.device)  # a foreign or broken file fails here, before anything is written
+    else:
+        spec = DriverSpec(args.driver, gains=args.gains)
+    out = args.out or DEFAULT_OUT / spec.label.replace(" ", "_").replace("(", "").replace(")", "")
+    if out.exists() and not out.is_dir():
+        raise UserError(f"--out {out} is a file, expected a folder")
+    import torch
+
+    torch.set_num_threads(args.threads or 1)
+    report = run_online(spec, out, seed=args.seed, routes=routes, conditions=conditions, runs=args.runs,
+                        quick=args.quick, rule=rule, azimuth_step_deg=args.azimuth_step, device=args.device,
+                        overwrite=args.overwrite, figures=not (args.no_figures or args.quick),
+                        animation=not (args.no_figures or args.quick), progress=not args.quiet)
+    for note in report.notes:
+        print(f"note: {note}")
+    print((out / "table5.md").read_text(), end="")
+    if report.frames_per_second == report.frames_per_second:  # not NaN: something was driven now
+        print(f"drove at {report.frames_per_second:.1f} closed-loop frames per second")
+    print(f"wrote {out} ({len(report.results)} drives)")
+    return 0

@@ -1,0 +1,412 @@
+"""The whole online test: every route, condition and run of one driver, resumable, summed up as Table 5.
+
+[`run_online`][ipclab.online.campaign.run_online] drives the
+[`online_routes`][ipclab.online.routes.online_routes] under each condition and run
+(6 x 3 x 3 = 54 drives by default, [`QUICK`][ipclab.online.campaign.QUICK] for a one-minute subset) and writes
+into its output folder::
+
+    online.yml          what was asked for: driver (checkpoint hash), seed, sensor settings, safety rule
+    drives/<route>_<condition><run>.json / .npz     each finished drive's numbers and frame log
+    summary.json        every drive and the per-condition table, byte-identical for the same settings
+    table5.md, .csv     the Table 5 analogue beside the paper's numbers
+    timing.json         wall-clock figures (frames per second), which naturally differ between runs
+
+A killed run continues with the next unfinished drive; a folder written with other settings is refused
+unless ``overwrite`` is given, so no result is silently reused when it no longer applies.
+
+The table follows the paper's arithmetic (Section IV): per run, the mean over the routes of the interventions
+(and of their time) per route; then mean and standard deviation over the runs. The standard deviation is the
+population one (ddof = 0): it is what the paper's figures are (noon, DeepIPCv2: runs of 5, 5 and 8
+interventions over six routes give 1.000 +- 0.236).
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+import yaml
+from tqdm.auto import tqdm
+
+import ipclab
+from ipclab._atomic import atomic_write
+from ipclab._hash import sha256_file
+from ipclab.online.drive import DriveLog, DriveResult, drive_route
+from ipclab.online.drivers import ExpertDriver, ModelDriver, RouteFollower
+from ipclab.online.routes import CONDITIONS, ROUTE_LENGTH, ROUTES, RUNS, drive_seed, online_routes
+from ipclab.online.safety import SafetyRule
+from ipclab.online.tables import table5_csv, table5_markdown
+from ipclab.sim.lidar import LidarConfig
+
+MANIFEST, SUMMARY, TIMING, DRIVES = "online.yml", "summary.json", "timing.json", "drives"
+DRIVER_KINDS = ("checkpoint", "expert", "route-follower")
+QUICK = ((0, "noon", 0), (1, "evening", 0), (2, "night", 0))  # (route, condition, run): one drive each
+
+
+@dataclass(frozen=True)
+class DriverSpec:
+    """Which driver, in words a manifest can hold.
+
+    Attributes
+    ----------
+    kind : str
+        ``checkpoint`` (a DeepIPCv2 run's ``best.pt``), ``expert`` or ``route-follower``.
+    checkpoint : str
+        Path of the checkpoint (``kind="checkpoint"``).
+    mode : str
+        ``blend``, ``mlp`` or ``pid`` ([`ipclab.policy.MODES`][ipclab.policy.MODES]).
+    gains : str
+        PID gain preset of the policy or the route follower.
+    name : str
+        How the report calls it (default: the checkpoint's folder name, or the kind).
+    """
+
+    kind: str = "checkpoint"
+    checkpoint: str = ""
+    mode: str = "blend"
+    gains: str = "paper"
+    name: str = ""
+
+    def __post_init__(self) -> None:
+        if self.kind not in DRIVER_KINDS:
+            raise ValueError(f"driver kind must be one of {DRIVER_KINDS}, got {self.kind!r}")
+        if self.kind == "checkpoint" and not self.checkpoint:
+            raise ValueError("a checkpoint driver needs the checkpoint's path")
+
+    @property
+    def label(self) -> str:
+        if self.name:
+            return self.name
+        if self.kind == "checkpoint":
+            stem = Path(self.checkpoint).parent.name or Path(self.checkpoint).stem
+            return stem if self.mode == "blend" else f"{stem} ({self.mode} only)"
+        return self.kind
+
+
+@dataclass
+class OnlineReport:
+    """What [`run_online`][ipclab.online.campaign.run_online] returns: settings, every drive's result, the
+    table and notes."""
+
+    out_dir: Path
+    settings: dict
+    results: list[DriveResult]
+    table: list[dict]
+    notes: list[str] = field(default_factory=list)
+    frames_per_second: float = float("nan")
+    files: list[Path] = field(default_factory=list)
+
+
+def load_driver(spec: DriverSpec, device: str = "cpu", keep_bev: bool = False):
+    """Build the driver of ``spec`` ([`ipclab.online.drivers`][ipclab.online.drivers]) and its checkpoint's
+    sensor settings (None for drivers without a checkpoint)."""
+    if spec.kind == "expert":
+        return ExpertDriver(), None
+    if spec.kind == "route-follower":
+        return RouteFollower(spec.gains), None
+    from ipclab.policy import DrivingAgent
+    from ipclab.train import load_checkpoint
+
+    ckpt = load_checkpoint(spec.checkpoint, device=device)
+    agent = DrivingAgent(ckpt.model, ckpt.loss_weights, ckpt.projection, gains=spec.gains, device=device,
+                         mode=spec.mode)
+    return ModelDriver(agent, spec.label, keep_bev=keep_bev), ckpt.sensor
+
+
+def sensor_setup(sensor: dict | None, azimuth_step_deg: float | None) -> tuple[LidarConfig, list[str]]:
+    """The LiDAR the test drives with: the checkpoint's unless overridden, and notes saying which."""
+    notes = []
+    trained = None if not sensor else sensor.get("azimuth_step_deg")
+    if azimuth_step_deg is not None:
+        step = float(azimuth_step_deg)
+        if trained is not None and abs(step - float(trained)) > 1e-9:
+            notes.append(f"the checkpoint was trained on scans with a {trained:g} deg azimuth step; this "
+                         f"test drives with {step:g} deg as asked, so its scans differ from the training "
+                         "data")
+    elif trained is not None:
+        step = float(trained)
+        notes.append(f"LiDAR azimuth step {step:g} deg, as in the checkpoint's training data")
+    else:
+        step = LidarConfig().azimuth_step_deg
+        if sensor is not None or azimuth_step_deg is None:
+            notes.append(f"the driver records no LiDAR settings; driving with the simulator's default "
+                         f"{step:g} deg azimuth step")
+    if not (np.isfinite(step) and step > 0):
+        raise ValueError(f"azimuth step must be a finite number of degrees > 0, got {step}")
+    return LidarConfig(azimuth_step_deg=step), notes
+
+
+def plan_drives(routes: tuple[int, ...] = tuple(range(ROUTES)), conditions: tuple[str, ...] = CONDITIONS,
+                runs: int = RUNS, quick: bool = False) -> list[tuple[int, str, int]]:
+    """The (route index, condition, run) of every drive, in driving order."""
+    if quick:
+        return list(QUICK)
+    bad = [c for c in conditions if c not in CONDITIONS]
+    if bad or not conditions:
+        raise ValueError(f"conditions must be some of {CONDITIONS}, got {list(conditions)}")
+    bad_routes = [r for r in routes if not (isinstance(r, (int, np.integer)) and 0 <= r < ROUTES)]
+    if bad_routes or not routes:
+        raise ValueError(f"routes must be indices 0..{ROUTES - 1} (route00..route{ROUTES - 1:02d}), "
+                         f"got {list(routes)}")
+    if not isinstance(runs, (int, np.integer)) or not 1 <= runs <= RUNS:
+        raise ValueError(f"runs must be an integer from 1 to {RUNS}, got {runs!r}")
+    return [(r, c, k) for c in conditions for r in routes for k in range(runs)]
+
+
+def _drive_name(route: str, condition: str, run: int) -> str:
+    return f"{route}_{condition}{run}"
+
+
+def prepare_folder(out: Path, manifest: dict, overwrite: bool) -> None:
+    """Make ``out`` ready: new, or the same test resumed, or (``overwrite``) cleared of an earlier one."""
+    path = out / MANIFEST
+    if out.exists() and not out.is_dir():
+        raise NotADirectoryError(f"output folder {out} is a file")
+    if path.is_file() and not overwrite:
+        with open(path) as f:
+            old = yaml.safe_load(f)
+        if old != manifest:
+            old = old if isinstance(old, dict) else {}
+            differ = sorted(k for k in set(old) | set(manifest) if old.get(k) != manifest.get(k))
+            raise FileExistsError(f"{out} holds an online test with other settings ({', '.join(differ)}); "
+                                  "pass --overwrite to replace it or choose another --out")
+    elif out.is_dir() and any(out.iterdir()) and not path.is_file() and not overwrite:
+        raise FileExistsError(f"{out} exists and is not an online-test folder; choose another --out or pass "
+                              "--overwrite")
+    if overwrite and (out / DRIVES).is_dir():
+        for p in (out / DRIVES).iterdir():
+            p.unlink()
+    out.mkdir(parents=True, exist_ok=True)
+    with atomic_write(path, "w") as f:
+        yaml.safe_dump(manifest, f, sort_keys=False)
+
+
+def run_online(spec: DriverSpec, out: str | Path, seed: int = 0,
+               routes: tuple[int, ...] = tuple(range(ROUTES)),
+               conditions: tuple[str, ...] = CONDITIONS, runs: int = RUNS, quick: bool = False,
+               rule: SafetyRule | None = None, azimuth_step_deg: float | None = None,
+               route_length: float = ROUTE_LENGTH, device: str = "cpu", overwrite: bool = False,
+               figures: bool = True, animation: bool = True, progress: bool = True) -> OnlineReport:
+    """Run (or resume) the online test of one driver and write its folder (module docstring).
+
+    Parameters
+    ----------
+    spec : DriverSpec
+    out : str or Path
+        Output folder.
+    seed : int
+        Draws the routes, their situations and every drive's traffic and noise.
+    routes : tuple of int
+        Route indices 0..5.
+    conditions : tuple of str
+        Some of noon, evening, night.
+    runs : int
+        Runs of each route per condition (1..3).
+    quick : bool
+        Only the three drives of [`QUICK`][ipclab.online.campaign.QUICK] (one per condition).
+    rule : SafetyRule, optional
+    azimuth_step_deg : float, optional
+        LiDAR azimuth step [deg]; default the checkpoint's training data's.
+    route_length : float
+        Route length [m] (the paper's ~162 m by default).
+    device : str
+    overwrite : bool
+        Replace a folder written with other settings.
+    figures : bool
+        Draw each route's drives over the map (``figures/<route>.png``, with the expert's drive beside).
+    animation : bool
+        Animate the first drive of a checkpoint driver (``animation_<route>_<condition><run>.gif``).
+    progress : bool
+
+    Returns
+    -------
+    OnlineReport
+    """
+    rule = rule or SafetyRule()
+    drives = plan_drives(tuple(routes), tuple(conditions), runs, quick)
+    if not isinstance(seed, (int, np.integer)) or not 0 <= seed < 2**63:
+        raise ValueError(f"seed must be an integer from 0 to 2**63 - 1, got {seed!r}")
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise NotADirectoryError(f"output folder {out} is a file")
+    driver, sensor = load_driver(spec, device)
+    lidar, notes = sensor_setup(sensor, azimuth_step_deg)
+    driver_info = asdict(spec)
+    if spec.kind == "checkpoint":
+        driver_info["sha256"] = sha256_file(spec.checkpoint)
+    manifest = {"ipclab_online": 1, "ipclab_version": ipclab.__version__, "driver": driver_info,
+                "seed": int(seed), "route_length_m": float(route_length),
+                "azimuth_step_deg": float(lidar.azimuth_step_deg), "sensor": sensor, "rule": rule.to_dict()}
+    prepare_folder(out, manifest, overwrite)
+    test_routes = online_routes(int(seed), length=route_length)
+    from ipclab.sim.env import CampusEnv
+    from ipclab.sim.world import World
+
+    # the expert and the route follower never look at a scan: skip casting them
+    env = CampusEnv(World.generate("test", 0), lidar_config=lidar, scan=spec.kind == "checkpoint")
+    results, frames, busy = [], 0, 0.0
+    with tqdm(drives, desc=f"online {spec.label}", unit="drive", disable=not progress) as bar:
+        for r, condition, run in bar:
+            tr = test_routes[r]
+            name = _drive_name(tr.name, condition, run)
+            path = out / DRIVES / f"{name}.json"
+            if path.is_file():
+                results.append(DriveResult.from_dict(json.loads(path.read_text())))
+                continue
+            bar.set_postfix_str(name)
+            start = time.perf_counter()
+            result, log = drive_route(env, tr.route, driver, f"{condition}{run}",
+                                      drive_seed(seed, r, condition, run), tr.situations, rule,
+                                      progress=progress)
+            busy += time.perf_counter() - start
+            frames += result.frames
+            log.save(out / DRIVES / f"{name}.npz")
+            with atomic_write(path, "w") as f:
+                json.dump(result.to_dict(), f, indent=1)
+            results.append(result)
+    table = condition_table(results)
+    report = OnlineReport(out, {**manifest, "routes": [t.describe() for t in test_routes]}, results, table,
+                          notes, frames / busy if busy > 0 else float("nan"))
+    write_summary(report)
+    if figures:
+        report.files += write_figures(report, test_routes, env, progress)
+    if animation and spec.kind == "checkpoint" and drives:
+        report.files.append(write_animation(report, spec, test_routes, env, drives[0], rule, device))
+    if frames:
+        with atomic_write(out / TIMING, "w") as f:
+            json.dump({"frames": frames, "seconds": round(busy, 3),
+                       "frames_per_second": round(report.frames_per_second, 2)}, f, indent=1)
+    return report
+
+
+def _cached_drive(out: Path, name: str, make) -> tuple[DriveResult, DriveLog]:
+    """A drive from ``out/drives`` if it is there, else ``make()`` and stored."""
+    path = out / DRIVES / f"{name}.json"
+    if path.is_file() and path.with_suffix(".npz").is_file():
+        return DriveResult.from_dict(json.loads(path.read_text())), DriveLog.load(path.with_suffix(".npz"))
+    result, log = make()
+    log.save(path.with_suffix(".npz"))
+    with atomic_write(path, "w") as f:
+        json.dump(result.to_dict(), f, indent=1)
+    return result, log
+
+
+def write_figures(report: OnlineReport, test_routes, env, progress: bool = False) -> list[Path]:
+    """``figures/<route>.png`` for every route driven: the first run of each condition, the expert's drive
+    of the route (noon, run 0, same seed; driven once and kept in ``drives/``) and the interventions."""
+    from ipclab.online.figures import figure_route
+
+    out, seed = report.out_dir, int(report.settings["seed"])
+    files = []
+    for tr in test_routes:
+        mine = [r for r in report.results if r.route == tr.name]
+        if not mine:
+            continue
+        first = {}
+        for r in sorted(mine, key=lambda r: r.condition):
+            first.setdefault(r.condition.rstrip("0123456789"), r)
+        drives = {r.condition: (drive_log(out, tr.name, r.condition[:-1], int(r.condition[-1])), r.events)
+                  for r in first.values()}
+        expert = None
+        if report.settings["driver"]["kind"] != "expert":
+            def make(tr=tr):
+                return drive_route(env, tr.route, ExpertDriver(), "noon0",
+                                   drive_seed(seed, tr.index, "noon", 0), tr.situations,
+                                   SafetyRule(**report.settings["rule"]), progress=progress)
+            expert = _cached_drive(out, f"expert_{tr.name}_noon0", make)[1]
+        title = f"{tr.name} ({tr.route.length:.0f} m): {_label(report.settings['driver'])}"
+        files.append(figure_route(env.world, tr, drives, out / "figures" / f"{tr.name}.png", expert, title))
+    return files
+
+
+def write_animation(report: OnlineReport, spec: DriverSpec, test_routes, env, drive: tuple[int, str, int],
+                    rule: SafetyRule, device: str = "cpu") -> Path:
+    """Drive ``drive`` (route, condition, run) again with the BEV inputs kept and animate it; the drive is
+    deterministic, so it is the one in ``drives/``."""
+    from ipclab.online.figures import animate_drive
+
+    r, condition, run = drive
+    tr = test_routes[r]
+    name = _drive_name(tr.name, condition, run)
+    path = report.out_dir / f"animation_{name}.gif"
+    if path.is_file():
+        return path
+    driver, _ = load_driver(spec, device, keep_bev=True)
+    _, log = drive_route(env, tr.route, driver, f"{condition}{run}",
+                         drive_seed(int(report.settings["seed"]), r, condition, run), tr.situations, rule)
+    return animate_drive(env.world, tr, log, path, driver.agent.projection,
+                         title=f"{_label(report.settings['driver'])}, {name}:")
+
+
+def condition_table(results: list[DriveResult]) -> list[dict]:
+    """One row per condition: the Table 5 numbers (module docstring) and the totals behind them."""
+    rows = []
+    for condition in CONDITIONS:
+        mine = [r for r in results if r.condition.rstrip("0123456789") == condition]
+        if not mine:
+            continue
+        runs = sorted({r.condition for r in mine})
+        count = [np.mean([r.interventions for r in mine if r.condition == k]) for k in runs]
+        seconds = [np.mean([r.intervention_time for r in mine if r.condition == k]) for k in runs]
+        km = sum(r.distance for r in mine) / 1000.0
+        total = sum(r.interventions for r in mine)
+        rows.append({
+            "condition": condition, "drives": len(mine), "runs": len(runs),
+            "interventions_mean": float(np.mean(count)), "interventions_std": float(np.std(count)),
+            "time_mean": float(np.mean(seconds)), "time_std": float(np.std(seconds)),
+            "per_km": total / km if km > 0 else 0.0, "interventions": total, "km": km,
+            "completed": sum(r.completed for r in mine), "collisions": sum(r.collisions for r in mine),
+            "mean_speed": float(np.mean([r.mean_speed for r in mine])),
+            "reasons": {k: sum(r.reasons.get(k, 0) for r in mine) for k in mine[0].reasons},
+        })
+    return rows
+
+
+def _rounded(x):
+    if isinstance(x, float):
+        return round(x, 6)
+    if isinstance(x, dict):
+        return {k: _rounded(v) for k, v in x.items()}
+    if isinstance(x, list):
+        return [_rounded(v) for v in x]
+    return x
+
+
+def write_summary(report: OnlineReport) -> None:
+    """``summary.json`` (deterministic), ``table5.md`` and ``table5.csv`` in the report's folder."""
+    summary = {"settings": report.settings, "table": report.table,
+               "drives": sorted((r.to_dict() for r in report.results),
+                                key=lambda d: (d["condition"], d["route"]))}
+    with atomic_write(report.out_dir / SUMMARY, "w") as f:
+        json.dump(_rounded(summary), f, indent=1, sort_keys=True)
+        f.write("\n")
+    name = _label(report.settings["driver"])
+    with atomic_write(report.out_dir / "table5.md", "w") as f:
+        f.write(table5_markdown({name: report.table}))
+    with atomic_write(report.out_dir / "table5.csv", "w") as f:
+        f.write(table5_csv({name: report.table}))
+
+
+def _label(driver: dict) -> str:
+    return DriverSpec(**{k: v for k, v in driver.items() if k != "sha256"}).label
+
+
+def load_report(out: str | Path) -> OnlineReport:
+    """Read a finished online test's ``summary.json`` back."""
+    out = Path(out)
+    path = out / SUMMARY
+    if not path.is_file():
+        raise FileNotFoundError(f"no online test in {out} ({SUMMARY} missing)")
+    data = json.loads(path.read_text())
+    results = [DriveResult.from_dict(d) for d in data["drives"]]
+    return OnlineReport(out, data["settings"], results, data["table"])
+
+
+def drive_log(out: str | Path, route: str, condition: str, run: int) -> DriveLog:
+    """The frame log of one finished drive of an online-test folder."""
+    return DriveLog.load(Path(out) / DRIVES / f"{_drive_name(route, condition, run)}.npz")
+
+

@@ -1,0 +1,259 @@
+"""One closed-loop drive: a driver on a route of the simulated campus, with a safety driver beside it.
+
+The loop of the paper's online test (Section IV, Table 5), frame by frame at 4 Hz:
+
+1. the driver sees the frame (scan, GNSS, EKF heading, wheel speeds) and proposes a command;
+2. the safety expert ([`ipclab.sim.expert.Expert`][ipclab.sim.expert.Expert] on the route's lane-centre path)
+   decides what it would do, and the [`SafetyDriver`][ipclab.online.safety.SafetyDriver] decides who drives
+   the frame;
+3. the environment steps with the chosen command, so the next frame is the consequence of this one.
+
+This is where the closed loop differs from the offline test: a wrong step changes the next observation, and
+the errors of a behaviour-cloned model compound instead of being reset to the expert's state every frame.
+
+[`drive_route`][ipclab.online.drive.drive_route] returns a [`DriveResult`][ipclab.online.drive.DriveResult]
+(the numbers of Table 5 for one drive, JSON-ready) and a [`DriveLog`][ipclab.online.drive.DriveLog] (every
+frame's pose and commands, for pictures).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+from tqdm.auto import tqdm
+
+from ipclab.online.safety import REASONS, SafetyDriver, SafetyRule
+from ipclab.sim.env import FRAME_LIMIT_FACTOR, CampusEnv
+from ipclab.sim.expert import Expert
+from ipclab.vehicle import DT
+
+FRAME_MARGIN = 40  # [frames] added to the frame limit (FRAME_LIMIT_FACTOR x the route at cruise speed)
+DIGITS = 6  # decimals kept in results, so that summaries are identical across platforms
+
+
+@dataclass
+class DriveLog:
+    """Every frame of one drive (T frames, frame 0 = the reset observation).
+
+    Attributes
+    ----------
+    xy : ndarray, shape (T, 2)
+        True position of the pose point, world east/north [m].
+    heading : ndarray, shape (T,)
+        True heading [rad, CCW from north].
+    speed : ndarray, shape (T,)
+        True speed [m/s].
+    lateral : ndarray, shape (T,)
+        Signed offset from the lane centre [m], positive left.
+    progress : ndarray, shape (T,)
+        Arc length along the route [m].
+    steering, throttle : ndarray, shape (T,)
+        The command applied after the frame (0 on the last frame).
+    agent_steering, agent_throttle : ndarray, shape (T,)
+        What the driver proposed.
+    expert_drives : ndarray of bool, shape (T,)
+        The safety driver drove the frame.
+    collision : ndarray of bool, shape (T,)
+        The frame ended in contact.
+    waypoints : ndarray, shape (T, 3, 2)
+        The driver's waypoints, ego frame [m] (NaN when it has none).
+    command : ndarray of int, shape (T,)
+        Algorithm 1's command (-1 when the driver has none).
+    bev : list of ndarray
+        The BEV inputs, when the driver keeps them ([`ModelDriver`][ipclab.online.drivers.ModelDriver]).
+    """
+
+    xy: np.ndarray
+    heading: np.ndarray
+    speed: np.ndarray
+    lateral: np.ndarray
+    progress: np.ndarray
+    steering: np.ndarray
+    throttle: np.ndarray
+    agent_steering: np.ndarray
+    agent_throttle: np.ndarray
+    expert_drives: np.ndarray
+    collision: np.ndarray
+    waypoints: np.ndarray
+    command: np.ndarray
+    bev: list = field(default_factory=list, repr=False)
+
+    ARRAYS = ("xy", "heading", "speed", "lateral", "progress", "steering", "throttle", "agent_steering",
+              "agent_throttle", "expert_drives", "collision", "waypoints", "command")
+
+    def save(self, path) -> None:
+        """Write the arrays (not the BEV images) as an ``.npz`` file, atomically."""
+        from ipclab._atomic import atomic_write
+
+        with atomic_write(path) as f:
+            np.savez_compressed(f, **{k: getattr(self, k) for k in self.ARRAYS})
+
+    @classmethod
+    def load(cls, path) -> DriveLog:
+        with np.load(path) as data:
+            return cls(**{k: data[k] for k in cls.ARRAYS})
+
+
+@dataclass
+class DriveResult:
+    """The numbers of one drive (what Table 5 counts, and more).
+
+    Attributes
+    ----------
+    route, condition, driver : str
+        The route's name, the recording condition (``noon0`` .. ``night2``) and the driver's name.
+    completed : bool
+        The vehicle reached the route's end within the frame limit.
+    frames : int
+        Frames driven (frame 0 included).
+    distance : float
+        Path length actually driven [m].
+    duration : float
+        Simulated time [s].
+    mean_speed : float
+        distance / duration [m/s].
+    interventions : int
+        Takeovers by the safety driver.
+    intervention_time : float
+        Time the safety driver drove [s].
+    per_km : float
+        Interventions per kilometre driven.
+    collisions : int
+        Contacts (frames at which one began), whoever drove.
+    reasons : dict
+        Interventions per reason ([`ipclab.online.safety.REASONS`][ipclab.online.safety.REASONS]).
+    events : list of dict
+        Each intervention: start and end frame, reason, cause.
+    max_lateral : float
+        Largest |offset| from the lane centre [m].
+    rms_lateral : float
+        Root mean square offset from the lane centre [m].
+    """
+
+    route: str
+    condition: str
+    driver: str
+    completed: bool
+    frames: int
+    distance: float
+    duration: float
+    mean_speed: float
+    interventions: int
+    intervention_time: float
+    per_km: float
+    collisions: int
+    reasons: dict
+    events: list
+    max_lateral: float
+    rms_lateral: float
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, data: dict) -> DriveResult:
+        return cls(**data)
+
+
+def frame_limit(route_length: float, max_speed: float) -> int:
+    """Frames after which an unfinished drive stops (the recorder's limit).
+
+    [`FRAME_LIMIT_FACTOR`][ipclab.sim.env.FRAME_LIMIT_FACTOR] times the route's frames at ``max_speed``
+    [m/s], plus [`FRAME_MARGIN`][ipclab.online.drive.FRAME_MARGIN].
+    """
+    return math.ceil(route_length / (max_speed * DT) * FRAME_LIMIT_FACTOR) + FRAME_MARGIN
+
+
+def drive_route(env: CampusEnv, route, driver, condition: str = "noon0",
+                seed: int | np.random.SeedSequence = 0, situations=(), rule: SafetyRule | None = None,
+                max_frames: int | None = None, progress: bool = False) -> tuple[DriveResult, DriveLog]:
+    """Drive ``route`` with ``driver`` and a safety driver (module docstring).
+
+    Parameters
+    ----------
+    env : CampusEnv
+        Its world must hold the route.
+    route : ipclab.sim.roads.Route
+    driver : ipclab.online.drivers.Driver
+    condition : str
+        ``noon``, ``evening``, ``night``, optionally with a run digit (``noon0``).
+    seed : int or SeedSequence
+        Spawns the environment's, the driver's and the safety expert's streams.
+    situations : sequence of ipclab.sim.situations.Situation
+        Staged encounters on the route.
+    rule : SafetyRule, optional
+        The safety driver's rule (defaults of [`SafetyRule`][ipclab.online.safety.SafetyRule]).
+    max_frames : int, optional
+        Stop earlier than [`frame_limit`][ipclab.online.drive.frame_limit].
+    progress : bool
+        Show a tqdm bar of the route's progress [m].
+
+    Returns
+    -------
+    (DriveResult, DriveLog)
+    """
+    seq = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(int(seed))
+    env_seed, driver_seed, safety_seed = seq.spawn(3)
+    obs = env.reset(route, condition, seed=env_seed, situations=situations)
+    lat, lon = route.gnss()
+    driver.reset(lat, lon, env, driver_seed)
+    safety_expert = Expert(route.xy, params=env.params, seed=safety_seed)
+    safety = SafetyDriver(rule or SafetyRule())
+    limit = frame_limit(route.length, env.params.max_speed)
+    if max_frames is not None:
+        limit = min(limit, int(max_frames))
+    rows, bev = [], []
+    bar = tqdm(total=round(route.length), desc=route.name, unit="m", leave=False, disable=not progress)
+    while True:
+        bar.update(round(obs.progress) - bar.n)
+        s = obs.state
+        row = [s.x, s.y, s.heading, s.v, obs.lateral_offset, obs.progress, 0.0, 0.0, 0.0, 0.0, False,
+               bool(obs.collision)]
+        if obs.done or obs.frame >= limit:
+            rows.append((row, np.full((3, 2), np.nan), -1))
+            break
+        act = driver.act(obs)
+        expert = safety_expert.act(s, env.world, env.traffic)
+        takeover = safety.decide(env, obs, act.steering, act.throttle, expert)
+        steering, throttle = safety.command(env, expert) if takeover else (act.steering, act.throttle)
+        row[6:11] = steering, throttle, act.steering, act.throttle, takeover
+        wp = np.full((3, 2), np.nan) if act.waypoints is None else np.asarray(act.waypoints, float)[:3]
+        rows.append((row, wp, act.command))
+        if act.bev is not None:
+            bev.append(act.bev)
+        obs = env.step(steering, throttle)
+    bar.close()
+    table = np.array([r for r, _, _ in rows], dtype=np.float64)
+    log = DriveLog(xy=table[:, 0:2], heading=table[:, 2], speed=table[:, 3], lateral=table[:, 4],
+                   progress=table[:, 5], steering=table[:, 6], throttle=table[:, 7],
+                   agent_steering=table[:, 8], agent_throttle=table[:, 9],
+                   expert_drives=table[:, 10].astype(bool), collision=table[:, 11].astype(bool),
+                   waypoints=np.stack([w for _, w, _ in rows]),
+                   command=np.array([c for _, _, c in rows], dtype=np.int64), bev=bev)
+    return summarize(log, safety, route.name, condition, getattr(driver, "name", type(driver).__name__),
+                     completed=bool(obs.done)), log
+
+
+def summarize(log: DriveLog, safety: SafetyDriver, route: str, condition: str, driver: str,
+              completed: bool) -> DriveResult:
+    """The [`DriveResult`][ipclab.online.drive.DriveResult] of a finished drive, from its log and its
+    safety driver."""
+    frames = len(log.xy)
+    distance = float(np.sum(np.hypot(*np.diff(log.xy, axis=0).T))) if frames > 1 else 0.0
+    duration = (frames - 1) * DT
+    events = safety.interventions
+    expert_frames = int(np.count_nonzero(log.expert_drives))
+    collided = log.collision.astype(bool)
+    collisions = int(np.count_nonzero(collided & ~np.concatenate([[False], collided[:-1]])))
+    reasons = {r: sum(e.reason == r for e in events) for r in REASONS}
+    lat = np.abs(log.lateral)
+
+    def r(x: float) -> float:
+        return round(float(x), DIGITS)
+
+    return DriveResult(route, condition, driver, completed, frames, r(distance), r(duration),
+                       r(distance / duration if duration > 0 else 0.0), len(events), r(expert_frames * DT),
+                       r(len(events) / (distance / 1000.0) if distance > 0 else 0.0), collisions, reasons,
+                       [e.to_dict() for e in events], r(lat.max()), r(np.sqrt(np.mean(lat**2))))

@@ -1,0 +1,152 @@
+"""Who drives in the online test: one small protocol, three drivers.
+
+A driver is told the route as GNSS points (the paper's route points, 12 m apart) and then sees one
+[`ipclab.sim.env.Observation`][ipclab.sim.env.Observation] a frame; it answers with a
+[`DriverAction`][ipclab.online.drivers.DriverAction]. It must use only what the real vehicle has: the scan and
+its labels, the GNSS fix, the EKF heading and the wheel speeds. (The expert is the exception that proves the
+test: it drives from the true pose, like the person who recorded the data.)
+
+- [`ModelDriver`][ipclab.online.drivers.ModelDriver]: a trained DeepIPCv2 through
+  [`ipclab.policy.DrivingAgent`][ipclab.policy.DrivingAgent], with Algorithm 1's MLP/PID blend or one half of
+  it alone (``mode``).
+- [`ExpertDriver`][ipclab.online.drivers.ExpertDriver]: the recorder's expert
+  ([`ipclab.sim.expert.Expert`][ipclab.sim.expert.Expert]): the sanity check, it should need no intervention
+  at all.
+- [`RouteFollower`][ipclab.online.drivers.RouteFollower]: no LiDAR, no learning: Algorithm 1's PIDs steering
+  at the next route point from GNSS and heading alone, to show what perception adds.
+
+Any object with ``name``, ``reset(lat, lon, env, seed)`` and ``act(obs)`` drives
+([`Driver`][ipclab.online.drivers.Driver]); the camera baselines join the same way.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+
+from ipclab.geo import RouteTracker, route_command
+from ipclab.pid import ControllerGains, make_controllers, waypoints_to_control
+from ipclab.policy import DrivingAgent
+from ipclab.sim.expert import Expert
+from ipclab.vehicle import CRUISE_SPEED
+
+FOLLOWER_HORIZON = (1.0, 2.0, 3.0)  # [s] the route follower's waypoints, as the network's (1, 2, 3 s ahead)
+
+
+@dataclass(frozen=True)
+class DriverAction:
+    """A driver's answer to one frame.
+
+    Attributes
+    ----------
+    steering, throttle : float
+        [-1, 1] positive left, [0, 1].
+    waypoints : ndarray, shape (3, 2), or None
+        Waypoints it aims along, ego frame (x right, y forward) [m].
+    command : int
+        Algorithm 1's command (0 straight, 1 left, 2 right), -1 when it has none.
+    branch : str
+        Which controller produced the command (Algorithm 1's case for a model).
+    bev : ndarray, shape (C, 128, 256), or None
+        The BEV input of a model, kept only when the driver is asked to (animations).
+    """
+
+    steering: float
+    throttle: float
+    waypoints: np.ndarray | None = field(default=None, repr=False)
+    command: int = -1
+    branch: str = ""
+    bev: np.ndarray | None = field(default=None, repr=False)
+
+
+class Driver(Protocol):
+    """What the online test drives with."""
+
+    name: str
+
+    def reset(self, lat: np.ndarray, lon: np.ndarray, env, seed: np.random.SeedSequence) -> None:
+        """Start a route given as GNSS points [deg], (M,) each; ``env`` is the reset environment."""
+
+    def act(self, obs) -> DriverAction:
+        """The command for the frame ``obs`` ([`Observation`][ipclab.sim.env.Observation])."""
+
+
+class ModelDriver:
+    """A DeepIPCv2 agent behind the [`Driver`][ipclab.online.drivers.Driver] protocol.
+
+    Parameters
+    ----------
+    agent : DrivingAgent
+    name : str
+        How reports call it (e.g. the checkpoint's variant).
+    keep_bev : bool
+        Keep each frame's BEV input in ``DriverAction.bev`` (for animations; costs memory).
+    """
+
+    def __init__(self, agent: DrivingAgent, name: str = "deepipcv2", keep_bev: bool = False) -> None:
+        if not isinstance(agent, DrivingAgent):
+            raise TypeError(f"agent must be a DrivingAgent, got {type(agent).__name__}")
+        self.agent, self.name, self.keep_bev = agent, name, keep_bev
+
+    def reset(self, lat, lon, env, seed=None) -> None:
+        self.agent.set_route(lat, lon)
+
+    def act(self, obs) -> DriverAction:
+        out = self.agent.step(obs.points, obs.classes, obs.latitude, obs.longitude, obs.heading,
+                              obs.wheel_speeds)
+        return DriverAction(out.steering, out.throttle, out.waypoints, out.command, out.branch,
+                            out.bev if self.keep_bev else None)
+
+
+class ExpertDriver:
+    """The recorder's expert: route from GNSS points, obstacles from the world as it is."""
+
+    name = "expert"
+
+    def __init__(self) -> None:
+        self.expert: Expert | None = None
+
+    def reset(self, lat, lon, env, seed=0) -> None:
+        self.env = env
+        self.expert = Expert.from_gnss(env.world, lat, lon, params=env.params, seed=seed)
+
+    def act(self, obs) -> DriverAction:
+        a = self.expert.act(obs.state, self.env.world, self.env.traffic)
+        return DriverAction(a.steering, a.throttle, branch="expert")
+
+
+class RouteFollower:
+    """Algorithm 1's PID branch on the route points alone: GNSS and heading in, no LiDAR.
+
+    Its waypoints lie on the line to rp1 at the cruise speed
+    ([`FOLLOWER_HORIZON`][ipclab.online.drivers.FOLLOWER_HORIZON]), so the PIDs aim at rp1 and ask for the
+    cruise speed; it stops once the route is finished. It sees no obstacle.
+
+    Parameters
+    ----------
+    gains : str or ControllerGains
+        PID gains preset ([`ipclab.pid.GAIN_PRESETS`][ipclab.pid.GAIN_PRESETS]).
+    """
+
+    name = "route-follower"
+
+    def __init__(self, gains: str | ControllerGains = "paper") -> None:
+        self.gains = gains
+        self.steer_pid, self.throttle_pid = make_controllers(gains)
+        self.tracker: RouteTracker | None = None
+
+    def reset(self, lat, lon, env=None, seed=None) -> None:
+        self.tracker = RouteTracker(lat, lon)
+        self.steer_pid.reset()
+        self.throttle_pid.reset()
+
+    def act(self, obs) -> DriverAction:
+        rp1, rp2 = self.tracker.update(obs.latitude, obs.longitude, obs.heading)
+        direction = rp1 / max(float(np.hypot(*rp1)), 1e-6)
+        waypoints = np.array([t * CRUISE_SPEED * direction for t in FOLLOWER_HORIZON])
+        pid = waypoints_to_control(waypoints, obs.wheel_speeds, self.steer_pid, self.throttle_pid)
+        if self.tracker.finished:
+            return DriverAction(0.0, 0.0, waypoints, route_command(rp1, rp2), "stop")
+        return DriverAction(pid.steering, pid.throttle, waypoints, route_command(rp1, rp2), "PID")

@@ -1,0 +1,130 @@
+"""The online test's routes: six per condition on the test area, as long as the paper's, with situations.
+
+The paper drives "six different routes" three times under each condition (Section IV). Its test split holds
+29,123 frames over 54 recordings at 4 Hz and 1.25 m/s, about 170 m a route; ipclab's routes are that long
+(the ``paper`` preset's ``test_route_length``), on the simulator's test area
+(the campus the networks never trained on). [`online_routes`][ipclab.online.routes.online_routes] draws
+candidates and keeps a set whose turns at intersections are balanced between left and right and that includes
+straight crossings, then gives each route its staged situations
+([`ipclab.sim.situations`][ipclab.sim.situations]): a stopped truck narrowing the path, a parked car and a
+pedestrian crossing. Everything is fixed by the seed.
+
+A drive is seeded by [`drive_seed`][ipclab.online.routes.drive_seed] from (seed, route, condition, run) alone,
+so a drive does not depend on which others ran before it, and every driver meets the same traffic at the start
+of the same drive.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ipclab.layout import TRAIN_CONDITIONS
+from ipclab.sim.presets import PRESETS
+from ipclab.sim.roads import Route
+from ipclab.sim.situations import Situation, draw_situations
+from ipclab.sim.world import World
+
+CONDITIONS = TRAIN_CONDITIONS  # noon, evening, night (the paper's three)
+ROUTES = 6  # routes per condition (the paper's six)
+RUNS = 3  # runs of each route per condition (the paper's three)
+ROUTE_LENGTH = PRESETS["paper"].test_route_length  # [m] ~162 m: the paper's test recordings' length
+AREA = "test"  # the simulator's test area
+CANDIDATES = 8  # candidate routes drawn per route wanted
+
+
+@dataclass(frozen=True)
+class OnlineRoute:
+    """A route of the online test.
+
+    Attributes
+    ----------
+    index : int
+        Position in the test (0 .. 5).
+    route : Route
+        Lane-centre path of the test area, named ``route00`` .. ``route05``.
+    situations : tuple of Situation
+    """
+
+    index: int
+    route: Route
+    situations: tuple[Situation, ...]
+
+    @property
+    def name(self) -> str:
+        return self.route.name
+
+    def turns(self) -> dict[str, int]:
+        """Intersection crossings by kind: straight, left, right."""
+        kinds = [t for _, t in self.route.turns]
+        return {k: kinds.count(k) for k in ("straight", "left", "right")}
+
+    def describe(self) -> dict:
+        """A plain mapping for reports: name, length, turns, situations."""
+        return {"route": self.name, "length_m": round(self.route.length, 1), "turns": self.turns(),
+                "situations": [s.to_dict() for s in self.situations]}
+
+
+def _turn_counts(route: Route) -> np.ndarray:
+    """(straight, left, right) intersection crossings of a route."""
+    kinds = [t for _, t in route.turns]
+    return np.array([kinds.count(k) for k in ("straight", "left", "right")])
+
+
+def _balance(candidates: list[Route], count: int) -> list[Route]:
+    """Greedy: each next route the one keeping left and right turns closest in number, then one bringing the
+    set's first straight crossing, then the one with the most turns, then the first drawn."""
+    chosen: list[Route] = []
+    total = np.zeros(3, dtype=int)  # straight, left, right
+    pool = list(candidates)
+    for _ in range(min(count, len(pool))):
+        keys = []
+        for i, r in enumerate(pool):
+            s, left, right = total + _turn_counts(r)
+            keys.append((abs(left - right), 0 if total[0] or s == 0 else -1, -(left + right), i))
+        best = pool.pop(min(keys)[-1])
+        chosen.append(best)
+        total += _turn_counts(best)
+    return chosen
+
+
+def online_routes(seed: int = 0, count: int = ROUTES, length: float = ROUTE_LENGTH,
+                  world_seed: int = 0) -> list[OnlineRoute]:
+    """The online test's routes on the test area (module docstring).
+
+    Parameters
+    ----------
+    seed : int
+        Draws the routes and their situations.
+    count : int
+        Routes (6 in the paper).
+    length : float
+        Route length [m].
+    world_seed : int
+        The test area's world (0, as ``ipclab simulate`` records by default).
+
+    Returns
+    -------
+    list of OnlineRoute
+        Named ``route00`` ... in order.
+    """
+    if not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
+    if not isinstance(count, (int, np.integer)) or count < 1:
+        raise ValueError(f"count must be an integer >= 1, got {count!r}")
+    if not length > 0:
+        raise ValueError(f"length must be > 0 m, got {length}")
+    world = World.generate(AREA, world_seed)
+    candidates = world.make_routes(count * CANDIDATES, length, seed=int(seed) + 1000)
+    out = []
+    for i, route in enumerate(_balance(candidates, count)):
+        route = Route(f"route{i:02d}", route.xy, route.turns, route.lanes, route.origin)
+        rng = np.random.default_rng([int(seed), i, 4242])
+        out.append(OnlineRoute(i, route, draw_situations(route, rng)))
+    return out
+
+
+def drive_seed(seed: int, route: int, condition: str, run: int) -> np.random.SeedSequence:
+    """The seed of one drive: route index, condition (noon/evening/night) and run (0, 1, 2)."""
+    return np.random.SeedSequence(int(seed), spawn_key=(int(route), CONDITIONS.index(condition), int(run)))

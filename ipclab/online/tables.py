@@ -1,0 +1,80 @@
+"""The Table 5 analogue as markdown and CSV, ipclab's drivers beside the paper's two models.
+
+The paper reports interventions per route and intervention time per route (Table 5). ipclab's routes are
+about as long as the paper's, but not exactly, so the table also gives interventions per kilometre; for the
+paper that figure is estimated from its routes' length,
+[`PAPER_ROUTE_KM`][ipclab.online.tables.PAPER_ROUTE_KM], which follows from its test split (29,123 frames over
+54 recordings at 4 Hz and 1.25 m/s).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+
+from ipclab.layout import TRAIN_CONDITIONS
+
+PAPER_ROUTE_KM = 29_123 / 54 * 0.25 * 1.25 / 1000.0  # [km] ~0.169: the paper's mean test-route length
+# The paper's Table 5: interventions per route and their time per route [s], mean and std over 3 runs.
+PAPER_TABLE5 = {
+    "DeepIPCv2": {"noon": (1.000, 0.236, 2.389, 0.831), "evening": (0.944, 0.157, 2.407, 0.466),
+                  "night": (0.667, 0.136, 1.870, 0.340)},
+    "TransFuser": {"noon": (1.389, 0.208, 3.537, 0.648), "evening": (1.222, 0.079, 3.093, 0.457),
+                   "night": (1.889, 0.283, 4.556, 0.181)},
+}
+COLUMNS = ("condition", "driver", "source", "interventions_mean", "interventions_std", "time_mean",
+           "time_std", "per_km", "completed", "drives", "collisions", "mean_speed")
+
+
+def table5_rows(tables: dict[str, list[dict]]) -> list[dict]:
+    """Flat rows, per condition: every ipclab driver's (``tables``: name -> condition rows of
+    [`condition_table`][ipclab.online.campaign.condition_table]), then the paper's two models."""
+    rows = []
+    for condition in TRAIN_CONDITIONS:
+        for name, table in tables.items():
+            for row in table:
+                if row["condition"] == condition:
+                    rows.append({"condition": condition, "driver": name, "source": "ipclab",
+                                 **{k: row[k] for k in COLUMNS[3:]}})
+        if not any(r["condition"] == condition for r in rows):
+            continue
+        for model, scores in PAPER_TABLE5.items():
+            m, s, t, ts = scores[condition]
+            rows.append({"condition": condition, "driver": model, "source": "paper", "interventions_mean": m,
+                         "interventions_std": s, "time_mean": t, "time_std": ts, "per_km": m / PAPER_ROUTE_KM,
+                         "completed": None, "drives": 18, "collisions": None, "mean_speed": None})
+    return rows
+
+
+def table5_markdown(tables: dict[str, list[dict]]) -> str:
+    """The Table 5 analogue as a markdown table with a short legend."""
+    lines = ["## Table 5 analogue (online test): interventions and their time per route, mean ± std over "
+             "runs", "",
+             "| Condition | Driver | Interventions / route | Time / route [s] | Interventions / km "
+             "| Completed | Collisions | Mean speed [m/s] |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in table5_rows(tables):
+        paper = r["source"] == "paper"
+        name = f"paper: {r['driver']}" if paper else r["driver"]
+        per_km = f"≈ {r['per_km']:.2f}" if paper else f"{r['per_km']:.2f}"
+        done = "—" if paper else f"{r['completed']}/{r['drives']}"
+        coll = "—" if paper else str(r["collisions"])
+        speed = "—" if paper else f"{r['mean_speed']:.2f}"
+        lines.append(f"| {r['condition']} | {name} | {r['interventions_mean']:.3f} ± "
+                     f"{r['interventions_std']:.3f} | {r['time_mean']:.3f} ± {r['time_std']:.3f} | {per_km} "
+                     f"| {done} | {coll} | {speed} |")
+    lines += ["", f"Paper per km estimated with its mean test-route length of {PAPER_ROUTE_KM * 1000:.0f} m. "
+              "Standard deviations are over the runs (population, as the paper's).", ""]
+    return "\n".join(lines)
+
+
+def table5_csv(tables: dict[str, list[dict]]) -> str:
+    """The rows of [`table5_rows`][ipclab.online.tables.table5_rows] as CSV (empty cells where the paper
+    gives nothing)."""
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=COLUMNS, lineterminator="\n")
+    writer.writeheader()
+    for r in table5_rows(tables):
+        writer.writerow({k: ("" if r[k] is None else f"{r[k]:.6g}" if isinstance(r[k], float) else r[k])
+                         for k in COLUMNS})
+    return buf.getvalue()

@@ -1,0 +1,195 @@
+"""The online test: the safety driver's rule, the drivers, the campaign's bookkeeping, Table 5 arithmetic."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from ipclab.online.campaign import DriverSpec, condition_table, plan_drives, run_online, sensor_setup
+from ipclab.online.drive import DriveResult, drive_route
+from ipclab.online.drivers import DriverAction, ExpertDriver, RouteFollower
+from ipclab.online.routes import drive_seed, online_routes
+from ipclab.online.safety import SafetyRule
+from ipclab.online.tables import PAPER_ROUTE_KM, table5_markdown
+from ipclab.sim.env import EGO_CENTRE_FORWARD, EGO_LENGTH, EGO_WIDTH, CampusEnv
+from ipclab.sim.geometry import BOX, Primitives, rectangle_corners
+from ipclab.sim.roads import Route
+from ipclab.sim.world import World
+from ipclab.vehicle import DT, wrap_angle
+
+WALL_FACE = 1.5  # [m] east of the lane centre: the wall's west face
+
+
+class ScriptedAgent:
+    """Keeps the lane from the true pose, except for ``swerve`` frames of hard right steering."""
+
+    name = "scripted"
+
+    def __init__(self, swerve=range(8, 16), throttle=1.0):
+        self.swerve, self.throttle = swerve, throttle
+
+    def reset(self, lat, lon, env, seed=None):
+        self.frame = 0
+
+    def act(self, obs):
+        k, self.frame = self.frame, self.frame + 1
+        if k in self.swerve:
+            return DriverAction(-0.4, self.throttle)
+        steer = float(np.clip(-1.5 * obs.lateral_offset - 2.0 * obs.heading_error, -1, 1))
+        return DriverAction(steer, self.throttle)
+
+
+def _straight_route(world: World, length: float = 50.0) -> Route:
+    y = np.arange(0.0, length + 1e-9, 0.5)
+    return Route("straight", np.column_stack([np.zeros_like(y), y]), (), (), world.origin)
+
+
+def _wall_world(wall: bool) -> World:
+    # a wall from y = -20 m to 70 m along the whole route, 0.2 m thick
+    rows = [(BOX, WALL_FACE + 0.1, 25.0, 0.0, 45.0, 0.1, 0.0, 2.0, "concrete-wall", 1)] if wall else []
+    return World.custom(Primitives.from_rows(rows), ground="asphalt")
+
+
+def _grown_corners(x: float, y: float, heading: float, clearance: float) -> np.ndarray:
+    """Corners of the footprint grown by ``clearance`` at the front and sides, by hand."""
+    fx, fy = -math.sin(heading), math.cos(heading)
+    c = EGO_CENTRE_FORWARD + 0.5 * clearance
+    return rectangle_corners(x + c * fx, y + c * fy, heading, EGO_LENGTH + clearance,
+                             EGO_WIDTH + 2 * clearance)
+
+
+def test_swerve_into_a_wall_is_taken_over_on_the_right_frame_and_handed_back():
+    rule = SafetyRule()
+    free_world = _wall_world(False)
+    free, free_log = drive_route(CampusEnv(free_world, scan=False), _straight_route(free_world),
+                                 ScriptedAgent(), seed=3, rule=SafetyRule(lateral_limit=10.0))
+    # By hand: the first frame whose command would bring the grown footprint to the wall's face is the
+    # frame k whose successor pose (the same command, driven without a wall) reaches x = WALL_FACE.
+    reach = [_grown_corners(*free_log.xy[k], free_log.heading[k], rule.clearance)[:, 0].max() >= WALL_FACE
+             for k in range(len(free_log.xy))]
+    expected_start = int(np.argmax(reach)) - 1
+    assert free.interventions == 0 and expected_start > 8
+
+    world = _wall_world(True)
+    result, log = drive_route(CampusEnv(world, scan=False), _straight_route(world), ScriptedAgent(), seed=3,
+                              rule=rule)
+    assert result.interventions == 1 and result.collisions == 0 and result.completed
+    event = result.events[0]
+    assert (event["start"], event["reason"], event["cause"]) == (expected_start, "clearance", "static")
+    np.testing.assert_array_equal(log.xy[: expected_start + 1], free_log.xy[: expected_start + 1])
+    # handed back on the first frame after 2 s with |offset| <= 0.3 m and |heading error| <= 10 deg
+    end = event["end"]
+    ok = [(k - event["start"]) * DT >= 2.0 and abs(log.lateral[k]) <= 0.3
+          and abs(wrap_angle(log.heading[k])) <= math.radians(10.0)
+          for k in range(event["start"], len(log.xy))]
+    assert end == event["start"] + int(np.argmax(ok))
+    assert np.array_equal(np.flatnonzero(log.expert_drives), np.arange(event["start"], end))
+    assert result.intervention_time == pytest.approx((end - event["start"]) * DT, abs=0)
+    assert result.per_km == pytest.approx(1 / (result.distance / 1000.0), rel=1e-6)
+
+
+def test_a_driver_that_never_moves_is_taken_over_after_five_seconds():
+    world = _wall_world(False)
+    result, log = drive_route(CampusEnv(world, scan=False), _straight_route(world), ScriptedAgent((), 0.0),
+                              seed=0, max_frames=30)
+    assert result.events[0]["start"] == round(5.0 / DT)  # 20 frames of no progress on a clear road
+    assert result.events[0]["reason"] == "stall"
+    assert not log.expert_drives[:20].any() and log.expert_drives[20]
+
+
+def test_expert_needs_no_intervention_on_online_routes():
+    env = CampusEnv(World.generate("test", 0), scan=False)
+    for r in online_routes(0, count=2, length=70.0):
+        for condition in ("noon", "night"):
+            result, _ = drive_route(env, r.route, ExpertDriver(), f"{condition}0",
+                                    drive_seed(0, r.index, condition, 0), r.situations)
+            assert result.interventions == 0 and result.collisions == 0 and result.completed
+            assert result.max_lateral < 0.3
+
+
+def test_route_follower_is_blind_and_needs_the_safety_driver():
+    env = CampusEnv(World.generate("test", 0), scan=False)
+    r = online_routes(0, count=1)[0]
+    result, _ = drive_route(env, r.route, RouteFollower(), "noon0", drive_seed(0, 0, "noon", 0), r.situations)
+    assert result.interventions >= 1 and result.completed
+
+
+def test_online_routes_are_deterministic_with_both_turns_and_situations():
+    a, b = online_routes(0), online_routes(0)
+    assert [r.describe() for r in a] == [r.describe() for r in b]
+    turns = {k: sum(r.turns()[k] for r in a) for k in ("straight", "left", "right")}
+    assert turns["left"] >= 3 and turns["right"] >= 3 and turns["straight"] >= 1
+    assert all(len(r.situations) == 3 and abs(r.route.length - 162.5) < 0.5 for r in a)
+    assert [r.describe() for r in online_routes(1)] != [r.describe() for r in a]
+
+
+def test_table5_arithmetic_matches_the_papers_figures():
+    # Runs with 5, 5 and 8 interventions over six routes: the paper's noon 1.000 +- 0.236 (population std);
+    # 3, 4 and 5: its night 0.667 +- 0.136.
+    def drives(condition, per_run):
+        out = []
+        for run, total in enumerate(per_run):
+            counts = [total // 6 + (i < total % 6) for i in range(6)]
+            out += [DriveResult(f"route{i:02d}", f"{condition}{run}", "x", True, 600, 160.0, 150.0, 1.0, n,
+                                2.0 * n, n / 0.16, 0, {}, [], 0.1, 0.05) for i, n in enumerate(counts)]
+        return out
+
+    table = condition_table(drives("noon", (5, 5, 8)) + drives("night", (3, 4, 5)))
+    noon, night = table
+    assert (round(noon["interventions_mean"], 3), round(noon["interventions_std"], 3)) == (1.0, 0.236)
+    assert (round(night["interventions_mean"], 3), round(night["interventions_std"], 3)) == (0.667, 0.136)
+    assert noon["time_mean"] == pytest.approx(2.0) and noon["per_km"] == pytest.approx(18 / 2.88)
+    assert PAPER_ROUTE_KM == pytest.approx(29_123 / 54 * 0.25 * 1.25 / 1000)
+    text = table5_markdown({"mine": table})
+    assert "| noon | mine | 1.000 ± 0.236 |" in text and "paper: TransFuser | 1.889 ± 0.283" in text
+
+
+def test_plan_drives_and_sensor_notes():
+    assert len(plan_drives()) == 54 and len(plan_drives(quick=True)) == 3
+    with pytest.raises(ValueError, match="conditions"):
+        plan_drives(conditions=("dusk",))
+    with pytest.raises(ValueError, match="routes"):
+        plan_drives(routes=(6,))
+    lidar, notes = sensor_setup({"source": "ipclab simulate", "azimuth_step_deg": 1.0}, None)
+    assert lidar.azimuth_step_deg == 1.0 and "as in the checkpoint" in notes[0]
+    lidar, notes = sensor_setup({"source": "ipclab simulate", "azimuth_step_deg": 1.0}, 0.4)
+    assert lidar.azimuth_step_deg == 0.4 and "1 deg" in notes[0] and "0.4 deg" in notes[0]
+
+
+def test_campaign_is_deterministic_resumable_and_refuses_other_settings(tmp_path):
+    kw = dict(quick=True, route_length=40.0, progress=False, figures=False, animation=False)
+    a = run_online(DriverSpec("expert"), tmp_path / "a", **kw)
+    run_online(DriverSpec("expert"), tmp_path / "b", **kw)
+    summary = (tmp_path / "a" / "summary.json").read_bytes()
+    assert summary == (tmp_path / "b" / "summary.json").read_bytes()
+    assert [r.interventions for r in a.results] == [0, 0, 0]
+    (tmp_path / "a" / "drives" / "route01_evening0.json").unlink()  # as if killed before that drive ended
+    again = run_online(DriverSpec("expert"), tmp_path / "a", **kw)
+    assert (tmp_path / "a" / "summary.json").read_bytes() == summary and len(again.results) == 3
+    with pytest.raises(FileExistsError, match="seed"):
+        run_online(DriverSpec("expert"), tmp_path / "a", seed=1, **kw)
+    data = json.loads(summary)
+    assert data["settings"]["driver"]["kind"] == "expert" and len(data["drives"]) == 3
+
+
+def test_checkpoint_driver_reports_a_sensor_mismatch(tmp_path):
+    rep = run_online(DriverSpec("checkpoint", "checkpoints/seg_both/best.pt"), tmp_path / "ck", quick=True,
+                     route_length=25.0, azimuth_step_deg=2.0, progress=False, figures=False, animation=False)
+    assert any("1 deg" in n and "2 deg" in n for n in rep.notes)
+    assert rep.settings["azimuth_step_deg"] == 2.0 and rep.settings["sensor"]["azimuth_step_deg"] == 1.0
+    assert all(r.driver == "seg_both" and r.frames > 10 for r in rep.results)
+
+
+def test_env_measures_the_offset_from_the_lane_centre():
+    world = _wall_world(False)
+    env = CampusEnv(world, scan=False)
+    env.reset(_straight_route(world), "noon", 0)
+    state = env.state
+    from dataclasses import replace
+
+    lateral, heading_error = env.route_offset(replace(state, x=-0.6, y=10.2, heading=0.1))
+    assert lateral == pytest.approx(0.6) and heading_error == pytest.approx(0.1)  # west of a north road: left
+    assert env.route_offset(replace(state, x=0.25, y=3.0))[0] == pytest.approx(-0.25)
