@@ -139,6 +139,19 @@ def blend_controls(mlp_st: float, mlp_th: float, pid_st: float, pid_th: float,
     return out.steering, out.throttle
 
 
+def controllers(gains: str | ControllerGains = "paper"):
+    """Fresh (steering, throttle) PIDs: a [`GAIN_PRESETS`][ipclab.pid.GAIN_PRESETS] name or ControllerGains
+    (the reference window PIDs), or a Ziegler-Nichols rule name of [`ZN_RULES`][ipclab.tuning.ZN_RULES]
+    (standard PIDs tuned on the WHILL's loops, [`whill_controllers`][ipclab.drive.whill_controllers])."""
+    from ipclab.tuning import ZN_RULES
+
+    if isinstance(gains, str) and gains in ZN_RULES:
+        from ipclab.drive import whill_controllers  # deferred: python-control loads only for a rule
+
+        return whill_controllers(gains)
+    return make_controllers(gains)
+
+
 @dataclass(frozen=True)
 class PolicyOutput:
     """One frame of :class:`ControlPolicy`: final control, both controllers' outputs and the case taken.
@@ -164,7 +177,8 @@ class ControlPolicy:
     loss_weights : array_like, shape (3,)
         MGN loss weights (a0, a1, a2) of the trained model; they set the betas.
     gains : str or ControllerGains
-        PID gains (:data:`ipclab.pid.GAIN_PRESETS` name); "paper" by default.
+        PID gains: a [`GAIN_PRESETS`][ipclab.pid.GAIN_PRESETS] name or a Ziegler-Nichols rule
+        ([`controllers`][ipclab.policy.controllers]); "paper" by default.
     threshold : float
         Algorithm 1's 0.1.
     literal : bool
@@ -184,7 +198,7 @@ class ControlPolicy:
         self.mode = mode
         self.betas = blend_betas(loss_weights)
         self.loss_weights = np.asarray(loss_weights, dtype=np.float64).copy()
-        self.steer_pid, self.throttle_pid = make_controllers(gains)
+        self.steer_pid, self.throttle_pid = controllers(gains)
         self.threshold, self.literal, self.wheel_radius = float(threshold), literal, float(wheel_radius)
 
     def reset(self) -> None:

@@ -193,3 +193,55 @@ def test_env_measures_the_offset_from_the_lane_centre():
     lateral, heading_error = env.route_offset(replace(state, x=-0.6, y=10.2, heading=0.1))
     assert lateral == pytest.approx(0.6) and heading_error == pytest.approx(0.1)  # west of a north road: left
     assert env.route_offset(replace(state, x=0.25, y=3.0))[0] == pytest.approx(-0.25)
+
+
+def _one_line_error(capsys, argv) -> str:
+    from ipclab.cli import main
+
+    try:
+        code = main(argv)
+    except SystemExit as exc:  # argparse's own refusals (unknown choice) also exit with 2
+        code = exc.code
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and err and "Traceback" not in "\n".join(err)
+    return err[-1]
+
+
+def test_cli_refuses_bad_input_in_one_line(tmp_path, capsys):
+    import torch
+
+    foreign = tmp_path / "foreign.pt"
+    torch.save({"weights": torch.zeros(3)}, foreign)
+    a_file = tmp_path / "taken"
+    a_file.write_text("x")
+    def error(*argv: str) -> str:
+        return _one_line_error(capsys, list(argv))
+
+    assert "checkpoint not found" in error("online", "--checkpoint", str(tmp_path / "no.pt"))
+    assert "not an ipclab DeepIPCv2 checkpoint" in error("online", "--checkpoint", str(foreign))
+    assert "unknown route 'route09'" in error("online", "--driver", "expert", "--routes", "route09")
+    assert "invalid choice: 'dusk'" in error("online", "--driver", "expert", "--conditions", "dusk")
+    assert "is a file" in error("online", "--driver", "expert", "--out", str(a_file))
+    assert "exclude each other" in error("reproduce", "--online", "--online-quick")
+    assert not any(tmp_path.glob("*/online.yml"))  # nothing written by a refused command
+
+
+def test_cli_online_quick_with_the_expert(tmp_path, capsys):
+    from ipclab.cli import main
+
+    out = tmp_path / "expert"
+    assert main(["online", "--driver", "expert", "--quick", "--out", str(out), "--quiet"]) == 0
+    printed = capsys.readouterr().out
+    assert "| noon | expert | 0.000 ± 0.000 |" in printed and (out / "table5.csv").is_file()
+
+
+def test_online_study_puts_three_drivers_in_one_table(tmp_path):
+    from ipclab.online.study import online_study
+
+    study = online_study("checkpoints/seg_both/best.pt", "seg_both", tmp_path, quick=True, route_length=25.0,
+                         progress=False)
+    assert list(study.reports) == ["seg_both", "route-follower", "expert"]
+    text = study.markdown()
+    for condition in ("noon", "evening", "night"):
+        assert f"| {condition} | seg_both |" in text and f"| {condition} | paper: DeepIPCv2 |" in text
+    assert (tmp_path / "table5.md").read_text().count("| expert |") == 3

@@ -25,6 +25,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     from ipclab.online.safety import SafetyRule
     from ipclab.pid import GAIN_PRESETS
     from ipclab.policy import MODES
+    from ipclab.tuning import ZN_RULES
 
     rule = SafetyRule()
     p = subparsers.add_parser(
@@ -41,7 +42,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                      help="a driver without a checkpoint: the expert, or the GNSS route follower")
     p.add_argument("--mode", default="blend", choices=MODES,
                    help="a checkpoint's controller: Algorithm 1's blend, or the MLP or the PIDs alone")
-    p.add_argument("--gains", default="paper", choices=tuple(GAIN_PRESETS), help="PID gains (default paper)")
+    p.add_argument("--gains", default="paper", choices=(*GAIN_PRESETS, *ZN_RULES),
+                   help="PID gains: a preset or a Ziegler-Nichols rule tuned on the WHILL (default paper)")
     p.add_argument("--routes", nargs="+", metavar="ROUTE",
                    help=f"route indices 0..{ROUTES - 1} or names route00.. (default all {ROUTES})")
     p.add_argument("--conditions", nargs="+", choices=CONDITIONS, help="default noon evening night")

@@ -168,7 +168,8 @@ def frame_limit(route_length: float, max_speed: float) -> int:
 
 def drive_route(env: CampusEnv, route, driver, condition: str = "noon0",
                 seed: int | np.random.SeedSequence = 0, situations=(), rule: SafetyRule | None = None,
-                max_frames: int | None = None, progress: bool = False) -> tuple[DriveResult, DriveLog]:
+                max_frames: int | None = None, progress: bool = False,
+                shadow: bool = False) -> tuple[DriveResult, DriveLog]:
     """Drive ``route`` with ``driver`` and a safety driver (module docstring).
 
     Parameters
@@ -189,6 +190,10 @@ def drive_route(env: CampusEnv, route, driver, condition: str = "noon0",
         Stop earlier than [`frame_limit`][ipclab.online.drive.frame_limit].
     progress : bool
         Show a tqdm bar of the route's progress [m].
+    shadow : bool
+        The offline test's situation, driven: the safety expert drives every frame while the driver sees
+        each one and only proposes (``agent_steering``, ``agent_throttle`` in the log); no intervention is
+        counted. The proposals are then judged on the expert's states, as the offline test judges them.
 
     Returns
     -------
@@ -216,7 +221,7 @@ def drive_route(env: CampusEnv, route, driver, condition: str = "noon0",
             break
         act = driver.act(obs)
         expert = safety_expert.act(s, env.world, env.traffic)
-        takeover = safety.decide(env, obs, act.steering, act.throttle, expert)
+        takeover = shadow or safety.decide(env, obs, act.steering, act.throttle, expert)
         steering, throttle = safety.command(env, expert) if takeover else (act.steering, act.throttle)
         row[6:11] = steering, throttle, act.steering, act.throttle, takeover
         wp = np.full((3, 2), np.nan) if act.waypoints is None else np.asarray(act.waypoints, float)[:3]

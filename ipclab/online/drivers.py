@@ -27,8 +27,8 @@ from typing import Protocol
 import numpy as np
 
 from ipclab.geo import RouteTracker, route_command
-from ipclab.pid import ControllerGains, make_controllers, waypoints_to_control
-from ipclab.policy import DrivingAgent
+from ipclab.pid import ControllerGains, waypoints_to_control
+from ipclab.policy import DrivingAgent, controllers
 from ipclab.sim.expert import Expert
 from ipclab.vehicle import CRUISE_SPEED
 
@@ -134,7 +134,7 @@ class RouteFollower:
 
     def __init__(self, gains: str | ControllerGains = "paper") -> None:
         self.gains = gains
-        self.steer_pid, self.throttle_pid = make_controllers(gains)
+        self.steer_pid, self.throttle_pid = controllers(gains)
         self.tracker: RouteTracker | None = None
 
     def reset(self, lat, lon, env=None, seed=None) -> None:

@@ -14,6 +14,7 @@ from pathlib import Path
 
 from ipclab._atomic import atomic_write
 from ipclab.online.campaign import DriverSpec, OnlineReport, run_online
+from ipclab.online.routes import ROUTE_LENGTH
 from ipclab.online.tables import table5_csv, table5_markdown
 
 BASELINES = ("route-follower", "expert")  # drivers the study adds beside the checkpoint
@@ -55,8 +56,8 @@ class OnlineStudy:
 
 
 def online_study(checkpoint: str | Path, name: str, out: str | Path, quick: bool = False, seed: int = 0,
-                 baselines: tuple[str, ...] = BASELINES, device: str = "cpu",
-                 progress: bool = True) -> OnlineStudy:
+                 baselines: tuple[str, ...] = BASELINES, route_length: float = ROUTE_LENGTH,
+                 device: str = "cpu", progress: bool = True) -> OnlineStudy:
     """Run the online test of a checkpoint and of ``baselines`` into ``out/<driver>`` (module docstring).
 
     Parameters
@@ -72,6 +73,8 @@ def online_study(checkpoint: str | Path, name: str, out: str | Path, quick: bool
     seed : int
     baselines : tuple of str
         Driver kinds added beside the checkpoint.
+    route_length : float
+        Route length [m] (the paper's by default; shorter for a demonstration).
     device : str
     progress : bool
 
@@ -84,7 +87,8 @@ def online_study(checkpoint: str | Path, name: str, out: str | Path, quick: bool
     reports = {}
     for spec in specs:
         reports[spec.label] = run_online(spec, out / spec.label, seed=seed, quick=quick, device=device,
-                                         figures=not quick, animation=not quick, progress=progress)
+                                         route_length=route_length, figures=not quick, animation=not quick,
+                                         progress=progress)
     study = OnlineStudy(out, reports, quick)
     for suffix, content in (("md", table5_markdown(study.tables())), ("csv", table5_csv(study.tables()))):
         path = out / f"table5.{suffix}"

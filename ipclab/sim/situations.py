@@ -13,9 +13,9 @@ every drive of a test route meets the same ones:
   the safety driver's clearance.
 - ``"parked-car"``: the same with a car, [`CAR_CLEARANCE`][ipclab.sim.situations.CAR_CLEARANCE] from the lane
   centre.
-- ``"crossing"``: a pedestrian waiting on the left sidewalk who steps out across the road as the WHILL
-  approaches ([`ipclab.sim.traffic.Traffic.add_crossing`][ipclab.sim.traffic.Traffic.add_crossing], eager), so
-  the vehicle has to stop.
+- ``"crossing"``: a pedestrian waiting on the far (right) sidewalk who steps out across the road as the
+  WHILL approaches ([`ipclab.sim.traffic.Traffic.add_crossing`][ipclab.sim.traffic.Traffic.add_crossing],
+  eager), so the vehicle has to stop.
 
 [`draw_situations`][ipclab.sim.situations.draw_situations] picks their places on the straight stretches of a
 route (away from intersections, the start and the end) from a seeded generator.
@@ -35,7 +35,7 @@ from ipclab.sim.roads import LANE_OFFSET, ROAD_HALF_WIDTH, SIDEWALK_WIDTH, Route
 KINDS = ("stopped-truck", "parked-car", "crossing")
 TRUCK_CLEARANCE = 1.1  # [m] lane centre to the truck's near side (0.28 m WHILL half width + 0.82 m)
 CAR_CLEARANCE = 1.2  # [m] lane centre to a kerb-parked car's near side
-CROSS_SPEED = 1.2  # [m/s] walking speed of a staged crossing pedestrian
+CROSS_SPEED = 1.0  # [m/s] walking speed of a staged crossing pedestrian (an unhurried walker)
 LANE_TO_KERB = ROAD_HALF_WIDTH - LANE_OFFSET  # [m] lane centre to the left road edge
 TURN_MARGIN = 14.0  # [m] no situation this close (along the route) to an intersection crossing
 START_MARGIN, END_MARGIN = 18.0, 12.0  # [m] none this close to the route's start and end
@@ -87,8 +87,10 @@ def place_situations(traffic, route: Route, situations: Sequence[Situation]) -> 
             raise ValueError(f"situation at s = {sit.s:.1f} m lies beyond the route's {route.length:.1f} m")
         p, h, left = _left(route, sit.s)
         if sit.kind == "crossing":
-            start = p + left * (LANE_TO_KERB + SIDEWALK_WIDTH / 2)
-            end = p - left * (2 * ROAD_HALF_WIDTH - LANE_TO_KERB + SIDEWALK_WIDTH / 2)
+            # from the far sidewalk: the pedestrian crosses the opposite lane first and is in the WHILL's
+            # lane just as it arrives
+            start = p - left * (2 * ROAD_HALF_WIDTH - LANE_TO_KERB + SIDEWALK_WIDTH / 2)
+            end = p + left * (LANE_TO_KERB + SIDEWALK_WIDTH / 2)
             added.append(traffic.add_crossing(start, end, CROSS_SPEED, eager=True))
             continue
         kind = "truck" if sit.kind == "stopped-truck" else "car"
