@@ -53,6 +53,7 @@ nav:
       - The DeepIPCv2 network: notebooks/06_deepipcv2_network.ipynb
       - MGN training: notebooks/07_mgn_training.ipynb
       - Offline metrics: notebooks/08_offline_metrics.ipynb
+      - The online test: notebooks/09_online_test.ipynb
   - API reference:
       - Perception:
           - ipclab.io: api/io.md
@@ -80,6 +81,8 @@ nav:
           - ipclab.sim.lidar: api/sim.lidar.md
           - ipclab.sim.sensors: api/sim.sensors.md
           - ipclab.sim.expert: api/sim.expert.md
+          - ipclab.sim.situations: api/sim.situations.md
+          - ipclab.sim.recovery: api/sim.recovery.md
           - ipclab.sim.env: api/sim.env.md
           - ipclab.sim.record: api/sim.record.md
           - ipclab.sim.presets: api/sim.presets.md
@@ -92,3 +95,12 @@ nav:
           - ipclab.metrics: api/metrics.md
           - ipclab.reproduce: api/reproduce.md
           - ipclab.report: api/report.md
+      - The online test:
+          - ipclab.online.safety: api/online.safety.md
+          - ipclab.online.drivers: api/online.drivers.md
+          - ipclab.online.routes: api/online.routes.md
+          - ipclab.online.drive: api/online.drive.md
+          - ipclab.online.campaign: api/online.campaign.md
+          - ipclab.online.tables: api/online.tables.md
+          - ipclab.online.figures: api/online.figures.md
+          - ipclab.online.study: api/online.study.md

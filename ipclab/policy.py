@@ -140,8 +140,8 @@ def blend_controls(mlp_st: float, mlp_th: float, pid_st: float, pid_th: float,
 
 
 def controllers(gains: str | ControllerGains = "paper"):
-    """Fresh (steering, throttle) PIDs: a [`GAIN_PRESETS`][ipclab.pid.GAIN_PRESETS] name or ControllerGains
-    (the reference window PIDs), or a Ziegler-Nichols rule name of [`ZN_RULES`][ipclab.tuning.ZN_RULES]
+    """Fresh (steering, throttle) PIDs: a ``ipclab.pid.GAIN_PRESETS`` name or ControllerGains
+    (the reference window PIDs), or a Ziegler-Nichols rule name of ``ipclab.tuning.ZN_RULES``
     (standard PIDs tuned on the WHILL's loops, [`whill_controllers`][ipclab.drive.whill_controllers])."""
     from ipclab.tuning import ZN_RULES
 
@@ -177,7 +177,7 @@ class ControlPolicy:
     loss_weights : array_like, shape (3,)
         MGN loss weights (a0, a1, a2) of the trained model; they set the betas.
     gains : str or ControllerGains
-        PID gains: a [`GAIN_PRESETS`][ipclab.pid.GAIN_PRESETS] name or a Ziegler-Nichols rule
+        PID gains: a ``ipclab.pid.GAIN_PRESETS`` name or a Ziegler-Nichols rule
         ([`controllers`][ipclab.policy.controllers]); "paper" by default.
     threshold : float
         Algorithm 1's 0.1.

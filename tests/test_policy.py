@@ -98,6 +98,21 @@ def test_policy_straight_by_hand():
     assert policy.act(wps, 0.0, 0.5, np.array([4.0, 4.0])).pid_throttle == pytest.approx(u)
 
 
+def test_policy_modes_drive_with_one_controller_alone():
+    # the same frame as above: the MLP alone gives (0, 0.5), the PIDs alone (0, u); the blend mixes them
+    wps, wheels = np.array([[0.0, 0.4], [0.0, 0.8], [0.0, 1.2]]), np.array([4.0, 4.0])
+    u = 2.5 * 0.1 + 0.25 * 0.1 / 15 + 0.5 * 0.1
+    mlp = ControlPolicy([1.0, 1.0, 1.0], mode="mlp").act(wps, 0.3, 0.5, wheels)
+    pid = ControlPolicy([1.0, 1.0, 1.0], mode="pid").act(wps, 0.3, 0.5, wheels)
+    assert (mlp.steering, mlp.throttle, mlp.branch) == (0.3, 0.5, BRANCH_MLP)
+    assert (pid.steering, pid.branch) == (0.0, BRANCH_PID) and pid.throttle == pytest.approx(u)
+    assert mlp.pid_throttle == pytest.approx(u)  # the PIDs step in every mode
+    with pytest.raises(ValueError, match="mode"):
+        ControlPolicy([1.0, 1.0, 1.0], mode="both")
+    zn = ControlPolicy([1.0, 1.0, 1.0], gains="no_overshoot", mode="pid")
+    assert type(zn.steer_pid).__name__ == "StandardPID"
+
+
 def test_policy_steers_left_towards_a_left_aim_point_and_clips():
     policy = ControlPolicy([1.0, 1.0, 1.0])
     wps = np.array([[-0.2, 0.4], [-0.4, 0.8], [-0.6, 1.2]])  # aim (-0.3, 0.6): 26.57 deg to the left

@@ -2,7 +2,7 @@
 
 [`run_online`][ipclab.online.campaign.run_online] drives the
 [`online_routes`][ipclab.online.routes.online_routes] under each condition and run
-(6 x 3 x 3 = 54 drives by default, [`QUICK`][ipclab.online.campaign.QUICK] for a one-minute subset) and writes
+(6 x 3 x 3 = 54 drives by default, ``QUICK`` for a one-minute subset) and writes
 into its output folder::
 
     online.yml          what was asked for: driver (checkpoint hash), seed, sensor settings, safety rule
@@ -57,7 +57,7 @@ class DriverSpec:
     checkpoint : str
         Path of the checkpoint (``kind="checkpoint"``).
     mode : str
-        ``blend``, ``mlp`` or ``pid`` ([`ipclab.policy.MODES`][ipclab.policy.MODES]).
+        ``blend``, ``mlp`` or ``pid`` (``ipclab.policy.MODES``).
     gains : str
         PID gain preset of the policy or the route follower.
     name : str
@@ -206,7 +206,7 @@ def run_online(spec: DriverSpec, out: str | Path, seed: int = 0,
     runs : int
         Runs of each route per condition (1..3).
     quick : bool
-        Only the three drives of [`QUICK`][ipclab.online.campaign.QUICK] (one per condition).
+        Only the three drives of ``QUICK`` (one per condition).
     rule : SafetyRule, optional
     azimuth_step_deg : float, optional
         LiDAR azimuth step [deg]; default the checkpoint's training data's.

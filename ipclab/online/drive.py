@@ -123,7 +123,7 @@ class DriveResult:
     collisions : int
         Contacts (frames at which one began), whoever drove.
     reasons : dict
-        Interventions per reason ([`ipclab.online.safety.REASONS`][ipclab.online.safety.REASONS]).
+        Interventions per reason (``ipclab.online.safety.REASONS``).
     events : list of dict
         Each intervention: start and end frame, reason, cause.
     max_lateral : float
@@ -160,8 +160,8 @@ class DriveResult:
 def frame_limit(route_length: float, max_speed: float) -> int:
     """Frames after which an unfinished drive stops (the recorder's limit).
 
-    [`FRAME_LIMIT_FACTOR`][ipclab.sim.env.FRAME_LIMIT_FACTOR] times the route's frames at ``max_speed``
-    [m/s], plus [`FRAME_MARGIN`][ipclab.online.drive.FRAME_MARGIN].
+    ``ipclab.sim.env.FRAME_LIMIT_FACTOR`` times the route's frames at ``max_speed``
+    [m/s], plus ``FRAME_MARGIN``.
     """
     return math.ceil(route_length / (max_speed * DT) * FRAME_LIMIT_FACTOR) + FRAME_MARGIN
 

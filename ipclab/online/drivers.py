@@ -121,13 +121,13 @@ class RouteFollower:
     """Algorithm 1's PID branch on the route points alone: GNSS and heading in, no LiDAR.
 
     Its waypoints lie on the line to rp1 at the cruise speed
-    ([`FOLLOWER_HORIZON`][ipclab.online.drivers.FOLLOWER_HORIZON]), so the PIDs aim at rp1 and ask for the
+    (``FOLLOWER_HORIZON``), so the PIDs aim at rp1 and ask for the
     cruise speed; it stops once the route is finished. It sees no obstacle.
 
     Parameters
     ----------
     gains : str or ControllerGains
-        PID gains preset ([`ipclab.pid.GAIN_PRESETS`][ipclab.pid.GAIN_PRESETS]).
+        PID gains preset (``ipclab.pid.GAIN_PRESETS``).
     """
 
     name = "route-follower"

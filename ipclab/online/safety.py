@@ -91,7 +91,7 @@ class SafetyRule:
 @dataclass
 class Intervention:
     """One takeover: the frames the expert drove, ``start`` inclusive to ``end`` exclusive (None: to the end
-    of the drive), and why it began (one of [`REASONS`][ipclab.online.safety.REASONS]) and what triggered it
+    of the drive), and why it began (one of ``REASONS``) and what triggered it
     (``"static"``, an actor
     kind, or ``""``)."""
 

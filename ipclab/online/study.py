@@ -69,7 +69,7 @@ def online_study(checkpoint: str | Path, name: str, out: str | Path, quick: bool
     out : str or Path
         Folder of the drivers' online tests (``<report>/online``).
     quick : bool
-        The quick subset ([`ipclab.online.campaign.QUICK`][ipclab.online.campaign.QUICK]), without figures.
+        The quick subset (``ipclab.online.campaign.QUICK``), without figures.
     seed : int
     baselines : tuple of str
         Driver kinds added beside the checkpoint.

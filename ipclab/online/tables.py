@@ -3,7 +3,7 @@
 The paper reports interventions per route and intervention time per route (Table 5). ipclab's routes are
 about as long as the paper's, but not exactly, so the table also gives interventions per kilometre; for the
 paper that figure is estimated from its routes' length,
-[`PAPER_ROUTE_KM`][ipclab.online.tables.PAPER_ROUTE_KM], which follows from its test split (29,123 frames over
+``PAPER_ROUTE_KM``, which follows from its test split (29,123 frames over
 54 recordings at 4 Hz and 1.25 m/s).
 """
 

@@ -261,7 +261,7 @@ class CampusEnv:
 
         The footprint is grown by ``clearance`` on both sides and at the front (not at the back: what
         follows the vehicle is not in its way). Returns ``"static"`` for a static object whose bottom is
-        below [`EGO_HEIGHT`][ipclab.sim.env.EGO_HEIGHT], an actor's kind (``"car"``, ``"person"``, ...) for a
+        below ``EGO_HEIGHT``, an actor's kind (``"car"``, ``"person"``, ...) for a
         road user.
         """
         s = self.state if state is None else state

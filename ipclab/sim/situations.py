@@ -8,10 +8,10 @@ crossings, but nothing guarantees that a given route meets them. A
 every drive of a test route meets the same ones:
 
 - ``"stopped-truck"``: a truck standing at the left kerb (Japan drives on the left), half on the sidewalk,
-  its near side [`TRUCK_CLEARANCE`][ipclab.sim.situations.TRUCK_CLEARANCE] from the lane centre: a WHILL on
+  its near side ``TRUCK_CLEARANCE`` from the lane centre: a WHILL on
   its lane centre passes with room to spare, one that drifts left by more than a few decimetres comes within
   the safety driver's clearance.
-- ``"parked-car"``: the same with a car, [`CAR_CLEARANCE`][ipclab.sim.situations.CAR_CLEARANCE] from the lane
+- ``"parked-car"``: the same with a car, ``CAR_CLEARANCE`` from the lane
   centre.
 - ``"crossing"``: a pedestrian waiting on the far (right) sidewalk who steps out across the road as the
   WHILL approaches ([`ipclab.sim.traffic.Traffic.add_crossing`][ipclab.sim.traffic.Traffic.add_crossing],
@@ -49,7 +49,7 @@ class Situation:
     Attributes
     ----------
     kind : str
-        One of [`KINDS`][ipclab.sim.situations.KINDS].
+        One of ``KINDS``.
     s : float
         Arc length along the route's lane-centre path where it stands [m].
     """
@@ -105,10 +105,10 @@ def draw_situations(route: Route, rng: np.random.Generator,
     """One situation of each of ``kinds`` on the straight stretches of ``route``, in random order.
 
     Places are drawn uniformly from the arc lengths at least
-    [`TURN_MARGIN`][ipclab.sim.situations.TURN_MARGIN] from every intersection the route crosses,
-    [`START_MARGIN`][ipclab.sim.situations.START_MARGIN] from its start,
-    [`END_MARGIN`][ipclab.sim.situations.END_MARGIN] from its end and
-    [`SPACING`][ipclab.sim.situations.SPACING] from each other; a kind that finds no room is left out.
+    ``TURN_MARGIN`` from every intersection the route crosses,
+    ``START_MARGIN`` from its start,
+    ``END_MARGIN`` from its end and
+    ``SPACING`` from each other; a kind that finds no room is left out.
 
     Returns
     -------

@@ -12,9 +12,8 @@ Behaviour, kept simple and safe for the ego vehicle (the WHILL):
 - Pedestrians and bicyclists go back and forth along sidewalks (Japanese bicyclists ride there too).
 - Crossing pedestrians wait beside a zebra crossing and start across only while the ego is more than
   :data:`CROSS_CLEARANCE` away; once on the road they keep walking, so the ego has to wait for them. Half of
-  them (:data:`CROSS_EAGER`) step out as soon as the ego comes within
-  [`CROSS_EAGER_RANGE`][ipclab.sim.traffic.CROSS_EAGER_RANGE], as people do at a zebra crossing where they
-  have the right of way: that is when the expert has to stop.
+  them (:data:`CROSS_EAGER`) step out as soon as the ego comes within :data:`CROSS_EAGER_RANGE`, as people
+  do at a zebra crossing where they have the right of way: that is when the expert has to stop.
 
 Shapes and labels of the actors live in :mod:`ipclab.sim.actors` (moving labels while they move).
 """
@@ -117,7 +116,7 @@ class Traffic:
         return a
 
     def add_parked(self, kind: str, x: float, y: float, heading: float) -> Actor:
-        """Add a standing vehicle or object of ``kind`` (a [`SHAPES`][ipclab.sim.actors.SHAPES] key).
+        """Add a standing vehicle or object of ``kind`` (a ``ipclab.sim.actors.SHAPES`` key).
 
         Centred at (x, y) [m], long axis along ``heading`` [rad CCW from north]; it never moves (a stopped
         truck, a parked car).
@@ -130,9 +129,8 @@ class Traffic:
                      wait: float = 1e9) -> Actor:
         """Add a pedestrian who waits at ``start`` (x, y) [m] and walks to ``end`` at ``speed`` [m/s].
 
-        With ``eager`` the pedestrian steps out as soon as the ego comes within :data:`CROSS_EAGER_RANGE`
-        (and is farther than [`CROSS_CLEARANCE`][ipclab.sim.traffic.CROSS_CLEARANCE]); otherwise after
-        ``wait`` seconds.
+        With ``eager`` the pedestrian steps out as soon as the ego comes within ``CROSS_EAGER_RANGE`` (and is
+        farther than ``CROSS_CLEARANCE``); otherwise after ``wait`` seconds.
         """
         track = np.array([start, end], dtype=np.float64)
         if track.shape != (2, 2) or not np.all(np.isfinite(track)) or not speed > 0:
