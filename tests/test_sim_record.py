@@ -63,7 +63,8 @@ def test_tiny_has_the_paper_split_structure_and_passes_check_dataset(tiny):
 def test_meta_keys_round_trip_and_agree_with_the_truth(tiny):
     rec = next(r for r in list_recordings(tiny) if r.split == "test_routes")
     metas = [read_meta(rec.meta_path(f)) for f in rec.frames()]
-    assert list(metas[0]) == [*META_KEYS, *record.EXTRA_META_KEYS]
+    plain = [k for k in record.EXTRA_META_KEYS if k not in record.RECOVERY_META_KEYS]  # tiny: no recovery
+    assert list(metas[0]) == [*META_KEYS, *plain]
     world = World.generate("test", 0)
     lat, lon = read_route(rec.route_file)
     assert lat[0] == pytest.approx(metas[0]["sim_true_latitude"], abs=2e-7)  # the route starts at the WHILL

@@ -8,7 +8,8 @@
 
 Drives the presets' routes with the expert (:mod:`ipclab.sim.record`), writes SPEC section 9's folders, and
 resumes an interrupted run when started again with the same options. An output made with other options is
-only replaced with ``--overwrite``.
+only replaced with ``--overwrite``. Ends with the share of straight / left / right commands in each split
+(`ipclab.sim.record.command_distribution`).
 """
 
 from __future__ import annotations
@@ -43,7 +44,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Record the data set; returns 0, or 1 if the expert collided or left the road somewhere."""
-    from ipclab.sim.record import simulate
+    from ipclab.sim.record import command_distribution, command_summary, simulate
 
     if args.seed < 0:
         raise ValueError(f"--seed must be >= 0, got {args.seed}")
@@ -53,4 +54,6 @@ def run(args: argparse.Namespace) -> int:
     for line in report.problems:
         print(f"ipclab simulate: warning: {line}", file=sys.stderr)
     print(report.summary())
+    print("commands (samples with waypoint ground truth):")
+    print("\n".join("  " + line for line in command_summary(command_distribution(report.root)).splitlines()))
     return 1 if report.problems else 0

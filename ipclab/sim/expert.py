@@ -14,7 +14,10 @@ same with textbook parts:
    the speed changes.
 3. Speed: the cruise speed, capped by the lateral acceleration on the path ahead (v = sqrt(a_lat / kappa)),
    by a comfortable stop before the first obstacle in a corridor around the path
-   (:func:`ipclab.sim.traffic.path_obstacle`: v = sqrt(2 a (d - gap))), and by a stop at the route's end.
+   (`ipclab.sim.traffic.path_obstacle`: v = sqrt(2 a (d - gap))), and by a stop at the route's end. A car
+   or truck only predicted to come where the WHILL already stands (closer than `COMMITTED_DISTANCE`)
+   does not stop it: halted there, in the middle of a turn across the other lane, it would block that
+   vehicle, which waits for it (`ipclab.sim.traffic`), for ever; a driver clears the crossing instead.
 4. The hand on the stick: a first-order lag, rate limits, slow Ornstein-Uhlenbeck wander on both axes
    (seeded), and the joystick's quantisation to 1/100.
 """
@@ -37,6 +40,8 @@ LANE_MATCH_ANGLE = math.radians(25.0)  # ... and running within this angle of th
 ROUTE_SAMPLE_STEP = 1.0  # [m] spacing of the samples taken along the route-point polyline
 EGO_FRONT = 0.75  # [m] from the pose point (between the rear wheels) to the WHILL's front edge
 EGO_HALF_WIDTH = 0.28  # [m] half the WHILL C2's 0.554 m width
+COMMITTED_DISTANCE = EGO_FRONT  # [m] a vehicle predicted to cross the path this close is where the WHILL is
+YIELDING_KINDS = ("car", "truck")  # road vehicles that stop for the WHILL in their way (ipclab.sim.traffic)
 
 
 @dataclass(frozen=True)
@@ -304,6 +309,10 @@ class Expert:
             if len(ahead) >= 2:
                 obstacle = path_obstacle(world, traffic, ahead, EGO_HALF_WIDTH + c.corridor_margin,
                                          max_distance=c.look_distance)
+            if (obstacle is not None and obstacle.kind in YIELDING_KINDS
+                    and obstacle.distance < COMMITTED_DISTANCE):  # module docstring, step 3
+                obstacle = path_obstacle(world, traffic, ahead, EGO_HALF_WIDTH + c.corridor_margin,
+                                         max_distance=c.look_distance, horizon=0.0)
         v_target = self.target_speed(progress, obstacle)
         lookahead = max(c.lookahead_min, c.lookahead_time * max(state.v, v_target))
         aim = self._point_at(progress + lookahead)

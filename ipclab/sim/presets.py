@@ -1,29 +1,41 @@
-"""Recording presets of ``ipclab simulate``: how many routes, how long, which LiDAR resolution.
+"""Recording presets of ``ipclab simulate``: how many routes, how long, which LiDAR, how much recovery.
 
 Every preset keeps the paper's split structure (Section III-B, Table 2): a train-val area whose routes are
 recorded once per condition (noon, evening, night) and split into ``train_routes`` and ``val_routes``, and a
 separate test area whose routes are recorded three times per condition (``noon0..2``, ``evening0..2``,
 ``night0..2``) with different traffic. They differ in size:
 
-========= =========== ============ ============ ======== =====================================================
-preset    train / val test routes  frames       LiDAR    use
-========= =========== ============ ============ ======== =====================================================
-tiny      1 / 1       1 (x1)       144          2.0 deg  tests: a few seconds
-samples   0 / 0       1 (x3)       216          1.0 deg  ``data_samples/campus_test`` (bundled, about 34 MB)
-campus    8 / 4       6 (x3)       ~14,600      1.0 deg  the default: a laptop-sized data set, about 2.3 GB
-paper     8 / 4       6 (x3)       ~58,900      0.4 deg  the paper's 19,781 / 9,695 / 29,123 samples, ~23 GB
-========= =========== ============ ============ ======== =====================================================
+======= =========== =========== ======== ======= ======== ==============================================
+preset  train / val test routes frames   LiDAR   recovery use
+======= =========== =========== ======== ======= ======== ==============================================
+tiny    1 / 1       1 (x1)      144      2.0 deg off      tests: a few seconds
+samples 0 / 0       1 (x3)      216      1.0 deg off      ``data_samples/campus_test`` (about 34 MB)
+campus  6 / 2       2 (x3)      ~29,500  1.0 deg on       the default: a laptop-sized set, about 4.6 GB
+paper   8 / 4       6 (x3)      ~58,900  0.4 deg on       the paper's 19,781 / 9,695 / 29,123 samples, 23 GB
+======= =========== =========== ======== ======= ======== ==============================================
+
+Routes: ``campus`` and ``paper`` drive routes as long as the paper's (about 250 m train-val, 163 m test, from
+`_paper_length`) chosen for a balanced mix of left and right turns
+([make_balanced_routes][ipclab.sim.world.World.make_balanced_routes]); ``campus`` has fewer of them than
+``paper`` so that it stays about twice the size of its earlier 60 m / 40 m version (12 / 6 routes, 14,721
+frames) and simulates in about 10 minutes. That earlier ``campus`` is still
+``Preset("campus", "", 8, 4, 6, route_length=60.0, test_route_length=40.0, azimuth_step_deg=1.0)``.
+
+Recovery (``Preset.recovery``, a [RecoveryConfig][ipclab.sim.recovery.RecoveryConfig] or None): while the
+train and val routes are recorded the vehicle executes a perturbed command and the data set records the
+expert's correction ([ipclab.sim.recovery][]), so a cloned driver sees how to come back to its lane. The
+test routes are always driven clean: the offline test scores the model against the expert's own driving.
+``tiny`` and ``samples`` have none, and record exactly what they recorded before recovery existed.
 
 Sizes: a binary_compressed PCD barely compresses (LZF finds little to repeat in float coordinates), so a
 frame costs about 16 bytes a point plus 1 byte of lidseg: 160 kB at 1.0 deg (9,000 points), 390 kB at 0.4 deg
-(22,700 points). Time: about 20 ms of one core a frame at 1.0 deg, 35 ms at 0.4 deg (scan, traffic, expert,
-writing), so ``campus`` takes about 5 minutes of CPU and ``paper`` about 35.
+(22,700 points). Time: about 20-27 ms of one core a frame at 1.0 deg, 35 ms at 0.4 deg (scan, traffic,
+expert, writing), so ``campus`` takes about 10-13 minutes of CPU and ``paper`` about 35.
 
 Route lengths of ``paper`` follow from the sample counts: a train-val recording holds 19,781 / 24 = 824 and
 9,695 / 12 = 808 frames, a test recording 29,123 / 54 = 539; at 4 Hz and 1.25 m/s that is about 258 m and
-168 m of route, less what the expert's start and stop, turns and waits add (:data:`START_FRAMES`,
-:data:`SLOWDOWN`, measured over the ``campus`` and ``paper`` routes). ``campus`` keeps
-the paper's ratio of test to train-val route length (2 : 3) at a quarter of its lengths.
+168 m of route, less what the expert's start and stop, turns and waits add (`START_FRAMES`,
+`SLOWDOWN`, measured over the ``campus`` and ``paper`` routes).
 """
 
 from __future__ import annotations
@@ -31,6 +43,7 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass
 
+from ipclab.sim.recovery import RecoveryConfig
 from ipclab.vehicle import CRUISE_SPEED, DT
 
 FRAMES_PER_METRE = 1.0 / (CRUISE_SPEED * DT)  # [1/m] frames recorded per metre at cruise speed (3.2)
@@ -70,6 +83,12 @@ class Preset:
     first_turn_within : float or None
         Only use routes whose first turn at an intersection lies within this arc length of the start [m]
         (so that short recordings include a turn); None = any route.
+    balance_turns : bool
+        Choose the routes of each area for a balanced mix of left and right turns
+        ([make_balanced_routes][ipclab.sim.world.World.make_balanced_routes]); False = the first drawn.
+    recovery : RecoveryConfig or None
+        Perturb the executed command while the train and val routes are recorded, recording the expert's
+        correction ([ipclab.sim.recovery][]); None = clean driving. Test routes are always clean.
     """
 
     name: str
@@ -84,6 +103,8 @@ class Preset:
     azimuth_step_deg: float = 0.4
     labels: bool = False
     first_turn_within: float | None = None
+    balance_turns: bool = False
+    recovery: RecoveryConfig | None = None
 
     def __post_init__(self) -> None:
         for name in ("train_routes", "val_routes", "test_routes", "test_repeats"):
@@ -99,6 +120,11 @@ class Preset:
             raise ValueError(f"Preset.first_turn_within must be > 0 or None, got {self.first_turn_within}")
         if self.max_frames is not None and self.max_frames < 1:
             raise ValueError(f"Preset.max_frames must be >= 1 or None, got {self.max_frames}")
+        if self.recovery is not None and not isinstance(self.recovery, RecoveryConfig):
+            raise ValueError(f"Preset.recovery must be a RecoveryConfig or None, "
+                             f"got {type(self.recovery).__name__}")
+        if self.balance_turns and self.first_turn_within is not None:
+            raise ValueError("Preset.balance_turns and Preset.first_turn_within cannot be combined")
 
     @property
     def train_val_routes(self) -> int:
@@ -111,7 +137,7 @@ class Preset:
                 "test_routes": 3 * self.test_repeats * self.test_routes}
 
     def estimated_frames(self) -> dict[str, int]:
-        """Expected frames per split (route length, cruise speed, :data:`SLOWDOWN`, :data:`START_FRAMES`)."""
+        """Expected frames per split (route length, cruise speed, `SLOWDOWN`, `START_FRAMES`)."""
         out = {}
         for split, n in self.recordings().items():
             length = self.test_route_length if split == "test_routes" else self.route_length
@@ -122,14 +148,24 @@ class Preset:
         return out
 
     def estimated_bytes(self) -> int:
-        """Expected size on disk [bytes], from :meth:`estimated_frames` and the measured sizes above."""
+        """Expected size on disk [bytes], from `estimated_frames` and the measured sizes above."""
         per_point = BYTES_PER_POINT + (LABEL_BYTES_PER_POINT if self.labels else 0)
         per_frame = per_point * POINTS_PER_DEGREE / self.azimuth_step_deg + META_BYTES
         return int(sum(self.estimated_frames().values()) * per_frame)
 
     def to_dict(self) -> dict:
-        """Plain mapping of every field (written to the data set's manifest)."""
-        return asdict(self)
+        """Plain mapping of every field, tuples as lists (written to the data set's manifest).
+
+        ``balance_turns`` and ``recovery`` are left out while they are off, so the manifest of a preset
+        without them reads as it did before they existed.
+        """
+        out = asdict(self)
+        for name, off in (("balance_turns", False), ("recovery", None)):
+            if out[name] == off:
+                del out[name]
+        if out.get("recovery") is not None:
+            out["recovery"] = {k: list(v) if isinstance(v, tuple) else v for k, v in out["recovery"].items()}
+        return out
 
 
 def _paper_length(samples: int, recordings: int) -> float:
@@ -145,11 +181,16 @@ PRESETS: dict[str, Preset] = {
     "samples": Preset("samples", "the bundled test split data_samples/campus_test (1 route x 9)", 0, 0, 1,
                       route_length=40.0, test_route_length=40.0, max_frames=24, azimuth_step_deg=1.0,
                       first_turn_within=6.5),
-    "campus": Preset("campus", "a laptop-sized data set with the paper's splits (the default)", 8, 4, 6,
-                     route_length=60.0, test_route_length=40.0, azimuth_step_deg=1.0),
-    "paper": Preset("paper", "route lengths giving the paper's 19,781 / 9,695 / 29,123 samples", 8, 4, 6,
+    "campus": Preset("campus", "a laptop-sized data set: the paper's route lengths and splits, fewer routes, "
+                     "recovery on train/val (the default)", 6, 2, 2,
+                     route_length=_paper_length(PAPER_SAMPLES["train_routes"], 24),
+                     test_route_length=_paper_length(PAPER_SAMPLES["test_routes"], 54), azimuth_step_deg=1.0,
+                     balance_turns=True, recovery=RecoveryConfig()),
+    "paper": Preset("paper", "route lengths giving the paper's 19,781 / 9,695 / 29,123 samples, recovery on "
+                    "train/val", 8, 4, 6,
                     route_length=_paper_length(PAPER_SAMPLES["train_routes"], 24),
-                    test_route_length=_paper_length(PAPER_SAMPLES["test_routes"], 54), azimuth_step_deg=0.4),
+                    test_route_length=_paper_length(PAPER_SAMPLES["test_routes"], 54), azimuth_step_deg=0.4,
+                    balance_turns=True, recovery=RecoveryConfig()),
 }
 DEFAULT_PRESET = "campus"
 

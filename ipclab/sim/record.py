@@ -1,25 +1,33 @@
 """Record driving data in the published DeepIPCv2 layout (SPEC section 9; paper Section III-B, Table 2).
 
-:func:`simulate` drives every route of a :mod:`preset <ipclab.sim.presets>` with the expert through
-:class:`~ipclab.sim.env.CampusEnv` and writes, through :mod:`ipclab.layout` and :mod:`ipclab.io`::
+[simulate][ipclab.sim.record.simulate] drives every route of a preset ([ipclab.sim.presets][]) with the
+expert through [CampusEnv][ipclab.sim.env.CampusEnv] and writes, through [ipclab.layout][] and
+[ipclab.io][]::
 
     <out>/{train_routes,val_routes}/{noon,evening,night}/<route>/   (train-val area, once per condition)
     <out>/test_routes/{noon0..2,evening0..2,night0..2}/<route>/    (test area, three traffic seeds)
         <route>_routepoint_list.yml   meta/<frame>.yml   velodyne/lidar/<frame>.pcd (sensor frame,
         binary_compressed)   velodyne/lidseg/<frame>.npy   [velodyne/labels/<frame>.label with --labels]
 
-Each frame's meta holds every key of :data:`ipclab.layout.META_KEYS` (``whill_steering`` and
-``whill_throttle`` are the expert's joystick output at that frame) plus the keys of :data:`EXTRA_META_KEYS`.
+Each frame's meta holds every key of `ipclab.layout.META_KEYS` (``whill_steering`` and ``whill_throttle``
+are the expert's joystick output at that frame) plus the keys of `EXTRA_META_KEYS`. With a preset's recovery
+([ipclab.sim.recovery][]) the train and val routes are driven with a perturbed command: the vehicle executes
+``sim_executed_steering_throttle`` while ``whill_steering`` / ``whill_throttle`` stay the expert's clean
+correction at the state reached; the keys of `RECOVERY_META_KEYS` are only written by such presets.
 
 Bookkeeping lives in the hidden ``<out>/.ipclab/`` folder (ignored by the layout's readers):
 ``simulation.yml`` (preset, seed, options; written first) and one ``done/<split>/<condition>/<route>.yml``
 per recording, written after its last file. A rerun skips recordings that are done and records the others
-again from scratch; every file is written atomically (:mod:`ipclab._atomic`), and an output written with
+again from scratch; every file is written atomically (`ipclab._atomic`), and an output written with
 other settings is never touched without ``overwrite=True``.
 
-Determinism: every random stream of a recording (traffic, LiDAR noise, sensor noise, the expert's hand) is
-spawned from ``numpy.random.SeedSequence(seed, spawn_key=(area, route, condition))``, so a recording does
-not depend on which others were recorded before it, and the same preset and seed give byte-identical files.
+Determinism: every random stream of a recording (traffic, LiDAR noise, sensor noise, the expert's hand, the
+perturbation) is spawned from ``numpy.random.SeedSequence(seed, spawn_key=(area, route, condition))``, so a
+recording does not depend on which others were recorded before it, and the same preset and seed give
+byte-identical files.
+
+[command_distribution][ipclab.sim.record.command_distribution] counts the straight / left / right samples
+of a recorded data set with the same rule the training reads them with.
 """
 
 from __future__ import annotations
@@ -45,10 +53,11 @@ from ipclab.layout import (
     write_meta,
     write_route,
 )
-from ipclab.sim.env import CampusEnv, Observation, drive_expert
+from ipclab.sim.env import CampusEnv, Observation
 from ipclab.sim.expert import ExpertAction
 from ipclab.sim.lidar import LidarConfig
 from ipclab.sim.presets import FRAMES_PER_METRE, SLOWDOWN, START_FRAMES, Preset, get_preset
+from ipclab.sim.recovery import Perturbation, RecoveryConfig, drive_recovering, perturbation_seed
 from ipclab.sim.world import AREA_NAMES, World
 
 STATE_DIR = ".ipclab"  # hidden bookkeeping folder in the output root
@@ -74,12 +83,16 @@ EXTRA_META_KEYS = {
     "sim_obstacle": "kind of obstacle the expert slowed for ('' if none)",
     "sim_collision": "bool, the footprint touched something during the frame",
     "sim_off_road": "bool, a corner of the footprint was off the road",
+    "sim_executed_steering_throttle": "[-1..1, 0..1], the command the vehicle executed (recovery presets)",
+    "sim_perturbation": "perturbation acting on it: drift, lag, kick or '' (recovery presets)",
 }
+RECOVERY_META_KEYS = ("sim_executed_steering_throttle", "sim_perturbation")  # only with Preset.recovery
+COMMAND_NAMES = ("straight", "left", "right")  # Algorithm 1's commands 0, 1, 2 (SPEC section 1)
 
 
 @dataclass(frozen=True)
 class RecordingPlan:
-    """One recording to make: a route of an area driven under one condition."""
+    """One recording to make: a route of an area driven under one condition (``recovery``: train/val only)."""
 
     split: str
     condition: str
@@ -88,6 +101,7 @@ class RecordingPlan:
     route: object  # ipclab.sim.roads.Route
     seed: np.random.SeedSequence
     world_seed: int = 0
+    recovery: RecoveryConfig | None = None
 
     def recording(self, root: Path) -> Recording:
         return Recording(Path(root), self.split, self.condition, self.route.name)
@@ -107,7 +121,7 @@ class RecordingResult:
 
 @dataclass
 class SimulationReport:
-    """Summary of :func:`simulate`."""
+    """Summary of [simulate][ipclab.sim.record.simulate]."""
 
     root: Path
     preset: str
@@ -136,38 +150,23 @@ class SimulationReport:
                 f"({self.skipped} already done); frames {per_split}")
 
 
-ROUTE_CANDIDATES = 50  # routes drawn per wanted route when a preset asks for an early first turn
-
-
-def _routes(world: World, count: int, length: float, seed: int, first_turn_within: float | None) -> list:
-    """``count`` routes of ``world``; with ``first_turn_within`` only those that turn that soon."""
-    if not count:
-        return []
-    if first_turn_within is None:
-        return world.make_routes(count, length, seed=seed)
-    candidates = world.make_routes(count * ROUTE_CANDIDATES, length, seed=seed)
-    early = [r for r in candidates if any(t != "straight" and s <= first_turn_within for s, t in r.turns)]
-    if len(early) < count:
-        raise ValueError(f"only {len(early)} of {len(candidates)} routes turn within {first_turn_within} m "
-                         f"of their start, {count} needed")
-    return [replace(r, name=f"route{i:02d}") for i, r in enumerate(early[:count])]
-
-
 def plan_recordings(preset: Preset, seed: int = 0) -> list[RecordingPlan]:
     """Every recording of ``preset`` in write order (train, val, test; route; condition)."""
     if not isinstance(seed, (int, np.integer)) or seed < 0:
         raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
     plans = []
+    turn_choice = (preset.first_turn_within, preset.balance_turns)
     area = "train_val"
-    routes = _routes(World.generate(area, int(seed)), preset.train_val_routes, preset.route_length, int(seed),
-                     preset.first_turn_within)
+    routes = World.generate(area, int(seed)).select_routes(preset.train_val_routes, preset.route_length,
+                                                           int(seed), *turn_choice)
     for i, route in enumerate(routes):
         split = "train_routes" if i < preset.train_routes else "val_routes"
         for c, condition in enumerate(TRAIN_CONDITIONS):
-            plans.append(RecordingPlan(split, condition, area, i, route, _seed(seed, area, i, c), int(seed)))
-    area = "test"
-    routes = _routes(World.generate(area, int(seed)), preset.test_routes, preset.test_route_length, int(seed),
-                     preset.first_turn_within)
+            plans.append(RecordingPlan(split, condition, area, i, route, _seed(seed, area, i, c), int(seed),
+                                       preset.recovery))
+    area = "test"  # driven clean: the offline test scores the model against the expert's own driving
+    routes = World.generate(area, int(seed)).select_routes(preset.test_routes, preset.test_route_length,
+                                                           int(seed), *turn_choice)
     conditions = [c for c in TEST_CONDITIONS if int(c[-1]) < preset.test_repeats]
     for i, route in enumerate(routes):
         for condition in conditions:
@@ -180,8 +179,13 @@ def _seed(seed: int, area: str, route: int, condition: int) -> np.random.SeedSeq
     return np.random.SeedSequence(int(seed), spawn_key=(AREA_NAMES.index(area), route, condition))
 
 
-def frame_meta(obs: Observation, action: ExpertAction, world: World) -> dict:
-    """The meta mapping of one frame: :data:`~ipclab.layout.META_KEYS` then :data:`EXTRA_META_KEYS`."""
+def frame_meta(obs: Observation, action: ExpertAction, world: World,
+               executed: tuple[float, float] | None = None, perturbation: str = "") -> dict:
+    """The meta mapping of one frame: `ipclab.layout.META_KEYS` then `EXTRA_META_KEYS`.
+
+    ``action`` is the recorded label; the `RECOVERY_META_KEYS` (``executed`` (steering, throttle) and the
+    ``perturbation`` acting on it) are written only when ``executed`` is given.
+    """
     s, r = obs.state, obs.sensors
     imu = r.imu[-1]
     true_lat, true_lon = world.to_gnss(s.x, s.y)
@@ -211,6 +215,9 @@ def frame_meta(obs: Observation, action: ExpertAction, world: World) -> dict:
         "sim_collision": bool(obs.collision),
         "sim_off_road": bool(obs.off_road),
     }
+    if executed is not None:
+        meta["sim_executed_steering_throttle"] = [float(executed[0]), float(executed[1])]
+        meta["sim_perturbation"] = str(perturbation)
     return meta
 
 
@@ -227,7 +234,12 @@ def write_frame(rec: Recording, index: int, obs: Observation, meta: dict, labels
 
 def record_one(plan: RecordingPlan, root: Path, preset: Preset, lidar_config: LidarConfig,
                labels: bool = False, progress: bool = False) -> RecordingResult:
-    """Drive one planned recording with the expert and write it (any earlier partial copy is removed)."""
+    """Drive one planned recording with the expert and write it (any earlier partial copy is removed).
+
+    With ``plan.recovery`` the vehicle executes a [Perturbation][ipclab.sim.recovery.Perturbation] of the
+    expert's command, seeded by [perturbation_seed][ipclab.sim.recovery.perturbation_seed]; the recovery
+    meta keys are written when ``preset.recovery`` is set (on test routes too, equal to the labels there).
+    """
     rec = plan.recording(root)
     if rec.path.exists():
         shutil.rmtree(rec.path)
@@ -237,10 +249,13 @@ def record_one(plan: RecordingPlan, root: Path, preset: Preset, lidar_config: Li
     result = RecordingResult(str(rec), 0, False)
     total = preset.max_frames or math.ceil(plan.route.length * FRAMES_PER_METRE * SLOWDOWN) + START_FRAMES
     obs = None
+    hand = None if plan.recovery is None else Perturbation(plan.recovery, perturbation_seed(plan.seed))
+    drive = drive_recovering(env, plan.route, plan.condition, plan.seed, hand, max_frames=preset.max_frames)
     with tqdm(total=total, desc=str(rec), unit="frame", leave=False, disable=not progress) as bar:
-        for index, (obs, action) in enumerate(drive_expert(env, plan.route, plan.condition, plan.seed,
-                                                           max_frames=preset.max_frames)):
-            write_frame(rec, index, obs, frame_meta(obs, action, world), labels)
+        for index, step in enumerate(drive):
+            obs, action = step.obs, step.action
+            executed = step.executed if preset.recovery is not None else None
+            write_frame(rec, index, obs, frame_meta(obs, action, world, executed, step.perturbation), labels)
             result.frames += 1
             result.collisions += int(obs.collision)
             result.off_road += int(obs.off_road)
@@ -248,6 +263,40 @@ def record_one(plan: RecordingPlan, root: Path, preset: Preset, lidar_config: Li
             bar.update(1)
     result.finished = bool(obs.done) or preset.max_frames is not None and result.frames >= preset.max_frames
     return result
+
+
+def command_distribution(root: str | Path) -> dict[str, dict[str, int]]:
+    """Samples per command (straight, left, right) in each split of a recorded data set.
+
+    The commands are the training's (`ipclab.dataset.index_recording`: Algorithm 1's rule,
+    `ipclab.geo.route_command` of rp1 and rp2 from a `ipclab.geo.RouteTracker` fed the recorded GNSS and EKF
+    heading); like the training it counts the frames with waypoint ground truth (all but the last 12 of a
+    recording).
+
+    Returns
+    -------
+    dict
+        ``{split: {"straight": n0, "left": n1, "right": n2}}`` for every split of `ipclab.layout.SPLITS`.
+    """
+    from ipclab.dataset import index_recording  # imports torch: only when asked
+    from ipclab.layout import list_recordings
+
+    out = {split: dict.fromkeys(COMMAND_NAMES, 0) for split in SPLITS}
+    for rec in list_recordings(Path(root)):
+        counts = np.bincount(index_recording(rec).command, minlength=len(COMMAND_NAMES))
+        for name, n in zip(COMMAND_NAMES, counts):
+            out[rec.split][name] += int(n)
+    return out
+
+
+def command_summary(counts: dict[str, dict[str, int]]) -> str:
+    """One line per split of [command_distribution][ipclab.sim.record.command_distribution]'s counts."""
+    lines = []
+    for split, c in counts.items():
+        total = sum(c.values())
+        share = " / ".join(f"{name} {100 * n / max(total, 1):.1f}%" for name, n in c.items())
+        lines.append(f"{split}: {total} samples, {share}")
+    return "\n".join(lines)
 
 
 def _manifest(preset: Preset, seed: int) -> dict:
@@ -297,7 +346,7 @@ def simulate(preset: str | Preset = "campus", out: str | Path = "data/campus", s
     Parameters
     ----------
     preset : str or Preset
-        ``tiny``, ``samples``, ``campus`` or ``paper`` (:data:`ipclab.sim.presets.PRESETS`).
+        ``tiny``, ``samples``, ``campus`` or ``paper`` (`ipclab.sim.presets.PRESETS`).
     out : str or Path
         Output root.
     seed : int
@@ -320,7 +369,8 @@ def simulate(preset: str | Preset = "campus", out: str | Path = "data/campus", s
     Raises
     ------
     FileExistsError
-        ``out`` holds other files or another simulation (see :func:`prepare_output`).
+        ``out`` holds other files or another simulation (see
+        [prepare_output][ipclab.sim.record.prepare_output]).
     OSError
         Not enough free disk space.
     """

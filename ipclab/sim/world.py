@@ -17,7 +17,7 @@ Same area, seed and config give the same world (``World.generate`` caches it, so
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -34,6 +34,9 @@ from ipclab.sim.roads import (
     random_route,
 )
 from ipclab.sim.scenery import Raster, place_scenery
+
+BALANCE_CANDIDATES = 20  # routes drawn per wanted route when choosing a turn-balanced set
+EARLY_TURN_CANDIDATES = 50  # routes drawn per wanted route when asking for an early first turn
 
 __all__ = ["AREAS", "AREA_NAMES", "LANE_OFFSET", "ROAD_HALF_WIDTH", "SIDEWALK_WIDTH", "Area", "World",
            "WorldConfig", "area_for_split"]
@@ -236,6 +239,66 @@ class World:
             used.add(best.start_lane)
             routes.append(best)
         return routes
+
+    def select_routes(self, count: int, length: float, seed: int = 0, first_turn_within: float | None = None,
+                      balance_turns: bool = False) -> list[Route]:
+        """The routes a recording preset asks for ([ipclab.sim.presets.Preset][]).
+
+        Plain [make_routes][ipclab.sim.world.World.make_routes]; with ``balance_turns``
+        [make_balanced_routes][ipclab.sim.world.World.make_balanced_routes]; with ``first_turn_within`` [m]
+        the first ``count`` of ``count * EARLY_TURN_CANDIDATES`` drawn routes that turn at an intersection
+        that soon after their start.
+
+        Raises
+        ------
+        ValueError
+            If too few drawn routes turn within ``first_turn_within``.
+        """
+        if not count:
+            return []
+        if balance_turns:
+            return self.make_balanced_routes(count, length, seed=seed)
+        if first_turn_within is None:
+            return self.make_routes(count, length, seed=seed)
+        candidates = self.make_routes(count * EARLY_TURN_CANDIDATES, length, seed=seed)
+        early = [r for r in candidates if any(t != "straight" and s <= first_turn_within for s, t in r.turns)]
+        if len(early) < count:
+            raise ValueError(f"only {len(early)} of {len(candidates)} routes turn within "
+                             f"{first_turn_within} m of their start, {count} needed")
+        return [replace(r, name=f"route{i:02d}") for i, r in enumerate(early[:count])]
+
+    def make_balanced_routes(self, count: int, length: float, seed: int = 0,
+                             candidates: int = BALANCE_CANDIDATES) -> list[Route]:
+        """``count`` routes of ``length`` m whose left and right turns balance over the set.
+
+        Draws ``count * candidates`` routes with [make_routes][ipclab.sim.world.World.make_routes] (random
+        walks that turn with the grid's :data:`~ipclab.sim.roads.TURN_WEIGHTS`), then picks greedily: each
+        pick is the candidate that leaves the set's left and right counts closest, then one starting on a
+        lane not used yet, then one with both kinds of turn, then the first drawn. Deterministic in ``seed``;
+        the picks are renamed ``route00``, ``route01``, ... in pick order, so every prefix of the set is
+        balanced too (the train routes come before the val routes).
+
+        Returns
+        -------
+        list of Route
+        """
+        if count < 0 or candidates < 1:
+            raise ValueError(f"count must be >= 0 and candidates >= 1, got count={count}, "
+                             f"candidates={candidates}")
+        pool = self.make_routes(count * candidates, length, seed=seed) if count else []
+        turns = [(sum(t == "left" for _, t in r.turns), sum(t == "right" for _, t in r.turns)) for r in pool]
+        picked: list[int] = []
+        left = right = 0
+        lanes: set[int] = set()
+        for _ in range(count):
+            imbalance = left - right
+            free = [k for k in range(len(pool)) if k not in picked]
+            k = min(free, key=lambda k: (abs(imbalance + turns[k][0] - turns[k][1]),
+                                         pool[k].start_lane in lanes, -min(turns[k]), k))
+            picked.append(k)
+            left, right = left + turns[k][0], right + turns[k][1]
+            lanes.add(pool[k].start_lane)
+        return [replace(pool[k], name=f"route{i:02d}") for i, k in enumerate(picked)]
 
     def lane_near(self, x: float, y: float) -> tuple[int, float, float]:
         """Nearest lane to a point: (lane index, arc position s [m], distance [m])."""
