@@ -121,7 +121,10 @@ def test_online_routes_are_deterministic_with_both_turns_and_situations():
     a, b = online_routes(0), online_routes(0)
     assert [r.describe() for r in a] == [r.describe() for r in b]
     turns = {k: sum(r.turns()[k] for r in a) for k in ("straight", "left", "right")}
-    assert turns["left"] >= 3 and turns["right"] >= 3 and turns["straight"] >= 1
+    assert turns["left"] >= 3 and turns["right"] >= 3
+    for r in a:  # and straight runs: at least 30 m between intersections somewhere on every route
+        s = [0.0, *(t for t, _ in r.route.turns), r.route.length]
+        assert max(np.diff(s)) >= 30.0
     assert all(len(r.situations) == 3 and abs(r.route.length - 162.5) < 0.5 for r in a)
     assert [r.describe() for r in online_routes(1)] != [r.describe() for r in a]
 

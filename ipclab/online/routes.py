@@ -4,10 +4,10 @@ The paper drives "six different routes" three times under each condition (Sectio
 29,123 frames over 54 recordings at 4 Hz and 1.25 m/s, about 170 m a route; ipclab's routes are that long
 (the ``paper`` preset's ``test_route_length``), on the simulator's test area
 (the campus the networks never trained on). [`online_routes`][ipclab.online.routes.online_routes] draws
-candidates and keeps a set whose turns at intersections are balanced between left and right and that includes
-straight crossings, then gives each route its staged situations
-([`ipclab.sim.situations`][ipclab.sim.situations]): a stopped truck narrowing the path, a parked car and a
-pedestrian crossing. Everything is fixed by the seed.
+candidates and keeps a set whose turns at intersections are balanced between left and right
+([`make_balanced_routes`][ipclab.sim.world.World.make_balanced_routes]), then gives each route its staged
+situations ([`ipclab.sim.situations`][ipclab.sim.situations]): a stopped truck narrowing the path, a parked
+car and a pedestrian crossing. Everything is fixed by the seed.
 
 A drive is seeded by [`drive_seed`][ipclab.online.routes.drive_seed] from (seed, route, condition, run) alone,
 so a drive does not depend on which others ran before it, and every driver meets the same traffic at the start
@@ -31,7 +31,8 @@ ROUTES = 6  # routes per condition (the paper's six)
 RUNS = 3  # runs of each route per condition (the paper's three)
 ROUTE_LENGTH = PRESETS["paper"].test_route_length  # [m] ~162 m: the paper's test recordings' length
 AREA = "test"  # the simulator's test area
-CANDIDATES = 8  # candidate routes drawn per route wanted
+CANDIDATES = 8  # candidate routes drawn per route wanted (ipclab.sim.world.World.make_balanced_routes)
+SEED_OFFSET = 1000  # added to the seed for the routes, so they differ from those ipclab simulate records
 
 
 @dataclass(frozen=True)
@@ -66,29 +67,6 @@ class OnlineRoute:
                 "situations": [s.to_dict() for s in self.situations]}
 
 
-def _turn_counts(route: Route) -> np.ndarray:
-    """(straight, left, right) intersection crossings of a route."""
-    kinds = [t for _, t in route.turns]
-    return np.array([kinds.count(k) for k in ("straight", "left", "right")])
-
-
-def _balance(candidates: list[Route], count: int) -> list[Route]:
-    """Greedy: each next route the one keeping left and right turns closest in number, then one bringing the
-    set's first straight crossing, then the one with the most turns, then the first drawn."""
-    chosen: list[Route] = []
-    total = np.zeros(3, dtype=int)  # straight, left, right
-    pool = list(candidates)
-    for _ in range(min(count, len(pool))):
-        keys = []
-        for i, r in enumerate(pool):
-            s, left, right = total + _turn_counts(r)
-            keys.append((abs(left - right), 0 if total[0] or s == 0 else -1, -(left + right), i))
-        best = pool.pop(min(keys)[-1])
-        chosen.append(best)
-        total += _turn_counts(best)
-    return chosen
-
-
 def online_routes(seed: int = 0, count: int = ROUTES, length: float = ROUTE_LENGTH,
                   world_seed: int = 0) -> list[OnlineRoute]:
     """The online test's routes on the test area (module docstring).
@@ -116,10 +94,10 @@ def online_routes(seed: int = 0, count: int = ROUTES, length: float = ROUTE_LENG
     if not length > 0:
         raise ValueError(f"length must be > 0 m, got {length}")
     world = World.generate(AREA, world_seed)
-    candidates = world.make_routes(count * CANDIDATES, length, seed=int(seed) + 1000)
+    # seed + SEED_OFFSET: other routes than a recorded test split of the same seed drives
+    balanced = world.make_balanced_routes(count, length, seed=int(seed) + SEED_OFFSET, candidates=CANDIDATES)
     out = []
-    for i, route in enumerate(_balance(candidates, count)):
-        route = Route(f"route{i:02d}", route.xy, route.turns, route.lanes, route.origin)
+    for i, route in enumerate(balanced):
         rng = np.random.default_rng([int(seed), i, 4242])
         out.append(OnlineRoute(i, route, draw_situations(route, rng)))
     return out
