@@ -174,6 +174,10 @@ def test_campaign_is_deterministic_resumable_and_refuses_other_settings(tmp_path
     assert (tmp_path / "a" / "summary.json").read_bytes() == summary and len(again.results) == 3
     with pytest.raises(FileExistsError, match="seed"):
         run_online(DriverSpec("expert"), tmp_path / "a", seed=1, **kw)
+    manifest = tmp_path / "a" / "online.yml"  # as if written by an older ipclab: its drives are stale
+    manifest.write_text(manifest.read_text().replace("code: ", "code: old"))
+    with pytest.raises(FileExistsError, match="code"):
+        run_online(DriverSpec("expert"), tmp_path / "a", **kw)
     data = json.loads(summary)
     assert data["settings"]["driver"]["kind"] == "expert" and len(data["drives"]) == 3
 

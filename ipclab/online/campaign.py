@@ -11,8 +11,9 @@ into its output folder::
     table5.md, .csv     the Table 5 analogue beside the paper's numbers
     timing.json         wall-clock figures (frames per second), which naturally differ between runs
 
-A killed run continues with the next unfinished drive; a folder written with other settings is refused
-unless ``overwrite`` is given, so no result is silently reused when it no longer applies.
+A killed run continues with the next unfinished drive; a folder written with other settings, or by other code
+(the manifest holds a fingerprint of the source of every module a drive depends on, ``ONLINE_CODE``), is
+refused unless ``overwrite`` is given, so no result is silently reused when it no longer applies.
 
 The table follows the paper's arithmetic (Section IV): per run, the mean over the routes of the interventions
 (and of their time) per route; then mean and standard deviation over the runs. The standard deviation is the
@@ -33,7 +34,7 @@ from tqdm.auto import tqdm
 
 import ipclab
 from ipclab._atomic import atomic_write
-from ipclab._hash import sha256_file
+from ipclab._hash import sha256_file, source_fingerprint
 from ipclab.online.drive import DriveLog, DriveResult, drive_route
 from ipclab.online.drivers import ExpertDriver, ModelDriver, RouteFollower
 from ipclab.online.routes import CONDITIONS, ROUTE_LENGTH, ROUTES, RUNS, drive_seed, online_routes
@@ -44,6 +45,11 @@ from ipclab.sim.lidar import LidarConfig
 MANIFEST, SUMMARY, TIMING, DRIVES = "online.yml", "summary.json", "timing.json", "drives"
 DRIVER_KINDS = ("checkpoint", "expert", "route-follower")
 QUICK = ((0, "noon", 0), (1, "evening", 0), (2, "night", 0))  # (route, condition, run): one drive each
+# Modules whose source decides a drive's result: a change to any of them makes earlier drives stale.
+ONLINE_CODE = ("online.safety", "online.drive", "online.drivers", "online.routes", "sim.env", "sim.expert",
+               "sim.traffic", "sim.situations", "sim.actors", "sim.lidar", "sim.sensors", "sim.world",
+               "sim.roads", "sim.scenery", "sim.geometry", "policy", "pid", "model", "projection", "geo",
+               "vehicle", "imu", "ekf")
 
 
 @dataclass(frozen=True)
@@ -239,7 +245,8 @@ def run_online(spec: DriverSpec, out: str | Path, seed: int = 0,
         driver_info["sha256"] = sha256_file(spec.checkpoint)
     manifest = {"ipclab_online": 1, "ipclab_version": ipclab.__version__, "driver": driver_info,
                 "seed": int(seed), "route_length_m": float(route_length),
-                "azimuth_step_deg": float(lidar.azimuth_step_deg), "sensor": sensor, "rule": rule.to_dict()}
+                "azimuth_step_deg": float(lidar.azimuth_step_deg), "sensor": sensor, "rule": rule.to_dict(),
+                "code": source_fingerprint(ONLINE_CODE)}
     prepare_folder(out, manifest, overwrite)
     test_routes = online_routes(int(seed), length=route_length)
     from ipclab.sim.env import CampusEnv
