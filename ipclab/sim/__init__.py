@@ -15,7 +15,9 @@ World and LiDAR:
 - :mod:`ipclab.sim.lidar`: :class:`Lidar`, the HDL-32E cast per azimuth over the 2.5-D world.
 
 Sensors, expert, stepping and recording: :mod:`ipclab.sim.sensors`, :mod:`ipclab.sim.expert`,
-:mod:`ipclab.sim.env`, :mod:`ipclab.sim.presets`, :mod:`ipclab.sim.record`.
+:mod:`ipclab.sim.env`, :mod:`ipclab.sim.presets`, :mod:`ipclab.sim.record`; recovery data (the recorder
+perturbs what the vehicle executes, the expert's correction is the label): :mod:`ipclab.sim.recovery`; staged
+encounters along a route for the online test: :mod:`ipclab.sim.situations`.
 """
 
 from ipclab.sim.lidar import HDL32E_ELEVATIONS_DEG, Lidar, LidarConfig, LidarScan

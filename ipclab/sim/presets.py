@@ -11,6 +11,7 @@ preset  train / val test routes frames   LiDAR   recovery use
 tiny    1 / 1       1 (x1)      144      2.0 deg off      tests: a few seconds
 samples 0 / 0       1 (x3)      216      1.0 deg off      ``data_samples/campus_test`` (about 34 MB)
 campus  6 / 2       2 (x3)      ~29,500  1.0 deg on       the default: a laptop-sized set, about 4.6 GB
+c.-v1   8 / 4       6 (x3)      ~14,700  1.0 deg off      ``campus-v1``: the bundled checkpoints' data
 paper   8 / 4       6 (x3)      ~58,900  0.4 deg on       the paper's 19,781 / 9,695 / 29,123 samples, 23 GB
 ======= =========== =========== ======== ======= ======== ==============================================
 
@@ -18,8 +19,9 @@ Routes: ``campus`` and ``paper`` drive routes as long as the paper's (about 250 
 `_paper_length`) chosen for a balanced mix of left and right turns
 ([make_balanced_routes][ipclab.sim.world.World.make_balanced_routes]); ``campus`` has fewer of them than
 ``paper`` so that it stays about twice the size of its earlier 60 m / 40 m version (12 / 6 routes, 14,721
-frames) and simulates in about 10 minutes. That earlier ``campus`` is still
-``Preset("campus", "", 8, 4, 6, route_length=60.0, test_route_length=40.0, azimuth_step_deg=1.0)``.
+frames) and simulates in about 10 minutes. That earlier ``campus``, on which the bundled checkpoints were
+trained, is the preset ``campus-v1`` (the same routes and seeds; the expert's later fix for a mutual wait with
+a stopped car can change a recording where that wait happened).
 
 Recovery (``Preset.recovery``, a [RecoveryConfig][ipclab.sim.recovery.RecoveryConfig] or None): while the
 train and val routes are recorded the vehicle executes a perturbed command and the data set records the
@@ -186,6 +188,9 @@ PRESETS: dict[str, Preset] = {
                      route_length=_paper_length(PAPER_SAMPLES["train_routes"], 24),
                      test_route_length=_paper_length(PAPER_SAMPLES["test_routes"], 54), azimuth_step_deg=1.0,
                      balance_turns=True, recovery=RecoveryConfig()),
+    "campus-v1": Preset("campus-v1", "the campus preset before recovery and long routes (ipclab 0.1 as "
+                        "first released): the data the bundled checkpoints were trained on", 8, 4, 6,
+                        route_length=60.0, test_route_length=40.0, azimuth_step_deg=1.0),
     "paper": Preset("paper", "route lengths giving the paper's 19,781 / 9,695 / 29,123 samples, recovery on "
                     "train/val", 8, 4, 6,
                     route_length=_paper_length(PAPER_SAMPLES["train_routes"], 24),
