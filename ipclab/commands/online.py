@@ -87,9 +87,11 @@ def parse_routes(values: list[str] | None) -> tuple[int, ...]:
 def run(args: argparse.Namespace) -> int:
     """Validate every argument, then run (or resume) the online test and print its Table 5 analogue."""
     from ipclab.online.campaign import DriverSpec, load_driver, plan_drives, run_online
-    from ipclab.online.routes import CONDITIONS
+    from ipclab.online.routes import CONDITIONS, RUNS
     from ipclab.online.safety import SafetyRule
 
+    if args.quick and (args.routes or args.conditions or args.runs != RUNS):
+        raise UserError("--quick drives its own three drives; leave out --routes, --conditions and --runs")
     routes = parse_routes(args.routes)
     conditions = tuple(args.conditions or CONDITIONS)
     plan_drives(routes, conditions, args.runs)  # raises on a bad combination before any work

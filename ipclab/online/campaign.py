@@ -24,6 +24,7 @@ interventions over six routes give 1.000 +- 0.236).
 from __future__ import annotations
 
 import json
+import shutil
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -182,9 +183,13 @@ def prepare_folder(out: Path, manifest: dict, overwrite: bool) -> None:
     elif out.is_dir() and any(out.iterdir()) and not path.is_file() and not overwrite:
         raise FileExistsError(f"{out} exists and is not an online-test folder; choose another --out or pass "
                               "--overwrite")
-    if overwrite and (out / DRIVES).is_dir():
-        for p in (out / DRIVES).iterdir():
-            p.unlink()
+    if overwrite:  # everything an earlier test wrote here goes, so nothing of it is mistaken for new
+        for name in (DRIVES, "figures"):
+            if (out / name).is_dir():
+                shutil.rmtree(out / name)
+        written = (SUMMARY, TIMING, "table5.md", "table5.csv")
+        for p in (*out.glob("animation_*.gif"), *(out / n for n in written)):
+            p.unlink(missing_ok=True)
     out.mkdir(parents=True, exist_ok=True)
     with atomic_write(path, "w") as f:
         yaml.safe_dump(manifest, f, sort_keys=False)
