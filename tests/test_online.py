@@ -91,6 +91,23 @@ def test_swerve_into_a_wall_is_taken_over_on_the_right_frame_and_handed_back():
     assert result.per_km == pytest.approx(1 / (result.distance / 1000.0), rel=1e-6)
 
 
+def test_the_safety_driver_gives_up_a_drive_it_cannot_resolve():
+    # a wall across the road 12 m ahead: the agent drives at it, the safety driver takes over and stops in
+    # front of it, and after 15 s without progress ends the drive
+    world = World.custom(Primitives.from_rows([(BOX, 0.0, 14.0, math.pi / 2, 4.0, 0.1, 0.0, 2.0,
+                                                "concrete-wall", 1)]), ground="asphalt")
+    rule = SafetyRule()
+    result, log = drive_route(CampusEnv(world, scan=False), _straight_route(world), ScriptedAgent(()), seed=0,
+                              rule=rule)
+    event = result.events[0]
+    assert (event["reason"], event["cause"], event["end"]) == ("clearance", "static", None)
+    assert result.gave_up and not result.completed and result.collisions == 0
+    # ended on the frame after the first 15 s window of the safety driver's own driving without progress
+    n, last = round(rule.give_up_time / DT), len(log.xy) - 1
+    assert log.progress[last - 1] - log.progress[last - 1 - n] < rule.stall_distance
+    assert log.progress[last - 2] - log.progress[last - 2 - n] >= rule.stall_distance
+
+
 def test_a_driver_that_never_moves_is_taken_over_after_five_seconds():
     world = _wall_world(False)
     result, log = drive_route(CampusEnv(world, scan=False), _straight_route(world), ScriptedAgent((), 0.0),
@@ -136,8 +153,9 @@ def test_table5_arithmetic_matches_the_papers_figures():
         out = []
         for run, total in enumerate(per_run):
             counts = [total // 6 + (i < total % 6) for i in range(6)]
-            out += [DriveResult(f"route{i:02d}", f"{condition}{run}", "x", True, 600, 160.0, 150.0, 1.0, n,
-                                2.0 * n, n / 0.16, 0, {}, [], 0.1, 0.05) for i, n in enumerate(counts)]
+            out += [DriveResult(f"route{i:02d}", f"{condition}{run}", "x", True, False, 600, 160.0, 150.0,
+                                1.0, n, 2.0 * n, n / 0.16, 0, {}, [], 0.1, 0.05)
+                    for i, n in enumerate(counts)]
         return out
 
     table = condition_table(drives("noon", (5, 5, 8)) + drives("night", (3, 4, 5)))

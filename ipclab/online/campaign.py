@@ -370,7 +370,8 @@ def condition_table(results: list[DriveResult]) -> list[dict]:
             "interventions_mean": float(np.mean(count)), "interventions_std": float(np.std(count)),
             "time_mean": float(np.mean(seconds)), "time_std": float(np.std(seconds)),
             "per_km": total / km if km > 0 else 0.0, "interventions": total, "km": km,
-            "completed": sum(r.completed for r in mine), "collisions": sum(r.collisions for r in mine),
+            "completed": sum(r.completed for r in mine), "gave_up": sum(r.gave_up for r in mine),
+            "collisions": sum(r.collisions for r in mine),
             "mean_speed": float(np.mean([r.mean_speed for r in mine])),
             "reasons": {k: sum(r.reasons.get(k, 0) for r in mine) for k in mine[0].reasons},
         })

@@ -106,6 +106,9 @@ class DriveResult:
         The route's name, the recording condition (``noon0`` .. ``night2``) and the driver's name.
     completed : bool
         The vehicle reached the route's end within the frame limit.
+    gave_up : bool
+        The drive ended early: the safety driver could not resolve a deadlock
+        ([`gave_up`][ipclab.online.safety.SafetyDriver.gave_up]).
     frames : int
         Frames driven (frame 0 included).
     distance : float
@@ -136,6 +139,7 @@ class DriveResult:
     condition: str
     driver: str
     completed: bool
+    gave_up: bool
     frames: int
     distance: float
     duration: float
@@ -216,7 +220,7 @@ def drive_route(env: CampusEnv, route, driver, condition: str = "noon0",
         s = obs.state
         row = [s.x, s.y, s.heading, s.v, obs.lateral_offset, obs.progress, 0.0, 0.0, 0.0, 0.0, False,
                bool(obs.collision)]
-        if obs.done or obs.frame >= limit:
+        if obs.done or obs.frame >= limit or safety.gave_up():
             rows.append((row, np.full((3, 2), np.nan), -1))
             break
         act = driver.act(obs)
@@ -238,11 +242,11 @@ def drive_route(env: CampusEnv, route, driver, condition: str = "noon0",
                    waypoints=np.stack([w for _, w, _ in rows]),
                    command=np.array([c for _, _, c in rows], dtype=np.int64), bev=bev)
     return summarize(log, safety, route.name, condition, getattr(driver, "name", type(driver).__name__),
-                     completed=bool(obs.done)), log
+                     completed=bool(obs.done), gave_up=safety.gave_up()), log
 
 
 def summarize(log: DriveLog, safety: SafetyDriver, route: str, condition: str, driver: str,
-              completed: bool) -> DriveResult:
+              completed: bool, gave_up: bool = False) -> DriveResult:
     """The [`DriveResult`][ipclab.online.drive.DriveResult] of a finished drive, from its log and its
     safety driver."""
     frames = len(log.xy)
@@ -258,7 +262,7 @@ def summarize(log: DriveLog, safety: SafetyDriver, route: str, condition: str, d
     def r(x: float) -> float:
         return round(float(x), DIGITS)
 
-    return DriveResult(route, condition, driver, completed, frames, r(distance), r(duration),
+    return DriveResult(route, condition, driver, completed, gave_up, frames, r(distance), r(duration),
                        r(distance / duration if duration > 0 else 0.0), len(events), r(expert_frames * DT),
                        r(len(events) / (distance / 1000.0) if distance > 0 else 0.0), collisions, reasons,
                        [e.to_dict() for e in events], r(lat.max()), r(np.sqrt(np.mean(lat**2))))

@@ -26,6 +26,10 @@ which it has driven at least ``SafetyRule.handback_time``, the vehicle is within
 nothing is within the clearance, and the path ahead is free for ``SafetyRule.handback_gap``. The agent keeps
 seeing every frame meanwhile (its route tracker and PID memories run on), so what it is handed back is the
 present, not the moment it lost control.
+
+When the safety driver's own driving makes no progress for ``SafetyRule.give_up_time`` (a car waiting for the
+WHILL that stands in its way while the expert waits for the car: nothing here can reverse), the drive ends
+there, not completed ([`gave_up`][ipclab.online.safety.SafetyDriver.gave_up]).
 """
 
 from __future__ import annotations
@@ -63,6 +67,8 @@ class SafetyRule:
         Largest heading error at handback [rad].
     handback_gap : float
         The path must be free of obstacles this far ahead at handback [m].
+    give_up_time : float
+        The safety driver ends the drive when its own driving has made no progress for this long [s].
     """
 
     clearance: float = 0.5  # [m] what a cautious person keeps from a wall or a pedestrian
@@ -74,6 +80,8 @@ class SafetyRule:
     handback_lateral: float = 0.3  # [m] the expert's own wander stays within about 0.12 m
     handback_heading: float = math.radians(10.0)  # [rad]
     handback_gap: float = 5.0  # [m] about 4 s at cruise speed: no obstacle about to be reached
+    give_up_time: float = 15.0  # [s] a deadlock the simulation cannot resolve (a car waiting for the WHILL
+    # beside it, the WHILL waiting for the car): a person would push the wheelchair; ipclab ends the drive
 
     def __post_init__(self) -> None:
         for name, value in asdict(self).items():
@@ -129,6 +137,7 @@ class SafetyDriver:
         self._since = 0  # frames driven by the expert in the current intervention
         window = max(int(round(self.rule.stall_time / DT)), 1)
         self._progress: deque[float] = deque(maxlen=window + 1)
+        self._own: deque[float] = deque(maxlen=max(int(round(self.rule.give_up_time / DT)), 1) + 1)
 
     def hazard(self, env, obs, steering: float, throttle: float) -> tuple[str, str] | None:
         """Why the proposed command must not be driven, as (reason, cause), or None (module docstring).
@@ -207,4 +216,12 @@ class SafetyDriver:
                 self.active, self._since = True, 0
         if self.active:
             self._since += 1
+            self._own.append(obs.progress)
+        else:
+            self._own.clear()
         return self.active
+
+    def gave_up(self) -> bool:
+        """Whether the current intervention has made no progress for ``SafetyRule.give_up_time``."""
+        full = len(self._own) == self._own.maxlen
+        return self.active and full and self._own[-1] - self._own[0] < self.rule.stall_distance

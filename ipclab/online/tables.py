@@ -23,7 +23,7 @@ PAPER_TABLE5 = {
                    "night": (1.889, 0.283, 4.556, 0.181)},
 }
 COLUMNS = ("condition", "driver", "source", "interventions_mean", "interventions_std", "time_mean",
-           "time_std", "per_km", "completed", "drives", "collisions", "mean_speed")
+           "time_std", "per_km", "completed", "gave_up", "drives", "collisions", "mean_speed")
 
 
 def table5_rows(tables: dict[str, list[dict]]) -> list[dict]:
@@ -35,14 +35,15 @@ def table5_rows(tables: dict[str, list[dict]]) -> list[dict]:
             for row in table:
                 if row["condition"] == condition:
                     rows.append({"condition": condition, "driver": name, "source": "ipclab",
-                                 **{k: row[k] for k in COLUMNS[3:]}})
+                                 **{k: row.get(k, 0) for k in COLUMNS[3:]}})
         if not any(r["condition"] == condition for r in rows):
             continue
         for model, scores in PAPER_TABLE5.items():
             m, s, t, ts = scores[condition]
             rows.append({"condition": condition, "driver": model, "source": "paper", "interventions_mean": m,
                          "interventions_std": s, "time_mean": t, "time_std": ts, "per_km": m / PAPER_ROUTE_KM,
-                         "completed": None, "drives": 18, "collisions": None, "mean_speed": None})
+                         "completed": None, "gave_up": None, "drives": 18, "collisions": None,
+                         "mean_speed": None})
     return rows
 
 
@@ -57,7 +58,8 @@ def table5_markdown(tables: dict[str, list[dict]]) -> str:
         paper = r["source"] == "paper"
         name = f"paper: {r['driver']}" if paper else r["driver"]
         per_km = f"≈ {r['per_km']:.2f}" if paper else f"{r['per_km']:.2f}"
-        done = "—" if paper else f"{r['completed']}/{r['drives']}"
+        done = "—" if paper else f"{r['completed']}/{r['drives']}" + (
+            f" ({r['gave_up']} given up)" if r.get("gave_up") else "")
         coll = "—" if paper else str(r["collisions"])
         speed = "—" if paper else f"{r['mean_speed']:.2f}"
         lines.append(f"| {r['condition']} | {name} | {r['interventions_mean']:.3f} ± "
