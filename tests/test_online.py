@@ -14,11 +14,12 @@ from ipclab.online.drivers import DriverAction, ExpertDriver, RouteFollower
 from ipclab.online.routes import drive_seed, online_routes
 from ipclab.online.safety import SafetyRule
 from ipclab.online.tables import PAPER_ROUTE_KM, table5_markdown
-from ipclab.sim.env import EGO_CENTRE_FORWARD, EGO_LENGTH, EGO_WIDTH, CampusEnv
+from ipclab.sim.env import EGO_CENTRE_FORWARD, EGO_LENGTH, EGO_WIDTH, SUBSTEPS, CampusEnv
 from ipclab.sim.geometry import BOX, Primitives, rectangle_corners
 from ipclab.sim.roads import Route
 from ipclab.sim.world import World
-from ipclab.vehicle import DT, wrap_angle
+from ipclab.vehicle import DT, VehicleState, wrap_angle
+from ipclab.vehicle import step as vehicle_step
 
 WALL_FACE = 1.5  # [m] east of the lane centre: the wall's west face
 
@@ -66,11 +67,19 @@ def test_swerve_into_a_wall_is_taken_over_on_the_right_frame_and_handed_back():
     free_world = _wall_world(False)
     free, free_log = drive_route(CampusEnv(free_world, scan=False), _straight_route(free_world),
                                  ScriptedAgent(), seed=3, rule=SafetyRule(lateral_limit=10.0))
-    # By hand: the first frame whose command would bring the grown footprint to the wall's face is the
-    # frame k whose successor pose (the same command, driven without a wall) reaches x = WALL_FACE.
-    reach = [_grown_corners(*free_log.xy[k], free_log.heading[k], rule.clearance)[:, 0].max() >= WALL_FACE
-             for k in range(len(free_log.xy))]
-    expected_start = int(np.argmax(reach)) - 1
+    # By hand: the first frame k whose command, held for the safety driver's 1 s foresight (the vehicle
+    # model stepped from the logged state), brings the grown footprint to the wall's face x = WALL_FACE.
+    def reaches(k: int) -> bool:
+        state = VehicleState(*free_log.xy[k], free_log.heading[k], *free_log.wheels[k])
+        for _ in range(round(rule.foresight / DT)):
+            for _ in range(SUBSTEPS):
+                state = vehicle_step(state, free_log.agent_steering[k], free_log.agent_throttle[k],
+                                     DT / SUBSTEPS)
+            if _grown_corners(state.x, state.y, state.heading, rule.clearance)[:, 0].max() >= WALL_FACE:
+                return True
+        return False
+
+    expected_start = next(k for k in range(len(free_log.xy) - 1) if reaches(k))
     assert free.interventions == 0 and expected_start > 8
 
     world = _wall_world(True)

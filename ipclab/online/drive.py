@@ -61,6 +61,8 @@ class DriveLog:
         The driver's waypoints, ego frame [m] (NaN when it has none).
     command : ndarray of int, shape (T,)
         Algorithm 1's command (-1 when the driver has none).
+    wheels : ndarray, shape (T, 2)
+        True wheel speeds (w_l, w_r) [rad/s].
     bev : list of ndarray
         The BEV inputs, when the driver keeps them ([`ModelDriver`][ipclab.online.drivers.ModelDriver]).
     """
@@ -78,10 +80,11 @@ class DriveLog:
     collision: np.ndarray
     waypoints: np.ndarray
     command: np.ndarray
+    wheels: np.ndarray
     bev: list = field(default_factory=list, repr=False)
 
     ARRAYS = ("xy", "heading", "speed", "lateral", "progress", "steering", "throttle", "agent_steering",
-              "agent_throttle", "expert_drives", "collision", "waypoints", "command")
+              "agent_throttle", "expert_drives", "collision", "waypoints", "command", "wheels")
 
     def save(self, path) -> None:
         """Write the arrays (not the BEV images) as an ``.npz`` file, atomically."""
@@ -219,7 +222,7 @@ def drive_route(env: CampusEnv, route, driver, condition: str = "noon0",
         bar.update(round(obs.progress) - bar.n)
         s = obs.state
         row = [s.x, s.y, s.heading, s.v, obs.lateral_offset, obs.progress, 0.0, 0.0, 0.0, 0.0, False,
-               bool(obs.collision)]
+               bool(obs.collision), s.w_l, s.w_r]
         if obs.done or obs.frame >= limit or safety.gave_up():
             rows.append((row, np.full((3, 2), np.nan), -1))
             break
@@ -240,7 +243,8 @@ def drive_route(env: CampusEnv, route, driver, condition: str = "noon0",
                    agent_steering=table[:, 8], agent_throttle=table[:, 9],
                    expert_drives=table[:, 10].astype(bool), collision=table[:, 11].astype(bool),
                    waypoints=np.stack([w for _, w, _ in rows]),
-                   command=np.array([c for _, _, c in rows], dtype=np.int64), bev=bev)
+                   command=np.array([c for _, _, c in rows], dtype=np.int64), wheels=table[:, 12:14],
+                   bev=bev)
     return summarize(log, safety, route.name, condition, getattr(driver, "name", type(driver).__name__),
                      completed=bool(obs.done), gave_up=safety.gave_up()), log
 

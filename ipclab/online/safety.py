@@ -3,14 +3,18 @@
 The paper counts interventions "needed to prevent any collisions" and how long they last (Section IV,
 Table 5), but does not write its safety driver's rule down. ipclab's is explicit and configurable
 ([`SafetyRule`][ipclab.online.safety.SafetyRule]).
-At every frame the agent proposes a command; the safety driver foresees the frame it would drive
-([`ipclab.sim.env.CampusEnv.predict`][ipclab.sim.env.CampusEnv.predict], the vehicle model alone) and takes
-over when, at that pose,
+At every frame the agent proposes a command; the safety driver foresees where that command, held, takes the
+vehicle over the next ``SafetyRule.foresight`` seconds
+([`ipclab.sim.env.CampusEnv.predict`][ipclab.sim.env.CampusEnv.predict], the vehicle model alone, frame by
+frame) and takes over when
 
-- ``"clearance"``: the footprint, grown by ``SafetyRule.clearance`` at its front and sides, would touch a
-  static object or a road user while the vehicle moves (a collision counts here too, one frame early);
-- ``"off-road"``: a corner of the footprint would leave the road;
-- ``"lateral"``: the pose point would be more than ``SafetyRule.lateral_limit`` from the lane centre;
+- ``"clearance"``: at one of those poses the footprint, grown by ``SafetyRule.clearance`` at its front and
+  sides, would touch a static object or a road user where that road user will then be, while the vehicle
+  moves (so a pedestrian stepping out is seen before the vehicle can no longer stop; the WHILL needs about
+  0.8 s to stop from cruise speed with its 0.6 s motor lag);
+- ``"off-road"``: a corner of the footprint would leave the road within the next frame;
+- ``"lateral"``: the pose point would be more than ``SafetyRule.lateral_limit`` from the lane centre within
+  the next frame;
 
 or, looking back, when
 
@@ -51,6 +55,8 @@ class SafetyRule:
     ----------
     clearance : float
         Room the footprint must keep at its front and sides while moving [m].
+    foresight : float
+        How far ahead the safety driver foresees the agent's command for the clearance [s].
     lateral_limit : float
         Largest distance of the pose point from the lane centre [m].
     stall_time : float
@@ -72,6 +78,7 @@ class SafetyRule:
     """
 
     clearance: float = 0.5  # [m] what a cautious person keeps from a wall or a pedestrian
+    foresight: float = 1.0  # [s] a little more than the WHILL's stopping time from 1.25 m/s (about 0.8 s)
     lateral_limit: float = 2.0  # [m] beyond this a WHILL on a 3 m lane is in the opposite lane
     stall_time: float = 5.0  # [s]
     stall_distance: float = 0.1  # [m] GNSS-free progress from the true pose, so no noise to tolerate
@@ -154,10 +161,14 @@ class SafetyDriver:
         if obs.collision:
             return "collision", ""
         ahead = env.predict(steering, throttle)
-        if max(abs(obs.state.v), abs(ahead.v)) > r.moving_speed:
-            what = env.obstacle_within(r.clearance, ahead)
-            if what is not None:
-                return "clearance", what
+        state = ahead
+        for k in range(1, max(int(round(r.foresight / DT)), 1) + 1):
+            if k > 1:
+                state = env.predict(steering, throttle, state)
+            if max(abs(obs.state.v), abs(state.v)) > r.moving_speed:
+                what = env.obstacle_within(r.clearance, state, t=k * DT)
+                if what is not None:
+                    return "clearance", what
         if env.off_road(ahead):
             return "off-road", ""
         if abs(env.route_offset(ahead)[0]) > r.lateral_limit:

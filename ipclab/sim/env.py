@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ipclab.layout import condition_group
+from ipclab.sim.actors import footprints
 from ipclab.sim.expert import EGO_FRONT, EGO_HALF_WIDTH, Expert, ExpertAction
 from ipclab.sim.geometry import CYLINDER, MATERIAL_COLOR, Primitives, rectangle_corners
 from ipclab.sim.lidar import Lidar, LidarConfig
@@ -256,13 +257,15 @@ class CampusEnv:
             s = vehicle_step(s, float(steering), float(throttle), dt, self.params)
         return s
 
-    def obstacle_within(self, clearance: float, state: VehicleState | None = None) -> str | None:
+    def obstacle_within(self, clearance: float, state: VehicleState | None = None,
+                        t: float = 0.0) -> str | None:
         """What comes within ``clearance`` [m] of the footprint's front and sides, or None.
 
-        The footprint is grown by ``clearance`` on both sides and at the front (not at the back: what
-        follows the vehicle is not in its way). Returns ``"static"`` for a static object whose bottom is
-        below ``EGO_HEIGHT``, an actor's kind (``"car"``, ``"person"``, ...) for a
-        road user.
+        The footprint (of ``state``, default now) is grown by ``clearance`` on both sides and at the front
+        (not at the back: what follows the vehicle is not in its way). Road users are taken where they will
+        be ``t`` seconds from now, moving on along their tracks
+        ([`Traffic.predict`][ipclab.sim.traffic.Traffic.predict]). Returns ``"static"`` for a static object
+        whose bottom is below ``EGO_HEIGHT``, an actor's kind (``"car"``, ``"person"``, ...) for a road user.
         """
         s = self.state if state is None else state
         cx, cy, h = self.footprint(s)
@@ -270,12 +273,14 @@ class CampusEnv:
         length, width = EGO_LENGTH + clearance, EGO_WIDTH + 2 * clearance
         if self.world.collides(cx, cy, h, length, width, height=EGO_HEIGHT):
             return "static"
-        for actor in self.traffic.actors:
-            if math.hypot(actor.x - cx, actor.y - cy) > 0.5 * (actor.length + length + width):
-                continue
-            if self.traffic.collides_actor(actor, cx, cy, h, length, width):
-                return actor.kind
-        return None
+        actors = self.traffic.actors
+        near = [i for i, a in enumerate(actors)
+                if math.hypot(a.x - cx, a.y - cy) <= 0.5 * (a.length + length + width) + a.speed * t]
+        if not near:
+            return None
+        poses = self.traffic.predict(t, np.array(near))
+        hit = footprints([actors[i] for i in near], poses).overlaps_rectangle(cx, cy, h, length, width)
+        return actors[near[int(np.argmax(hit))]].kind if hit.any() else None
 
     def route_offset(self, state: VehicleState | None = None) -> tuple[float, float]:
         """(lateral offset [m], positive left; heading error [rad]) of ``state`` from the route's path.

@@ -325,11 +325,6 @@ class Traffic:
             return False
         return bool(np.any(footprints(self.actors).overlaps_rectangle(x, y, heading, length, width)))
 
-    def collides_actor(self, actor: Actor, x: float, y: float, heading: float, length: float,
-                       width: float) -> bool:
-        """Whether an oriented rectangle (centre x, y [m]) touches ``actor``'s footprint."""
-        return bool(np.any(footprints([actor]).overlaps_rectangle(x, y, heading, length, width)))
-
     def counts(self) -> dict[str, int]:
         """Number of actors per kind, parked ones as "parked-<kind>"."""
         out: dict[str, int] = {}
