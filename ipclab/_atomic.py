@@ -1,13 +1,18 @@
 """Atomic file writes: a file is either absent, its old version, or complete, never half-written.
 
 Every writer in ipclab (dataset recorder, projection cache, checkpoints, reports) goes through
-:func:`atomic_write` so that an interrupted run never leaves a truncated file behind.
+[`atomic_write`][ipclab._atomic.atomic_write] so that an interrupted run never leaves a truncated file
+behind. A write that fails (disk full, read-only file system, no permission, a folder in the way) removes
+its temporary file, keeps the earlier version of the file, and raises a
+[`WriteError`][ipclab._atomic.WriteError] that names the file asked for, never the temporary one.
 """
 
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
+import re
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
@@ -21,6 +26,32 @@ def _umask() -> int:
 
 # mkstemp creates files readable by their owner only; finished files get the usual permissions instead.
 _FILE_MODE = 0o666 & ~_umask()
+
+
+class WriteError(OSError):
+    """A failed atomic write: ``filename`` is the destination, ``strerror`` why it failed.
+
+    ``str()`` gives one line such as ``cannot write runs/a/last.pt: No space left on device (the earlier
+    version, if any, is kept)``, which ``ipclab``'s command line prints as it is.
+    """
+
+    def __str__(self) -> str:
+        return f"cannot write {self.filename}: {self.strerror} (the earlier version, if any, is kept)"
+
+
+def write_error(path: str | os.PathLike, exc: BaseException) -> WriteError:
+    """A [`WriteError`][ipclab._atomic.WriteError] for ``path`` from the exception a write raised.
+
+    An ``OSError`` keeps its errno and reason (``No space left on device``); anything else (``torch.save``
+    reports a short write as a ``RuntimeError``) becomes ``EIO`` with the first line of its message.
+    """
+    if isinstance(exc, WriteError):
+        return exc
+    if isinstance(exc, OSError) and exc.strerror:
+        return WriteError(exc.errno, exc.strerror, str(path))
+    first = (str(exc).strip().splitlines() or [type(exc).__name__])[0]
+    first = re.sub(r"^\[enforce fail at [^\]]*\]\s*\.?\s*", "", first)[:200]  # torch's C++ location
+    return WriteError(errno.EIO, f"the write stopped short, is the disk full? ({first})", str(path))
 
 
 @contextlib.contextmanager
@@ -39,6 +70,12 @@ def atomic_write(path: str | os.PathLike, mode: str = "wb") -> Iterator:
     file object
         Write to it as to ``open(path, mode)``. If the block raises, the temporary file is removed and
         ``path`` is left as it was.
+
+    Raises
+    ------
+    WriteError
+        When the folder, the temporary file or the final rename cannot be written (an ``OSError`` naming
+        ``path``); other exceptions of the block pass unchanged.
     """
     if mode not in ("wb", "w"):
         raise ValueError(f"mode must be 'wb' or 'w', got {mode!r}")
@@ -52,21 +89,27 @@ def atomic_path(path: str | os.PathLike) -> contextlib.AbstractContextManager[Pa
     """Give a temporary path beside ``path`` for libraries that insist on writing by file name.
 
     The temporary file keeps ``path``'s suffix (so ``torch.save``, ``np.save`` or pypcd4 see the
-    right extension) and replaces ``path`` only when the block finishes without an exception.
+    right extension) and replaces ``path`` only when the block finishes without an exception. An
+    ``OSError`` of the block becomes a [`WriteError`][ipclab._atomic.WriteError] naming ``path``.
     """
     return _atomic_path(Path(path))
 
 
 @contextlib.contextmanager
 def _atomic_path(path: Path) -> Iterator[Path]:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=f".tmp{path.suffix}")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=f".tmp{path.suffix}")
+    except OSError as exc:
+        raise write_error(path, exc) from exc
     os.close(fd)
     try:
         yield Path(tmp)
         os.chmod(tmp, _FILE_MODE)
         os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
+    except BaseException as exc:
+        with contextlib.suppress(OSError):
             os.unlink(tmp)
+        if isinstance(exc, OSError):
+            raise write_error(path, exc) from exc
         raise

@@ -4,9 +4,12 @@ A training run that meets a broken frame half way through an epoch wastes hours;
 frame first. :func:`check_dataset` walks ``<root>/{train,val,test}_routes/<condition>/<route>/`` and reports,
 one line each:
 
-- a missing or unreadable ``<route>_routepoint_list.yml``;
+- a missing or unreadable ``<route>_routepoint_list.yml``, or one with fewer than two route points (the
+  route tracker steers towards the next two, rp1 and rp2);
 - a condition folder that the split does not use (noon/evening/night for train and val, noon0..night2 for
-  test);
+  test), or one that holds no route folder;
+- a symbolic link anywhere under the root that leads back to a folder holding it (a cycle): one line per
+  link, which is then not followed (the layout's readers skip it too);
 - a recording with no frames, or frame numbers that skip (waypoint labels are taken 4, 8, 12 frames ahead);
 - frames present in one of ``meta/``, ``velodyne/lidar/``, ``velodyne/lidseg/`` (and ``velodyne/labels/``
   when there is one) but missing from another;
@@ -23,6 +26,7 @@ ignored.
 from __future__ import annotations
 
 import math
+import os
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -37,6 +41,7 @@ from ipclab.layout import (
     TEST_CONDITIONS,
     TRAIN_CONDITIONS,
     Recording,
+    is_symlink_cycle,
     list_recordings,
     read_meta,
     read_route,
@@ -61,6 +66,7 @@ FOLDERS = {  # stream name -> (folder below the recording, file suffix)
     "lidseg": ("velodyne/lidseg", ".npy"),
     "label": ("velodyne/labels", ".label"),
 }
+MIN_ROUTE_POINTS = 2  # rp1 and rp2: the route tracker needs a next point and the one after it
 
 
 @dataclass
@@ -133,7 +139,7 @@ def check_meta(meta: Mapping) -> list[str]:
 
 def _stems(folder: Path, suffix: str) -> tuple[set[str], list[str]]:
     """Frame names in ``folder`` with ``suffix``, and the names of unexpected visible files."""
-    if not folder.is_dir():
+    if not folder.is_dir() or is_symlink_cycle(folder):  # a cycle is reported once by check_dataset
         return set(), []
     frames, odd = set(), []
     for p in folder.iterdir():
@@ -186,17 +192,22 @@ def check_recording(recording: Recording, read_scans: bool = True, progress: tqd
         add(f"missing route file {recording.route_file.name}")
     else:
         try:
-            read_route(recording.route_file)
+            lat, _ = read_route(recording.route_file)
+            if len(lat) < MIN_ROUTE_POINTS:
+                add(f"route file {recording.route_file.name} has {len(lat)} point(s), expected at least "
+                    f"{MIN_ROUTE_POINTS} (the route tracker steers towards the next two)")
         except (ValueError, OSError) as exc:
             add(f"unreadable route file: {_reason(exc)}")
 
-    streams = {}
+    streams, cycles = {}, set()
     for name, (sub, suffix) in FOLDERS.items():
         frames, odd = _stems(base / sub, suffix)
         streams[name] = frames
+        if any(is_symlink_cycle(base / part) for part in _prefixes(sub)):
+            cycles.add(name)  # reported once as a cycle; its frames are not counted as missing
         for other in odd:
             add(f"unexpected file {sub}/{other}")
-    has_labels = (base / FOLDERS["label"][0]).is_dir()
+    has_labels = (base / FOLDERS["label"][0]).is_dir() and "label" not in cycles
     meta = streams["meta"]
     if not meta:
         add("no frames (meta/ has no <frame>.yml)")
@@ -206,6 +217,8 @@ def check_recording(recording: Recording, read_scans: bool = True, progress: tqd
         if gaps:
             add(f"frame numbers are not contiguous from 0 (missing {_frame_list(map(str, gaps))})")
     for name in ("scan", "lidseg") + (("label",) if has_labels else ()):
+        if name in cycles:
+            continue
         sub = FOLDERS[name][0]
         if meta - streams[name]:
             add(f"{len(meta - streams[name])} frame(s) without {sub}: {_frame_list(meta - streams[name])}")
@@ -253,6 +266,48 @@ def _check_scan_files(base: Path, frame: str, streams: Mapping[str, set], has_la
     return problems
 
 
+def _prefixes(sub: str) -> list[str]:
+    """``"velodyne/lidar"`` -> ``["velodyne", "velodyne/lidar"]``."""
+    parts = sub.split("/")
+    return ["/".join(parts[: i + 1]) for i in range(len(parts))]
+
+
+def symlink_cycles(root: str | Path) -> list[Path]:
+    """Every symbolic link under ``root`` that leads back to a folder holding it, each once.
+
+    Visible folders are walked, following links that are not cycles (a folder reached twice is walked
+    once); hidden ones (caches, simulator bookkeeping) are skipped.
+
+    Returns
+    -------
+    list of Path
+        The links, as paths below ``root``, in walk order.
+    """
+    root = Path(root)
+    found, walked = [], set()
+
+    def walk(folder: Path) -> None:
+        real = folder.resolve()
+        if real in walked:
+            return
+        walked.add(real)
+        try:
+            entries = sorted(folder.iterdir())
+        except OSError:
+            return  # unreadable folders are reported by the checks that read them
+        for entry in entries:
+            if entry.name.startswith("."):
+                continue
+            if is_symlink_cycle(entry):
+                found.append(entry)
+            elif entry.is_dir():
+                walk(entry)
+
+    if root.is_dir():
+        walk(root)
+    return found
+
+
 def _reason(exc: BaseException) -> str:
     text = str(exc).strip().splitlines()
     return text[0] if text else type(exc).__name__
@@ -283,14 +338,24 @@ def check_dataset(root: str | Path, read_scans: bool = True, progress: bool = Fa
     report = DatasetReport(root)
     recordings = list_recordings(root)
     report.recordings = len(recordings)
+    for link in symlink_cycles(root):
+        target = os.readlink(link)
+        report.problems.append(f"{link.relative_to(root).as_posix()}: symbolic link cycle (-> {target}, back "
+                               "to a folder that holds it); not followed")
     if not recordings:
         report.problems.append(f"{root}: no recordings found (expected {'/, '.join(SPLITS)}/ with "
                                "<condition>/<route>/ folders)")
         return report
     for split in SPLITS:
         for stray in sorted((root / split).glob("*")) if (root / split).is_dir() else []:
-            if stray.is_file() and not stray.name.startswith("."):
+            if stray.name.startswith(".") or is_symlink_cycle(stray):
+                continue
+            if stray.is_file():
                 report.problems.append(f"{split}: unexpected file {stray.name}")
+            elif stray.is_dir() and not any(p.is_dir() and not p.name.startswith(".")
+                                            and not is_symlink_cycle(p) for p in stray.iterdir()):
+                report.problems.append(f"{split}/{stray.name}: empty condition folder (expected <route>/ "
+                                       "folders in it)")
     total = sum(len(_stems(r.path / "meta", ".yml")[0]) for r in recordings)
     with tqdm(total=total, desc="check-dataset", unit="frame", disable=not progress) as bar:
         for recording in recordings:

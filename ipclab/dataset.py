@@ -12,9 +12,11 @@ One sample per recorded frame, built exactly as the paper describes its data:
 
 Projections are cached on disk, one compressed ``.npz`` per frame and view, under a folder named by a hash
 of the projection config, the input set and a format version, so a changed config gets its own cache. Each
-file name carries a stamp of its source files (size and modification time), so a changed scan is projected
-again. Files are written atomically; an interrupted build keeps the finished frames and resumes.
-The per-recording index (route points, ground truth) is cached the same way.
+file name carries a stamp of its source files' content (SHA-256 of their bytes, taken once when the dataset
+is built), so a changed scan or label file is projected again, whatever its size and modification time.
+Files are written atomically; an interrupted build keeps the finished frames and resumes. The
+per-recording index (route points, ground truth) is cached the same way, keyed by the route and meta files'
+content.
 """
 
 from __future__ import annotations
@@ -22,7 +24,6 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import json
-import os
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
@@ -123,12 +124,19 @@ def waypoint_targets(
 
 
 def _stamp(paths: Iterable[Path]) -> str:
-    """Short hash of the size and modification time of files (changes when a file is rewritten)."""
-    h = hashlib.sha1()
+    """Short SHA-256 of the names, sizes and bytes of files: it changes whenever their content does.
+
+    Raises
+    ------
+    FileNotFoundError
+        Naming the first file that is missing.
+    """
+    h = hashlib.sha256()
     for p in paths:
-        st = os.stat(p)
-        h.update(f"{p.name}:{st.st_size}:{st.st_mtime_ns};".encode())
-    return h.hexdigest()[:12]
+        content = Path(p).read_bytes()
+        h.update(f"{Path(p).name}:{len(content)};".encode())
+        h.update(content)
+    return h.hexdigest()[:16]
 
 
 def _config_hash(payload: dict) -> str:
@@ -251,6 +259,7 @@ class DrivingDataset(Dataset):
         self.rp1, self.rp2, self.command = cat["rp1"], cat["rp2"], cat["command"]
         self.waypoints, self.wheels = cat["waypoints"], cat["wheels"]
         self.steering, self.throttle = cat["steering"], cat["throttle"]
+        self._stamps = [self._source_stamp(s) for s in self.samples] if cache else []
         self.built = self.build_cache() if cache else 0
 
     # ----------------------------------------------------------------------------------------- index
@@ -280,11 +289,20 @@ class DrivingDataset(Dataset):
         return _config_hash({"projection": dataclasses.asdict(self.projection), "inputs": self.inputs,
                              "version": CACHE_VERSION, "ipclab": ipclab.__version__})
 
-    def _view_path(self, sample: Sample, view: str) -> Path:
+    def _source_stamp(self, sample: Sample) -> str:
+        """Content stamp of a sample's scan and lidseg file (the projection's only sources)."""
         rec = sample.recording
-        stamp = _stamp([rec.pcd_path(sample.frame), rec.lidseg_path(sample.frame)])
+        try:
+            return _stamp([rec.pcd_path(sample.frame), rec.lidseg_path(sample.frame)])
+        except FileNotFoundError as exc:
+            missing = Path(exc.filename).relative_to(rec.path) if exc.filename else "scan or lidseg"
+            raise FileNotFoundError(f"{rec}: frame {sample.frame} has meta but no {missing}") from None
+
+    def _view_path(self, index: int, view: str) -> Path:
+        sample = self.samples[index]
+        rec = sample.recording
         return (self.cache_dir / f"proj-{self.cache_key}" / view / rec.split / rec.condition / rec.route
-                / f"{sample.frame}-{stamp}.npz")
+                / f"{sample.frame}-{self._stamps[index]}.npz")
 
     def project(self, sample: Sample) -> dict[str, np.ndarray]:
         """Read one sample's scan and classes and project them (Eq. 1-6), bypassing the cache.
@@ -315,8 +333,8 @@ class DrivingDataset(Dataset):
         Stale files of a frame (an older source stamp) are removed once its new files are written.
         """
         todo = []
-        for i, s in enumerate(self.samples):
-            paths = {v: self._view_path(s, v) for v in self.view_names}
+        for i in range(len(self.samples)):
+            paths = {v: self._view_path(i, v) for v in self.view_names}
             if not all(p.is_file() for p in paths.values()):
                 todo.append((i, paths))
         built = 0
@@ -339,7 +357,7 @@ class DrivingDataset(Dataset):
             return self.project(sample)
         out = {}
         for v in self.view_names:
-            path = self._view_path(sample, v)
+            path = self._view_path(index, v)
             try:
                 with np.load(path) as z:
                     out[v] = z["x"]

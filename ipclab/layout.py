@@ -107,6 +107,9 @@ class Recording:
 def list_recordings(root: str | Path, splits: Iterable[str] = SPLITS) -> list[Recording]:
     """All recordings under ``root`` in a stable order (split, condition, route).
 
+    Hidden folders and symbolic links that lead back to a folder above them
+    ([`is_symlink_cycle`][ipclab.layout.is_symlink_cycle]) are left out.
+
     Raises
     ------
     FileNotFoundError
@@ -122,7 +125,7 @@ def list_recordings(root: str | Path, splits: Iterable[str] = SPLITS) -> list[Re
         if split not in SPLITS:
             raise ValueError(f"split must be one of {SPLITS}, got {split!r}")
         split_dir = root / split
-        if not split_dir.is_dir():
+        if not split_dir.is_dir() or is_symlink_cycle(split_dir):
             continue
         for cond_dir in sorted(p for p in split_dir.iterdir() if _visible_dir(p)):
             for route_dir in sorted(p for p in cond_dir.iterdir() if _visible_dir(p)):
@@ -131,7 +134,26 @@ def list_recordings(root: str | Path, splits: Iterable[str] = SPLITS) -> list[Re
 
 
 def _visible_dir(path: Path) -> bool:
-    return path.is_dir() and not path.name.startswith(".")
+    return path.is_dir() and not path.name.startswith(".") and not is_symlink_cycle(path)
+
+
+def is_symlink_cycle(path: str | Path) -> bool:
+    """Whether ``path`` is a symbolic link that leads to itself or to a folder that holds it (a cycle).
+
+    Such a link makes a folder tree infinite (``test_routes/noon1 -> .``); a link to a folder elsewhere,
+    or a dangling one, is not a cycle.
+    """
+    path = Path(path)
+    if not path.is_symlink():
+        return False
+    try:
+        target = path.resolve(strict=True)
+    except FileNotFoundError:
+        return False  # dangling
+    except (OSError, RuntimeError):  # a loop of links (RuntimeError before Python 3.13, ELOOP after)
+        return True
+    parent = path.parent.resolve()
+    return target == parent or target in parent.parents
 
 
 def read_route(path: str | Path) -> tuple[np.ndarray, np.ndarray]:

@@ -17,6 +17,7 @@ import io
 import json
 import os
 import platform
+import shutil
 import subprocess
 import sys
 from dataclasses import dataclass
@@ -30,7 +31,7 @@ from matplotlib.figure import Figure
 from tqdm.auto import tqdm
 
 import ipclab
-from ipclab._atomic import atomic_path, atomic_write
+from ipclab._atomic import WriteError, atomic_path, atomic_write, write_error
 from ipclab.io import load_scan
 from ipclab.layout import TRAIN_CONDITIONS, condition_group
 from ipclab.metrics import METRICS, PAPER_TABLE3, PAPER_TABLE4, EvaluationResult, PaperScore
@@ -51,6 +52,7 @@ LIBRARIES = ("numpy", "torch", "matplotlib", "PyYAML", "tqdm", "pypcd4", "contro
 PALETTE = ("#ffd000", "#00e5ff", "#ff4fd8", "#7dff5a", "#ff8a00", "#b08cff")  # predictions, per variant
 STEERING_MISS = 0.3  # |predicted - expert| steering above which explain_frame calls the steering wrong
 BEV_HALF_VIEW = 8.0  # [m] draw_frame shows at least x in +-8 m, wider to keep rp1 and rp2 in view
+STAGING = ".writing-"  # + process id: the hidden folder a report is written into before it is moved in place
 
 
 # ------------------------------------------------------------------------------------------------ tables
@@ -471,9 +473,57 @@ def _orderings_markdown(repro) -> str:
 def write_report(repro, frames: int = 3, cache_dir=None, progress: bool = True) -> list[Path]:
     """Write the report folder: tables (markdown and CSV), figures, ``versions.json``, ``README.md``.
 
-    Returns the paths written. Every file is written atomically.
+    Returns the paths written. The files are first written (each atomically) into a hidden staging folder in
+    the report folder and moved into place only when all of them are, ``README.md`` last: a full disk or a
+    kill while the figures render leaves the earlier report whole, never half old and half new. A staging
+    folder left by a killed run is removed by the next one.
+
+    Raises
+    ------
+    ipclab._atomic.WriteError
+        An ``OSError`` naming the report file that could not be written; the earlier report is kept.
     """
     out = Path(repro.out_dir)
+    for left in out.glob(f"{STAGING}*"):
+        if left.is_dir() and not _alive(left.name[len(STAGING):]):
+            shutil.rmtree(left, ignore_errors=True)
+    stage = out / f"{STAGING}{os.getpid()}"
+    try:
+        try:
+            written = _write_files(repro, stage, frames, cache_dir, progress)
+        except WriteError as exc:  # name the report's file, not its staged copy
+            name = Path(exc.filename)
+            name = out / name.relative_to(stage) if name.is_relative_to(stage) else name
+            raise WriteError(exc.errno, exc.strerror, str(name)) from exc
+        final = []
+        for path in sorted(written, key=lambda p: p.name == "README.md"):  # README.md last: complete
+            target = out / path.relative_to(stage)
+            try:
+                target.parent.mkdir(parents=True, exist_ok=True)
+                os.replace(path, target)
+            except OSError as exc:
+                raise write_error(target, exc) from exc
+            final.append(target)
+        return final
+    finally:
+        shutil.rmtree(stage, ignore_errors=True)
+
+
+def _alive(pid: str) -> bool:
+    """Whether the process of a staging folder's id still runs (then its folder is left alone)."""
+    if not pid.isdigit():
+        return False
+    try:
+        os.kill(int(pid), 0)
+    except ProcessLookupError:
+        return False
+    except OSError:
+        return True  # someone else's process
+    return True
+
+
+def _write_files(repro, out: Path, frames: int, cache_dir, progress: bool) -> list[Path]:
+    """Every file of the report, written into ``out`` (the staging folder); returns their paths."""
     files, figures, drawn = [], [], []
 
     def text(name: str, content: str) -> None:

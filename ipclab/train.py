@@ -11,18 +11,27 @@ its relative threshold of 1e-4 (the paper's "not dropping in 5 epochs in a row" 
 
 Every epoch ends with ``last.pt`` (and ``best.pt`` when the validation L_MTL is the lowest so far), written
 atomically, holding everything needed to rebuild the model (its config) and to resume bit for bit (optimiser,
-scheduler, MGN and RNG states); ``log.csv`` is rewritten from the history stored in the checkpoint, so the two
-never disagree. A run killed mid-epoch resumes from ``last.pt`` and repeats only that epoch. The shuffling
-of epoch e is seeded by (seed, e) alone, which is what makes a resumed run equal an uninterrupted one.
+scheduler, MGN and RNG states); ``log.csv`` is rewritten from the history stored in the checkpoint. A run
+killed mid-epoch resumes from ``last.pt`` and repeats only that epoch. The shuffling of epoch e is seeded by
+(seed, e) alone, which is what makes a resumed run equal an uninterrupted one.
+
+``last.pt`` is the commit point of an epoch: it is written first, then ``best.pt`` (a copy of the same state
+when the epoch improved), then ``log.csv``. A kill between these writes leaves ``best.pt`` or ``log.csv``
+behind ``last.pt``, never ahead of it, and only ever for the epoch ``last.pt`` holds, so both can be derived
+from ``last.pt`` again: [`sync_run`][ipclab.train.sync_run] does that on ``--resume`` (also of a finished
+run), in ``ipclab evaluate`` and ``ipclab reproduce``. ``best.pt`` then holds the best epoch's weights bit for
+bit, and ``log.csv`` one row per epoch of ``last.pt``'s history.
 """
 
 from __future__ import annotations
 
 import csv
 import dataclasses
+import io
 import math
 import random
 import time
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -32,7 +41,7 @@ from torch.utils.data import DataLoader
 from tqdm.auto import tqdm
 
 import ipclab
-from ipclab._atomic import atomic_write
+from ipclab._atomic import atomic_write, write_error
 from ipclab.dataset import VIEWS, DrivingDataset
 from ipclab.layout import sensor_settings
 from ipclab.mgn import MGN, multitask_losses
@@ -49,6 +58,7 @@ CHECKPOINT_VERSION = 1
 LOG_COLUMNS = ("epoch", *(f"train_{t}" for t in TASKS), "train_total", *(f"val_{t}" for t in TASKS),
                "val_total", "val_metric", "lr", *(f"a_{t}" for t in TASKS), "epoch_time_s")
 _RESUMABLE_CHANGES = ("max_epochs", "device", "num_workers")  # may differ between a run and its resume
+SEED_LIMIT = 2**63  # seeds are integers 0 .. 2**63 - 1, the range every ipclab command accepts
 
 
 @dataclass
@@ -80,6 +90,8 @@ class TrainConfig:
         for name in ("batch_size", "max_epochs", "early_stop_patience"):
             if not isinstance(getattr(self, name), int) or getattr(self, name) < 1:
                 raise ValueError(f"{name} must be an integer >= 1, got {getattr(self, name)!r}")
+        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or not 0 <= self.seed < SEED_LIMIT:
+            raise ValueError(f"seed must be an integer from 0 to 2**63 - 1, got {self.seed!r}")
         if not isinstance(self.num_workers, int) or self.num_workers < 0:
             raise ValueError(f"num_workers must be an integer >= 0, got {self.num_workers!r}")
         for name in ("lr", "weight_decay", "lr_factor", "mgn_alpha"):
@@ -139,6 +151,7 @@ class TrainResult:
     best_val: float  # lowest validation L_MTL
     stopped_early: bool
     history: list[dict]
+    notes: list[str] = field(default_factory=list)  # files brought in line on resume (sync_run)
 
 
 def resolve_device(name: str) -> torch.device:
@@ -192,9 +205,19 @@ def _tuples(x):
 
 
 def save_checkpoint(path: str | Path, state: dict) -> None:
-    """Write a checkpoint mapping atomically (a crash leaves the previous file intact)."""
-    with atomic_write(path) as f:
-        torch.save(state, f)
+    """Write a checkpoint mapping atomically (a crash leaves the previous file intact).
+
+    Raises
+    ------
+    ipclab._atomic.WriteError
+        An ``OSError`` naming ``path`` when it cannot be written (disk full, read-only, no permission);
+        ``torch.save``'s ``RuntimeError`` on a short write becomes one too. No temporary file is left.
+    """
+    try:
+        with atomic_write(path) as f:
+            torch.save(state, f)
+    except RuntimeError as exc:
+        raise write_error(path, exc) from exc
 
 
 def load_checkpoint(path: str | Path, device: str = "cpu") -> Checkpoint:
@@ -340,7 +363,8 @@ class Trainer:
 
     # ----------------------------------------------------------------------------------- epochs
     def _loader(self, dataset: DrivingDataset, shuffle: bool) -> DataLoader:
-        generator = torch.Generator().manual_seed(self.config.seed * 100_003 + self.epoch)
+        # (seed, epoch) -> a 64-bit generator seed; the modulo only matters for seeds above 1.8e14
+        generator = torch.Generator().manual_seed((self.config.seed * 100_003 + self.epoch) % 2**64)
         return DataLoader(dataset, batch_size=self.config.batch_size, shuffle=shuffle, generator=generator,
                           num_workers=self.config.num_workers, worker_init_fn=_seed_worker,
                           pin_memory=self.device.type == "cuda")
@@ -415,10 +439,71 @@ class Trainer:
 
     def _write_log(self) -> None:
         with atomic_write(self.out_dir / LOG, "w") as f:
-            writer = csv.DictWriter(f, fieldnames=LOG_COLUMNS, lineterminator="\n")
-            writer.writeheader()
-            for row in self.history:
-                writer.writerow({k: (f"{v:.8g}" if isinstance(v, float) else v) for k, v in row.items()})
+            f.write(log_text(self.history))
+
+
+def log_text(history: list[dict]) -> str:
+    """The ``log.csv`` text of a run's history (one row per epoch, floats to 8 significant digits)."""
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=LOG_COLUMNS, lineterminator="\n")
+    writer.writeheader()
+    for row in history:
+        writer.writerow({k: (f"{v:.8g}" if isinstance(v, float) else v) for k, v in row.items()})
+    return buf.getvalue()
+
+
+def sync_run(run_dir: str | Path, state: dict | None = None) -> list[str]:
+    """Bring ``best.pt`` and ``log.csv`` of a run folder in line with its ``last.pt``.
+
+    An epoch ends with three writes, ``last.pt``, then ``best.pt`` when it improved, then ``log.csv``
+    ([`Trainer.fit`][ipclab.train.Trainer.fit]); a kill between them leaves the later files one epoch
+    behind. ``last.pt`` then holds the epoch that was being committed, so ``best.pt`` becomes a byte copy of
+    ``last.pt`` when that epoch is its best one and ``best.pt`` holds another, and ``log.csv`` is rewritten
+    from ``last.pt``'s history when its text differs. Both writes are atomic.
+
+    Parameters
+    ----------
+    run_dir : str or Path
+        Run folder of [`train`][ipclab.train.train].
+    state : dict, optional
+        ``last.pt``'s mapping when already loaded (it is read otherwise).
+
+    Returns
+    -------
+    list of str
+        One note per file brought in line (empty when nothing needed it, or the folder has no ``last.pt``).
+        A ``best.pt`` that differs from ``last.pt``'s best epoch when that epoch is no longer in ``last.pt``
+        cannot be rebuilt; it is left as it is, with a RuntimeWarning.
+    """
+    run_dir = Path(run_dir)
+    last, best, log = run_dir / LAST, run_dir / BEST, run_dir / LOG
+    if state is None:
+        if not last.is_file():
+            return []
+        state = load_checkpoint(last).state
+    epoch, best_epoch = int(state["epoch"]), int(state.get("best_epoch", 0))
+    notes = []
+    if best_epoch > 0:
+        try:
+            best_state = torch.load(best, map_location="cpu", weights_only=True) if best.is_file() else {}
+            held = int(best_state.get("epoch", 0)) if isinstance(best_state, dict) else 0
+        except Exception:  # a truncated or foreign best.pt is simply not in line
+            held = 0
+        if held != best_epoch and best_epoch == epoch:
+            with atomic_write(best) as f:
+                f.write(last.read_bytes())
+            notes.append(f"{best}: restored epoch {best_epoch} (the best) from {LAST}; it held "
+                         + (f"epoch {held}" if held else "no readable checkpoint"))
+        elif held != best_epoch:
+            warnings.warn(f"{best} holds epoch {held or 'none'}, but {LAST} names epoch {best_epoch} the "
+                          f"best, and {LAST} has moved on to epoch {epoch}: those weights are not kept "
+                          "anywhere; best.pt is left as it is", RuntimeWarning, stacklevel=2)
+    text = log_text(list(state["history"]))
+    if not log.is_file() or log.read_text() != text:
+        with atomic_write(log, "w") as f:
+            f.write(text)
+        notes.append(f"{log}: rewritten from {LAST}'s history ({len(state['history'])} epochs)")
+    return notes
 
 
 def train(data_root: str | Path, out_dir: str | Path, config: TrainConfig | None = None, resume: bool = False,
@@ -435,7 +520,8 @@ def train(data_root: str | Path, out_dir: str | Path, config: TrainConfig | None
         Options; defaults to ``TrainConfig()``. When resuming, ``None`` takes the run's own config, and a
         given one may differ from it only in ``max_epochs``, ``device`` and ``num_workers``.
     resume : bool
-        Continue from ``out_dir/last.pt`` (the epoch in progress when a run was killed is repeated).
+        Continue from ``out_dir/last.pt`` (the epoch in progress when a run was killed is repeated);
+        ``best.pt`` and ``log.csv`` are first brought in line with it ([`sync_run`][ipclab.train.sync_run]).
     progress : bool
         Show tqdm bars.
     cache_dir : str or Path, optional
@@ -458,6 +544,7 @@ def train(data_root: str | Path, out_dir: str | Path, config: TrainConfig | None
     if not last.is_file():
         raise FileNotFoundError(f"nothing to resume: {last} does not exist")
     saved = load_checkpoint(last).state
+    notes = sync_run(out_dir, saved)
     run_config = TrainConfig.from_dict(saved["train_config"])
     if config is not None:
         differ = [
@@ -471,4 +558,6 @@ def train(data_root: str | Path, out_dir: str | Path, config: TrainConfig | None
         run_config = dataclasses.replace(run_config, **{k: getattr(config, k) for k in _RESUMABLE_CHANGES})
     trainer = Trainer(data_root, out_dir, run_config, progress, cache_dir)
     trainer.load_state_dict(saved)
-    return trainer.fit()
+    result = trainer.fit()
+    result.notes = notes
+    return result

@@ -108,10 +108,17 @@ def test_cache_is_reused_and_rebuilt_when_config_or_source_changes(synthetic_cop
     other = DrivingDataset(synthetic_copy, "val", projection=ProjectionConfig.reference(), progress=False)
     assert other.built == 2 * len(other) and other.cache_key != first.cache_key
     assert DrivingDataset(synthetic_copy, "val", inputs="segdep", progress=False).built == 2 * len(first)
-    # a rewritten scan is projected again, and its stale cache files go away
+    # the cache is keyed on content: a touched scan is not projected again ...
     s = first.samples[2]
     pcd = s.recording.pcd_path(s.frame)
     os.utime(pcd, ns=(pcd.stat().st_atime_ns, pcd.stat().st_mtime_ns + 10**9))
+    assert DrivingDataset(synthetic_copy, "val", progress=False).built == 0
+    # ... a relabelled one is, even at the same size and modification time, and its stale files go away
+    seg = s.recording.lidseg_path(s.frame)
+    size, stamp = seg.stat().st_size, seg.stat().st_mtime_ns
+    np.save(seg, (np.load(seg) + 1) % 20)
+    os.utime(seg, ns=(stamp, stamp))
+    assert seg.stat().st_size == size
     again = DrivingDataset(synthetic_copy, "val", progress=False)
     assert again.built == 2
     cached = list(

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 
@@ -31,10 +32,25 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ipclab.metrics import evaluate_checkpoint  # torch and the model load only when the command runs
+    """Check every option, then score the checkpoint, print the table and write it; returns 0.
 
+    A ``best.pt`` beside its run's ``last.pt`` is first brought in line with it
+    ([`sync_run`][ipclab.train.sync_run]: a training run killed between its two writes).
+    """
+    from ipclab.cli import check_at_least, check_gains
+    from ipclab.metrics import evaluate_checkpoint  # torch and the model load only when the command runs
+    from ipclab.train import BEST, LAST, resolve_device, sync_run
+
+    check_at_least(args.batch_size, 1, "--batch-size")
+    check_gains(args.gains)
+    resolve_device(args.device)
     if not args.data.is_dir():
         raise FileNotFoundError(f"dataset folder not found: {args.data}")
+    if not args.checkpoint.is_file():
+        raise FileNotFoundError(f"checkpoint not found: {args.checkpoint}")
+    if args.checkpoint.name == BEST and (args.checkpoint.parent / LAST).is_file():
+        for note in sync_run(args.checkpoint.parent):
+            print(f"note: {note}", file=sys.stderr)
     result = evaluate_checkpoint(args.checkpoint, args.data, split=args.split, device=args.device,
                                  batch_size=args.batch_size, gains=args.gains, cache_dir=args.cache_dir,
                                  progress=not args.quiet)

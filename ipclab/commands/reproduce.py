@@ -73,15 +73,23 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     """Evaluate (and with --from-scratch first make) the checkpoints; print the summary; write the report."""
     from ipclab import reproduce as r
+    from ipclab.cli import check_at_least, check_gains, check_seed
     from ipclab.report import summary_text
+    from ipclab.train import resolve_device
 
-    if args.batch_size < 1 or args.frames < 0 or args.seed < 0 or (args.threads or 1) < 1:
-        raise ValueError(f"--batch-size and --threads must be >= 1, --frames and --seed >= 0, got "
-                         f"{args.batch_size}, {args.threads}, {args.frames} and {args.seed}")
+    # every option first: nothing is simulated, trained or scored with one of them wrong
+    check_at_least(args.batch_size, 1, "--batch-size")
+    check_at_least(args.threads, 1, "--threads")
+    check_at_least(args.frames, 0, "--frames")
+    check_at_least(args.epochs, 1, "--epochs")
+    check_seed(args.seed)
+    check_seed(args.online_seed, "--online-seed")
+    check_gains(args.gains)
+    resolve_device(args.device)
+    for name in args.variants or ():
+        r.variant_spec(name)
     if args.online and args.online_quick:
         raise ValueError("--online and --online-quick exclude each other: choose one")
-    if not 0 <= args.online_seed < 2**63:
-        raise ValueError(f"--online-seed must be from 0 to 2**63 - 1, got {args.online_seed}")
     if args.threads:
         import torch
 

@@ -44,10 +44,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Record the data set; returns 0, or 1 if the expert collided or left the road somewhere."""
+    from ipclab.cli import check_seed
     from ipclab.sim.record import command_distribution, command_summary, simulate
 
-    if args.seed < 0:
-        raise ValueError(f"--seed must be >= 0, got {args.seed}")
+    check_seed(args.seed)
     report = simulate(args.preset, args.out, seed=args.seed, overwrite=args.overwrite,
                       labels=True if args.labels else None, azimuth_step_deg=args.azimuth_step,
                       progress=not args.quiet)

@@ -6,7 +6,7 @@ import argparse
 import dataclasses
 from pathlib import Path
 
-from ipclab.cli import UserError
+from ipclab.cli import UserError, check_seed
 from ipclab.dataset import VIEWS
 from ipclab.projection import INPUT_SETS
 from ipclab.train import LAST, PLATEAU_PATIENCE, PRESETS, PROJECTIONS, TrainConfig, train
@@ -49,6 +49,9 @@ _FIELDS = {"inputs": "inputs", "views": "views", "preset": "preset", "projection
 
 
 def run(args: argparse.Namespace) -> int:
+    """Check every option, then train (or resume) and print one summary line; returns 0."""
+    if args.seed is not None:  # the other numbers are checked by TrainConfig, also before any work
+        check_seed(args.seed)
     if not args.data.is_dir():
         raise FileNotFoundError(f"dataset folder not found: {args.data}")
     given = {field: getattr(args, arg) for arg, field in _FIELDS.items() if getattr(args, arg) is not None}
@@ -64,6 +67,8 @@ def run(args: argparse.Namespace) -> int:
     result = train(
         args.data, args.out, config, resume=args.resume, progress=not args.quiet, cache_dir=args.cache_dir
     )
+    for note in result.notes:
+        print(f"note: {note}")
     how = "stopped early" if result.stopped_early else "reached the epoch cap"
     print(f"trained {result.epochs} epochs ({how}); best validation L_MTL {result.best_val:.4f} at epoch "
           f"{result.best_epoch}; checkpoints and log.csv in {result.out_dir}")
