@@ -14,8 +14,11 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def _readme_rows() -> list[str]:
+    """The Table 4 rows of the README's excerpt of the offline report (the code block after its title)."""
     text = (ROOT / "README.md").read_text()
-    return [line for line in text.splitlines() if re.match(r"^\| (noon|evening|night) \| seg_", line)]
+    start = text.index("## Table 4 (segmentation, views) analogue")
+    block = text[start:text.index("```", start)]
+    return [line for line in block.splitlines() if re.match(r"^\| (noon|evening|night) \| seg_", line)]
 
 
 @pytest.mark.skipif(not (ROOT / "checkpoints" / "seg_both" / "best.pt").is_file(), reason="no bundle")
