@@ -8,12 +8,12 @@ import math
 import numpy as np
 import pytest
 
-from ipclab.online.campaign import DriverSpec, condition_table, plan_drives, run_online, sensor_setup
+from ipclab.online.campaign import DriverSpec, plan_drives, run_online, sensor_setup
 from ipclab.online.drive import DriveResult, drive_route
 from ipclab.online.drivers import DriverAction, ExpertDriver, RouteFollower
 from ipclab.online.routes import drive_seed, online_routes
 from ipclab.online.safety import SafetyRule
-from ipclab.online.tables import PAPER_ROUTE_KM, table5_markdown
+from ipclab.online.tables import PAPER_ROUTE_KM, condition_table, table5_markdown
 from ipclab.sim.env import EGO_CENTRE_FORWARD, EGO_LENGTH, EGO_WIDTH, SUBSTEPS, CampusEnv
 from ipclab.sim.geometry import BOX, Primitives, rectangle_corners
 from ipclab.sim.roads import Route

@@ -15,10 +15,7 @@ A killed run continues with the next unfinished drive; a folder written with oth
 (the manifest holds a fingerprint of the source of every module a drive depends on, ``ONLINE_CODE``), is
 refused unless ``overwrite`` is given, so no result is silently reused when it no longer applies.
 
-The table follows the paper's arithmetic (Section IV): per run, the mean over the routes of the interventions
-(and of their time) per route; then mean and standard deviation over the runs. The standard deviation is the
-population one (ddof = 0): it is what the paper's figures are (noon, DeepIPCv2: runs of 5, 5 and 8
-interventions over six routes give 1.000 +- 0.236).
+The table follows the paper's arithmetic ([`condition_table`][ipclab.online.tables.condition_table]).
 """
 
 from __future__ import annotations
@@ -40,7 +37,7 @@ from ipclab.online.drive import DriveLog, DriveResult, drive_route
 from ipclab.online.drivers import ExpertDriver, ModelDriver, RouteFollower
 from ipclab.online.routes import CONDITIONS, ROUTE_LENGTH, ROUTES, RUNS, drive_seed, online_routes
 from ipclab.online.safety import SafetyRule
-from ipclab.online.tables import table5_csv, table5_markdown
+from ipclab.online.tables import condition_table, table5_csv, table5_markdown
 from ipclab.sim.lidar import LidarConfig
 
 MANIFEST, SUMMARY, TIMING, DRIVES = "online.yml", "summary.json", "timing.json", "drives"
@@ -351,31 +348,6 @@ def write_animation(report: OnlineReport, spec: DriverSpec, test_routes, env, dr
                          drive_seed(int(report.settings["seed"]), r, condition, run), tr.situations, rule)
     return animate_drive(env.world, tr, log, path, driver.agent.projection,
                          title=f"{_label(report.settings['driver'])}, {name}:")
-
-
-def condition_table(results: list[DriveResult]) -> list[dict]:
-    """One row per condition: the Table 5 numbers (module docstring) and the totals behind them."""
-    rows = []
-    for condition in CONDITIONS:
-        mine = [r for r in results if r.condition.rstrip("0123456789") == condition]
-        if not mine:
-            continue
-        runs = sorted({r.condition for r in mine})
-        count = [np.mean([r.interventions for r in mine if r.condition == k]) for k in runs]
-        seconds = [np.mean([r.intervention_time for r in mine if r.condition == k]) for k in runs]
-        km = sum(r.distance for r in mine) / 1000.0
-        total = sum(r.interventions for r in mine)
-        rows.append({
-            "condition": condition, "drives": len(mine), "runs": len(runs),
-            "interventions_mean": float(np.mean(count)), "interventions_std": float(np.std(count)),
-            "time_mean": float(np.mean(seconds)), "time_std": float(np.std(seconds)),
-            "per_km": total / km if km > 0 else 0.0, "interventions": total, "km": km,
-            "completed": sum(r.completed for r in mine), "gave_up": sum(r.gave_up for r in mine),
-            "collisions": sum(r.collisions for r in mine),
-            "mean_speed": float(np.mean([r.mean_speed for r in mine])),
-            "reasons": {k: sum(r.reasons.get(k, 0) for r in mine) for k in mine[0].reasons},
-        })
-    return rows
 
 
 def _rounded(x):

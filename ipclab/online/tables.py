@@ -11,8 +11,14 @@ from __future__ import annotations
 
 import csv
 import io
+from typing import TYPE_CHECKING
+
+import numpy as np
 
 from ipclab.layout import TRAIN_CONDITIONS
+
+if TYPE_CHECKING:
+    from ipclab.online.drive import DriveResult
 
 PAPER_ROUTE_KM = 29_123 / 54 * 0.25 * 1.25 / 1000.0  # [km] ~0.169: the paper's mean test-route length
 # The paper's Table 5: interventions per route and their time per route [s], mean and std over 3 runs.
@@ -26,9 +32,45 @@ COLUMNS = ("condition", "driver", "source", "interventions_mean", "interventions
            "time_std", "per_km", "completed", "gave_up", "drives", "collisions", "mean_speed")
 
 
+def condition_table(results: list[DriveResult]) -> list[dict]:
+    """One row per condition: the Table 5 numbers and the totals behind them.
+
+    The paper's arithmetic (Section IV): per run, the mean over the routes of the interventions (and of their
+    time) per route; then mean and standard deviation over the runs. The standard deviation is the
+    population one (ddof = 0): it is what the paper's figures are (noon, DeepIPCv2: runs of 5, 5 and 8
+    interventions over six routes give 1.000 +- 0.236).
+
+    Parameters
+    ----------
+    results : list of ipclab.online.drive.DriveResult
+        Drives of one driver (conditions ``noon0`` .. ``night2``).
+    """
+    rows = []
+    for condition in TRAIN_CONDITIONS:
+        mine = [r for r in results if r.condition.rstrip("0123456789") == condition]
+        if not mine:
+            continue
+        runs = sorted({r.condition for r in mine})
+        count = [np.mean([r.interventions for r in mine if r.condition == k]) for k in runs]
+        seconds = [np.mean([r.intervention_time for r in mine if r.condition == k]) for k in runs]
+        km = sum(r.distance for r in mine) / 1000.0
+        total = sum(r.interventions for r in mine)
+        rows.append({
+            "condition": condition, "drives": len(mine), "runs": len(runs),
+            "interventions_mean": float(np.mean(count)), "interventions_std": float(np.std(count)),
+            "time_mean": float(np.mean(seconds)), "time_std": float(np.std(seconds)),
+            "per_km": total / km if km > 0 else 0.0, "interventions": total, "km": km,
+            "completed": sum(r.completed for r in mine), "gave_up": sum(r.gave_up for r in mine),
+            "collisions": sum(r.collisions for r in mine),
+            "mean_speed": float(np.mean([r.mean_speed for r in mine])),
+            "reasons": {k: sum(r.reasons.get(k, 0) for r in mine) for k in mine[0].reasons},
+        })
+    return rows
+
+
 def table5_rows(tables: dict[str, list[dict]]) -> list[dict]:
     """Flat rows, per condition: every ipclab driver's (``tables``: name -> condition rows of
-    [`condition_table`][ipclab.online.campaign.condition_table]), then the paper's two models."""
+    [`condition_table`][ipclab.online.tables.condition_table]), then the paper's two models."""
     rows = []
     for condition in TRAIN_CONDITIONS:
         for name, table in tables.items():
