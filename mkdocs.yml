@@ -6,12 +6,14 @@ strict: true
 
 theme:
   name: material
+  font: false  # system fonts: the site works offline
   features:
     - navigation.sections
     - content.code.copy
 
 markdown_extensions:
   - admonition
+  - attr_list
   - tables
   - toc:
       permalink: true
@@ -22,15 +24,20 @@ markdown_extensions:
 
 extra_javascript:
   - javascripts/mathjax.js
-  - https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-mml-chtml.js
+
+hooks:
+  - docs_build/hooks.py
 
 plugins:
   - search
+  - autorefs
   - mkdocs-jupyter:
-      include: ["notebooks/*.ipynb"]
+      include: ["*.ipynb"]  # the executed copies live in .cache/notebooks/NAME-KEY/
+      # The hook in docs_build/hooks.py hands mkdocs-jupyter executed copies; nothing executes twice.
       execute: false
       allow_errors: false
       include_source: true
+      custom_mathjax_url: ../../javascripts/mathjax/MathJax.js?config=TeX-AMS-MML_HTMLorMML-full,local/ipclab
   - mkdocstrings:
       default_handler: python
       handlers:
@@ -39,11 +46,13 @@ plugins:
             docstring_style: numpy
             show_source: true
             show_root_heading: true
+            heading_level: 1
             members_order: source
             merge_init_into_class: true
 
 nav:
   - Home: index.md
+  - Conventions and departures: conventions.md
   - Tutorials:
       - LiDAR projection: notebooks/01_lidar_projection.ipynb
       - Route and commands: notebooks/02_route_and_commands.ipynb

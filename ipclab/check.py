@@ -1,8 +1,9 @@
-"""Validate a data set in the published DeepIPCv2 layout (SPEC section 9), ours or the paper's.
+"""Validate a data set in the published DeepIPCv2 layout ([Conventions: layout][conventions-layout]), ours or
+the paper's.
 
 A training run that meets a broken frame half way through an epoch wastes hours; this module finds every such
-frame first. :func:`check_dataset` walks ``<root>/{train,val,test}_routes/<condition>/<route>/`` and reports,
-one line each:
+frame first. [check_dataset][ipclab.check.check_dataset] walks
+``<root>/{train,val,test}_routes/<condition>/<route>/`` and reports, one line each:
 
 - a missing or unreadable ``<route>_routepoint_list.yml``, or one with fewer than two route points (the
   route tracker steers towards the next two, rp1 and rp2);
@@ -12,8 +13,9 @@ one line each:
   link, which is then not followed (the layout's readers skip it too);
 - a recording with no frames, or frame numbers that skip (waypoint labels are taken 4, 8, 12 frames ahead);
 - frames present in one of ``meta/``, ``velodyne/lidar/``, ``velodyne/lidseg/`` (and ``velodyne/labels/``
-  when there is one) but missing from another;
-- a meta YAML that does not parse, misses one of :data:`ipclab.layout.META_KEYS` or holds a value of the wrong
+  when there is one) but missing from another (except meta-only frames at the end of a recording, within the
+  last 12: they only supply future poses for the waypoint ground truth and are never scored);
+- a meta YAML that does not parse, misses one of ``ipclab.layout.META_KEYS`` or holds a value of the wrong
   shape or range;
 - a scan that does not read, or is empty;
 - a lidseg (or ``.label``) file that does not read, holds classes outside 0..19, or whose length differs from
@@ -67,11 +69,12 @@ FOLDERS = {  # stream name -> (folder below the recording, file suffix)
     "label": ("velodyne/labels", ".label"),
 }
 MIN_ROUTE_POINTS = 2  # rp1 and rp2: the route tracker needs a next point and the one after it
+FUTURE_ONLY_FRAMES = 12  # [frames] last frames that may hold meta only (ipclab.dataset.WAYPOINT_OFFSETS)
 
 
 @dataclass
 class DatasetReport:
-    """What :func:`check_dataset` found.
+    """What [check_dataset][ipclab.check.check_dataset] found.
 
     Attributes
     ----------
@@ -216,12 +219,14 @@ def check_recording(recording: Recording, read_scans: bool = True, progress: tqd
         gaps = sorted(set(range(max(numbers) + 1)) - numbers)
         if gaps:
             add(f"frame numbers are not contiguous from 0 (missing {_frame_list(map(str, gaps))})")
+    scanless = _future_only(meta, streams)
     for name in ("scan", "lidseg") + (("label",) if has_labels else ()):
         if name in cycles:
             continue
         sub = FOLDERS[name][0]
-        if meta - streams[name]:
-            add(f"{len(meta - streams[name])} frame(s) without {sub}: {_frame_list(meta - streams[name])}")
+        missing = meta - streams[name] - scanless
+        if missing:
+            add(f"{len(missing)} frame(s) without {sub}: {_frame_list(missing)}")
         if streams[name] - meta:
             extra = streams[name] - meta
             add(f"{len(extra)} extra frame(s) in {sub} without meta: {_frame_list(extra)}")
@@ -238,6 +243,21 @@ def check_recording(recording: Recording, read_scans: bool = True, progress: tqd
         if progress is not None:
             progress.update(1)
     return problems, len(meta)
+
+
+def _future_only(meta: set, streams: Mapping[str, set]) -> set:
+    """Frames among a recording's last ``FUTURE_ONLY_FRAMES`` with meta and no scan files at all.
+
+    Such a frame only supplies the poses of earlier frames' waypoint ground truth (4, 8, 12 frames ahead) and
+    is never a sample itself; the bundled test split writes them so (``data_samples/README.md``).
+    """
+    have = streams["scan"] | streams["lidseg"] | streams["label"]
+    out = set()
+    for frame in sorted(meta, key=int, reverse=True)[:FUTURE_ONLY_FRAMES]:  # the trailing frames without any
+        if frame in have:
+            break
+        out.add(frame)
+    return out
 
 
 def _check_scan_files(base: Path, frame: str, streams: Mapping[str, set], has_labels: bool) -> list[str]:
@@ -321,7 +341,7 @@ def check_dataset(root: str | Path, read_scans: bool = True, progress: bool = Fa
     root : str or Path
         Data set folder holding ``train_routes/``, ``val_routes/`` and/or ``test_routes/``.
     read_scans : bool
-        Read every scan and label file (see :func:`check_recording`).
+        Read every scan and label file (see [check_recording][ipclab.check.check_recording]).
     progress : bool
         Show a tqdm bar over frames.
 

@@ -1,6 +1,6 @@
 """The ``ipclab`` console command.
 
-Each subcommand lives in its own module under :mod:`ipclab.commands` and exposes
+Each subcommand lives in its own module under ``ipclab.commands`` and exposes
 ``register(subparsers)``, which adds its parser and sets ``func`` to a callable taking the parsed
 arguments and returning an exit code. Errors a user can cause (bad files, bad options, bad values, a full
 disk) become one line on stderr and exit code 2, never a traceback; warnings become one line too

@@ -1,10 +1,11 @@
-"""Training samples from the published DeepIPCv2 layout (paper Sec. III-B, SPEC sections 8 and 9).
+"""Training samples from the published DeepIPCv2 layout (paper Sec. III-B;
+[Conventions: layout][conventions-layout]).
 
 One sample per recorded frame, built exactly as the paper describes its data:
 
 - the two views, front (C, 64, 512) and BEV (C, 128, 256), projected from the PCD scan (sensor frame,
-  converted to ego) and its per-point classes by :mod:`ipclab.projection` (Eq. 1-6);
-- rp1 and rp2, the next two route points in the ego frame, from :class:`ipclab.geo.RouteTracker` driven in
+  converted to ego) and its per-point classes by [ipclab.projection][] (Eq. 1-6);
+- rp1 and rp2, the next two route points in the ego frame, from [ipclab.geo.RouteTracker][] driven in
   record order with the recorded GNSS fix and IMU heading (Eq. 10-12), and the command of Algorithm 1;
 - waypoint ground truth: the odometry position 4, 8 and 12 frames later (1, 2 and 3 s at 4 Hz) expressed in
   the current ego frame; frames with fewer than 12 frames after them are skipped and counted;
@@ -186,7 +187,8 @@ def index_recording(recording: Recording, reach_radius: float = REACH_RADIUS) ->
 
 
 class DrivingDataset(Dataset):
-    """PyTorch dataset of DeepIPCv2 samples over one split of the published layout (SPEC 9).
+    """PyTorch dataset of DeepIPCv2 samples over one split of the published layout
+    ([Conventions: layout][conventions-layout]).
 
     Parameters
     ----------
@@ -195,7 +197,8 @@ class DrivingDataset(Dataset):
     split : {"train", "val", "test"} or a split folder name
         Which split to read.
     inputs : {"seg", "dep", "segdep"}
-        Projection channels (20 classes, 1 log depth, or both; SPEC 4).
+        Projection channels (20 classes, 1 log depth, or both;
+        [Conventions: projections][conventions-projections]).
     views : {"front", "bev", "both"}
         Which views each item carries; the other view's key is absent from the item.
     projection : ProjectionConfig, optional
@@ -220,7 +223,7 @@ class DrivingDataset(Dataset):
 
     Items are dicts of tensors: ``front`` (C, 64, 512) and/or ``bev`` (C, 128, 256) float32; ``rp1``, ``rp2``
     (2,) m; ``wheels`` (2,) rad/s; ``command`` int64 (0 straight, 1 left, 2 right); ``waypoints`` (3, 2) m;
-    ``steering``, ``throttle`` float32 scalars; ``index`` int64 (position in :attr:`samples`).
+    ``steering``, ``throttle`` float32 scalars; ``index`` int64 (position in ``samples``).
     """
 
     def __init__(self, root: str | Path, split: str = "train", inputs: str = "seg", views: str = "both",
@@ -444,12 +447,12 @@ def write_synthetic_recording(root: str | Path, split: str, condition: str, rout
     """Write a toy recording in the published layout: a constant-speed, constant-yaw-rate drive.
 
     Every file a real recording has (route YAML, meta YAML, PCD in the sensor frame, lidseg classes) is
-    written through :mod:`ipclab.layout` and :mod:`ipclab.io`, with exact GNSS (no noise) so that ground
+    written through [ipclab.layout][] and [ipclab.io][], with exact GNSS (no noise) so that ground
     truth can be computed by hand: odometry starts at (0, 0) facing its x axis, ``wit_EKF_rpy`` yaw is the
     heading in degrees, route points lie on the path every 12 m from 12 m ahead of the start. The scene is
     road (within 2 m of the path), sidewalk (to 3.5 m), terrain, and poles every 6 m beside the road.
-    The toy expert's controls follow :class:`ipclab.vehicle.WhillC2`: steering = yaw rate / max_yaw_rate,
-    throttle = speed / max_speed; wheel speeds from :func:`ipclab.vehicle.body_to_wheels`.
+    The toy expert's controls follow [ipclab.vehicle.WhillC2][]: steering = yaw rate / max_yaw_rate,
+    throttle = speed / max_speed; wheel speeds from [ipclab.vehicle.body_to_wheels][].
     """
     from ipclab.geo import CAMPUS_ORIGIN, local_to_gnss
     from ipclab.io import ego_to_kitti, write_lidseg, write_pcd
@@ -516,7 +519,8 @@ def write_synthetic_dataset(root: str | Path, n_frames: int = 20, points: int = 
 
     Train: straight north (noon) and a left arc (night); val: a right arc; test: the same gentle left arc
     as ``noon0``, ``noon1`` and ``evening0``. Meant for tests, notebooks and trying the pipeline without
-    the simulator; see :func:`write_synthetic_recording` for what is in each recording.
+    the simulator; see [write_synthetic_recording][ipclab.dataset.write_synthetic_recording] for what is in
+    each recording.
     """
     return [write_synthetic_recording(root, sp, cond, route, n_frames, h0, w, points=points, seed=seed + k)
             for k, (sp, cond, route, h0, w) in enumerate(_SYNTH_ROUTES)]

@@ -1,16 +1,19 @@
 """Closed-loop drives of the WHILL C2 along a route, and its two PID loops tuned (paper Sec. III-A, Alg. 1).
 
-The maths lives in :mod:`ipclab.vehicle` (the unicycle and its plants), :mod:`ipclab.pid` (Algorithm 1's PID
-branch) and :mod:`ipclab.tuning` (Ziegler-Nichols); this module applies them to the WHILL (notebook 04):
+The maths lives in [ipclab.vehicle][] (the unicycle and its plants), [ipclab.pid][] (Algorithm 1's PID
+branch) and [ipclab.tuning][] (Ziegler-Nichols); this module applies them to the WHILL (notebook 04):
 
-- :func:`whill_ultimate_gains`, :func:`whill_zn_gains`, :func:`whill_gain_table`: Ku, Tu and the tuned gains
-  of the sampled steering and throttle loops, next to the paper's, the reference code's and TransFuser's;
-- :func:`turn_route`, :func:`cross_track_error`, :func:`route_waypoints`: a route with a 90 deg turn and the
-  waypoints a perfect DeepIPCv2 would predict on it;
-- :func:`drive_route`: Algorithm 1's PID branch closed around :func:`ipclab.vehicle.step` along a route, with
-  its cross-track error; :func:`compare_drives` runs it per gain set (:func:`whill_controllers`).
+- [whill_ultimate_gains][ipclab.drive.whill_ultimate_gains], [whill_zn_gains][ipclab.drive.whill_zn_gains],
+  [whill_gain_table][ipclab.drive.whill_gain_table]: Ku, Tu and the tuned gains of the sampled steering and
+  throttle loops, next to the paper's, the reference code's and TransFuser's;
+- [turn_route][ipclab.drive.turn_route], [cross_track_error][ipclab.drive.cross_track_error],
+  [route_waypoints][ipclab.drive.route_waypoints]: a route with a 90 deg turn and the waypoints a perfect
+  DeepIPCv2 would predict on it;
+- [drive_route][ipclab.drive.drive_route]: Algorithm 1's PID branch closed around [ipclab.vehicle.step][]
+  along a route, with its cross-track error; [compare_drives][ipclab.drive.compare_drives] runs it per gain
+  set ([whill_controllers][ipclab.drive.whill_controllers]).
 
-Frames as in :mod:`ipclab.vehicle`: world x east, y north [m], heading counter-clockwise from north [rad];
+Frames as in [ipclab.vehicle][]: world x east, y north [m], heading counter-clockwise from north [rad];
 waypoints in the ego frame, x right, y forward [m].
 """
 
@@ -47,8 +50,8 @@ from ipclab.tuning import (
 from ipclab.vehicle import CRUISE_SPEED, DT, WHILL_C2, VehicleState, WhillC2, heading_plant, speed_plant, step
 
 TUNING_RULES = ("classic_pid", "pessen_integral", "some_overshoot", "no_overshoot")  # applied to the WHILL
-WAYPOINT_PERIOD = 1.0  # the model's waypoints are 1, 2 and 3 s ahead (SPEC 7) [s]
-WAYPOINT_COUNT = 3  # waypoints per prediction (SPEC 7) [-]
+WAYPOINT_PERIOD = 1.0  # the model's waypoints are 1, 2 and 3 s ahead (paper Sec. III-B) [s]
+WAYPOINT_COUNT = 3  # waypoints per prediction (paper Sec. III-A, Fig. 2) [-]
 ROUTE_STRAIGHT = 20.0  # straight legs of the test route before and after the turn [m]
 ROUTE_TURN_RADIUS = 4.0  # radius of its 90 deg left turn, a campus path corner [m]
 ROUTE_POINT_SPACING = 0.05  # distance between the points of the route polyline [m]
@@ -60,7 +63,7 @@ Controller = WindowPID | StandardPID  # either PID form of ipclab.pid, as Algori
 
 def whill_ultimate_gains(params: WhillC2 = WHILL_C2, dt: float = DT, discrete: bool = True
                          ) -> dict[str, UltimateGain]:
-    """Ku and Tu of the WHILL's steering and throttle loops (:func:`ipclab.tuning.ultimate_gain`).
+    """Ku and Tu of the WHILL's steering and throttle loops ([ipclab.tuning.ultimate_gain][]).
 
     Parameters
     ----------
@@ -74,19 +77,19 @@ def whill_ultimate_gains(params: WhillC2 = WHILL_C2, dt: float = DT, discrete: b
     -------
     dict
         ``{"steer": UltimateGain, "throttle": UltimateGain}``: Ku in steering per rad of aim-point error
-        (:func:`ipclab.vehicle.heading_plant`) and throttle per m/s (:func:`ipclab.vehicle.speed_plant`).
+        ([ipclab.vehicle.heading_plant][]) and throttle per m/s ([ipclab.vehicle.speed_plant][]).
     """
     return {"steer": ultimate_gain(heading_plant(params, dt=dt, discrete=discrete)),
             "throttle": ultimate_gain(speed_plant(params, dt=dt, discrete=discrete))}
 
 
 def whill_zn_gains(rule: str, params: WhillC2 = WHILL_C2, dt: float = DT) -> tuple[TunedGains, TunedGains]:
-    """Ziegler-Nichols gains for the WHILL's sampled loops (:func:`ipclab.tuning.ziegler_nichols`).
+    """Ziegler-Nichols gains for the WHILL's sampled loops ([ipclab.tuning.ziegler_nichols][]).
 
     Parameters
     ----------
     rule : str
-        A key of :data:`ipclab.tuning.ZN_RULES`.
+        A key of ``ipclab.tuning.ZN_RULES``.
     params : WhillC2
     dt : float
         Control period [s].
@@ -103,14 +106,14 @@ def whill_zn_gains(rule: str, params: WhillC2 = WHILL_C2, dt: float = DT) -> tup
 def whill_controllers(name: str, params: WhillC2 = WHILL_C2, dt: float = DT) -> tuple[Controller, Controller]:
     """Fresh (steering, throttle) controllers for a gain-preset name or a Ziegler-Nichols rule name.
 
-    Presets give the reference window PIDs (:func:`ipclab.pid.make_controllers`); a rule gives
-    :class:`ipclab.pid.StandardPID` pairs on radians and m/s, clipped to the actuator ranges, with clamping
+    Presets give the reference window PIDs ([ipclab.pid.make_controllers][]); a rule gives
+    [ipclab.pid.StandardPID][] pairs on radians and m/s, clipped to the actuator ranges, with clamping
     anti-windup and the derivative filtered at Tf = Td / N.
 
     Parameters
     ----------
     name : str
-        A key of :data:`ipclab.pid.GAIN_PRESETS` or of :data:`ipclab.tuning.ZN_RULES`.
+        A key of ``ipclab.pid.GAIN_PRESETS`` or of ``ipclab.tuning.ZN_RULES``.
     params : WhillC2
     dt : float
         Control period [s].
@@ -144,7 +147,7 @@ class GainRow:
         Standard-form gains on the unscaled error (per rad, or per m/s).
     window : PIDGains
         The same in the reference window form (n = 15, steering error in degrees * 0.075); for a rule this is
-        :func:`ipclab.pid.standard_to_window`, exact only while the window fills.
+        [ipclab.pid.standard_to_window][], exact only while the window fills.
     report : ClosedLoopReport
         The loop closed around the exactly sampled plant with the exact discrete controller.
     """
@@ -161,14 +164,14 @@ def whill_gain_table(params: WhillC2 = WHILL_C2, rules: tuple[str, ...] = TUNING
     """The paper's, the reference code's and TransFuser's gains next to Ziegler-Nichols tunings (WHILL).
 
     Each preset is closed around the sampled plant with its exact window controller
-    (:func:`ipclab.tuning.window_pid_tf`), each rule with its standard-form PID; both are reported by
-    :func:`ipclab.tuning.closed_loop_report`.
+    ([ipclab.tuning.window_pid_tf][]), each rule with its standard-form PID; both are reported by
+    [ipclab.tuning.closed_loop_report][].
 
     Parameters
     ----------
     params : WhillC2
     rules : tuple of str
-        Ziegler-Nichols rules to add after the presets (keys of :data:`ipclab.tuning.ZN_RULES`).
+        Ziegler-Nichols rules to add after the presets (keys of ``ipclab.tuning.ZN_RULES``).
     dt : float
         Control period [s].
 
@@ -355,18 +358,18 @@ def drive_route(steer_pid: Controller, throttle_pid: Controller, route: np.ndarr
                 lateral_offset: float = 0.0) -> DriveResult:
     """Drive the nonlinear unicycle along ``route`` with the PID branch of Algorithm 1.
 
-    Every ``dt`` the waypoints are the route points 1, 2 and 3 s ahead at ``speed`` (:func:`route_waypoints`),
-    :func:`ipclab.pid.waypoints_to_control` turns them into steering and throttle, and
-    :func:`ipclab.vehicle.step` holds them for ``dt``. The vehicle starts at the route's first point,
-    ``lateral_offset`` m to its right, facing along it at ``speed``; the drive ends when the last waypoint
-    would run past the end of the route (or after 4 times the nominal driving time).
+    Every ``dt`` the waypoints are the route points 1, 2 and 3 s ahead at ``speed``
+    ([route_waypoints][ipclab.drive.route_waypoints]), [ipclab.pid.waypoints_to_control][] turns them into
+    steering and throttle, and [ipclab.vehicle.step][] holds them for ``dt``. The vehicle starts at the
+    route's first point, ``lateral_offset`` m to its right, facing along it at ``speed``; the drive ends when
+    the last waypoint would run past the end of the route (or after 4 times the nominal driving time).
 
     Parameters
     ----------
     steer_pid, throttle_pid : WindowPID or StandardPID
         Fresh controllers (they are stepped, and keep their state).
     route : ndarray, shape (M, 2), optional
-        East, north [m]; default :func:`turn_route`.
+        East, north [m]; default [turn_route][ipclab.drive.turn_route].
     params : WhillC2
     dt : float
         Control period [s].
@@ -412,20 +415,21 @@ def drive_route(steer_pid: Controller, throttle_pid: Controller, route: np.ndarr
 def compare_drives(names: tuple[str, ...] | None = None, params: WhillC2 = WHILL_C2,
                    route: np.ndarray | None = None, lateral_offset: float = 0.0,
                    dt: float = DT) -> dict[str, DriveResult]:
-    """Drive the nonlinear WHILL along the route (:func:`drive_route`) once per gain set.
+    """Drive the nonlinear WHILL along the route ([drive_route][ipclab.drive.drive_route]) once per gain set.
 
     Parameters
     ----------
     names : tuple of str, optional
-        Presets and Ziegler-Nichols rules (:func:`whill_controllers`); default all presets and
-        :data:`TUNING_RULES`.
+        Presets and Ziegler-Nichols rules ([whill_controllers][ipclab.drive.whill_controllers]); default all
+        presets and ``TUNING_RULES``.
     params, route, lateral_offset, dt
-        As in :func:`drive_route` (default route: :func:`turn_route`, the 90 deg turn).
+        As in [drive_route][ipclab.drive.drive_route] (default route: [turn_route][ipclab.drive.turn_route],
+        the 90 deg turn).
 
     Returns
     -------
     dict
-        name -> :class:`DriveResult` (``.rms``, ``.max`` cross-track error [m]).
+        name -> [DriveResult][ipclab.drive.DriveResult] (``.rms``, ``.max`` cross-track error [m]).
     """
     names = tuple(GAIN_PRESETS) + TUNING_RULES if names is None else names
     controllers = {name: whill_controllers(name, params, dt) for name in names}  # unknown names fail first

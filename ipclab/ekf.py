@@ -2,7 +2,7 @@
 
 The paper (Section III-A, after Eq. 12) estimates the vehicle's bearing "by the Extended Kalman Filter (EKF)
 based on the measurement of 3-axial acceleration, angular speed, and magnetic field retrieved from a 9-axis
-IMU sensor". :class:`HeadingEKF` is such a filter, on filterpy's ``ExtendedKalmanFilter``:
+IMU sensor". [HeadingEKF][ipclab.ekf.HeadingEKF] is such a filter, on filterpy's ``ExtendedKalmanFilter``:
 
 - state ``x = [psi, b]``: heading [rad, counter-clockwise from north] and the bias of the gyro's yaw rate;
 - prediction from the gyroscope, tilt-corrected with roll and pitch from the accelerometer:
@@ -11,9 +11,10 @@ IMU sensor". :class:`HeadingEKF` is such a filter, on filterpy's ``ExtendedKalma
   residual wrapped to [-pi, pi) and a chi-square gate on the normalised innovation squared (NIS) that throws
   out measurements a local magnetic disturbance has bent.
 
-:class:`ComplementaryFilter`, :func:`magnetometer_heading` and :func:`integrate_gyro` are the baselines;
-:func:`ipclab.heading_drive.simulate_heading_drive` runs all four on a simulated 5-minute campus drive
-(notebook 03). Frames and the IMU model: :mod:`ipclab.imu`.
+[ComplementaryFilter][ipclab.ekf.ComplementaryFilter], [magnetometer_heading][ipclab.ekf.magnetometer_heading]
+and [integrate_gyro][ipclab.ekf.integrate_gyro] are the baselines;
+[ipclab.heading_drive.simulate_heading_drive][] runs all four on a simulated 5-minute campus drive (notebook
+03). Frames and the IMU model: [ipclab.imu][].
 """
 
 from __future__ import annotations
@@ -51,7 +52,7 @@ def tilt_from_accel(accel: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     Returns
     -------
     roll, pitch : ndarray, shape (...)
-        [rad], Z-Y-X Euler as in :mod:`ipclab.imu`.
+        [rad], Z-Y-X Euler as in [ipclab.imu][].
     """
     return _tilt(_vectors(accel, "accel"))
 
@@ -169,9 +170,9 @@ def integrate_gyro(gyro: ArrayLike, accel: ArrayLike, dt: ArrayLike, initial_hea
 
 
 def heading_to_wit_rpy(roll: ArrayLike, pitch: ArrayLike, heading: ArrayLike) -> np.ndarray:
-    """Roll, pitch and heading [rad] as the dataset's ``wit_EKF_rpy`` [deg] (see :mod:`ipclab.layout`).
+    """Roll, pitch and heading [rad] as the dataset's ``wit_EKF_rpy`` [deg] (see [ipclab.layout][]).
 
-    Roll and pitch keep the convention of :mod:`ipclab.imu` (right-handed about the FLU body axes).
+    Roll and pitch keep the convention of [ipclab.imu][] (right-handed about the FLU body axes).
 
     ``yaw_deg = degrees(heading)`` wrapped to [-180, 180): counter-clockwise from north, theta_ro of Eq. 12.
 
@@ -217,7 +218,8 @@ def _sample_arrays(sample: ImuSample, dt: float, speed: float | None, who: str):
 
 @dataclass(frozen=True)
 class HeadingEKFConfig:
-    """Noise model and gate of :class:`HeadingEKF` (defaults: the simulated HWT905 of :mod:`ipclab.imu`).
+    """Noise model and gate of [HeadingEKF][ipclab.ekf.HeadingEKF] (defaults: the simulated HWT905 of
+    [ipclab.imu][]).
 
     Attributes
     ----------
@@ -264,7 +266,7 @@ class HeadingEKFConfig:
 
 
 class HeadingEKF(ExtendedKalmanFilter):
-    """Heading and gyro-bias EKF, one :meth:`step` per IMU sample.
+    """Heading and gyro-bias EKF, one [step][ipclab.ekf.HeadingEKF.step] per IMU sample.
 
     Parameters
     ----------
@@ -423,7 +425,10 @@ class ComplementaryFilter:
         self._last_speed: float | None = None
 
     def step(self, sample: ImuSample, dt: float, speed: float | None = None) -> float:
-        """One IMU sample; returns the heading [rad] in [-pi, pi). ``speed`` as in :meth:`HeadingEKF.step`."""
+        """One IMU sample; returns the heading [rad] in [-pi, pi).
+
+        ``speed`` as in [HeadingEKF.step][ipclab.ekf.HeadingEKF.step].
+        """
         gyro, accel, mag = _sample_arrays(sample, dt, speed, "ComplementaryFilter")
         roll, pitch = _tilt(_level_accel(accel, speed, self._last_speed, float(gyro[2]), dt))
         self._last_speed = speed

@@ -1,7 +1,8 @@
 """GNSS route points in the ego frame, and the driving command they imply.
 
 Implements DeepIPCv2 Section III-A3 "Global-to-Local Coordinate Transformation" (Eq. 10-12) and the
-command rule at the top of Algorithm 1, in ipclab's frames (SPEC sections 1 and 3):
+command rule at the top of Algorithm 1, in ipclab's frames ([Conventions: frames][conventions-frames] and
+[Conventions: route points and commands][conventions-commands]):
 
 - world / local map frame: x east, y north, metres, origin at a GNSS origin;
 - ego frame: x right, y forward, metres; ``heading`` is radians counter-clockwise from north (Eq. 12's
@@ -34,7 +35,7 @@ COMMAND_LEFT = 1  # Algorithm 1: turn left
 COMMAND_RIGHT = 2  # Algorithm 1: turn right
 COMMAND_NAMES = ("straight", "left", "right")  # indexed by command
 NEAR = 4.0  # Algorithm 1 lateral threshold for rp1; rp2 uses 2 * NEAR [m]
-REACH_RADIUS = 4.0  # rp1 counts as reached within this distance (SPEC 3) [m]
+REACH_RADIUS = 4.0  # rp1 counts as reached within this distance (docs: Conventions, route points) [m]
 ROUTE_SPACING = 12.0  # gap between the dataset's route points (paper Sec. III-B) [m]
 _BOWRING_ITERATIONS = 3  # ECEF -> geodetic; near the surface one pass is already sub-millimetre
 
@@ -98,7 +99,8 @@ def east_north_to_ego(east: ArrayLike, north: ArrayLike, heading: ArrayLike) -> 
 
 
 def ego_to_east_north(x: ArrayLike, y: ArrayLike, heading: ArrayLike) -> tuple[Floats, Floats]:
-    """Inverse of :func:`east_north_to_ego`: ``[east, north] = R(heading) [x, y]``, metres."""
+    """Inverse of [east_north_to_ego][ipclab.geo.east_north_to_ego]: ``[east, north] = R(heading) [x, y]``,
+    metres."""
     x, y, h = _broadcast(x=_as_float("x", x), y=_as_float("y", y), heading=_as_float("heading", heading))
     c, s = np.cos(h), np.sin(h)
     return _out(c * x - s * y), _out(s * x + c * y)
@@ -190,7 +192,8 @@ def gnss_to_local(lat: ArrayLike, lon: ArrayLike, origin_lat: ArrayLike, origin_
 
 def local_to_gnss(x: ArrayLike, y: ArrayLike, origin_lat: ArrayLike, origin_lon: ArrayLike,
                   heading: ArrayLike, method: str = "paper") -> tuple[Floats, Floats]:
-    """Inverse of :func:`gnss_to_local`: metres in a vehicle's frame back to latitude and longitude.
+    """Inverse of [gnss_to_local][ipclab.geo.gnss_to_local]: metres in a vehicle's frame back to latitude and
+    longitude.
 
     ``method="paper"`` inverts Eq. 10-12. ``method="wgs84"`` returns the point of the ellipsoid whose
     tangent-plane east/north are the given ones: the near intersection of the ellipsoid with the line through
@@ -202,7 +205,7 @@ def local_to_gnss(x: ArrayLike, y: ArrayLike, origin_lat: ArrayLike, origin_lon:
     x, y : array_like, metres
         x right, y forward of a vehicle at the origin with ``heading`` (east, north when ``heading=0``).
     origin_lat, origin_lon, heading, method
-        As in :func:`gnss_to_local`; all inputs broadcast together.
+        As in [gnss_to_local][ipclab.geo.gnss_to_local]; all inputs broadcast together.
 
     Returns
     -------
@@ -212,8 +215,9 @@ def local_to_gnss(x: ArrayLike, y: ArrayLike, origin_lat: ArrayLike, origin_lon:
     Raises
     ------
     ValueError
-        As :func:`gnss_to_local`, and where no inverse exists: "paper" with an origin on a pole or a result
-        past a pole; "wgs84" with a point outside the ellipsoid's outline seen along the origin's up.
+        As [gnss_to_local][ipclab.geo.gnss_to_local], and where no inverse exists: "paper" with an origin on a
+        pole or a result past a pole; "wgs84" with a point outside the ellipsoid's outline seen along the
+        origin's up.
     """
     _check_method(method)
     x, y, lat0, lon0, h = _broadcast(
@@ -250,7 +254,8 @@ def local_to_gnss(x: ArrayLike, y: ArrayLike, origin_lat: ArrayLike, origin_lon:
 
 
 def route_commands(rp1: ArrayLike, rp2: ArrayLike, near: float = NEAR) -> np.ndarray:
-    """Vectorised :func:`route_command`: rp1, rp2 of shape (..., 2) (broadcast) to int64 commands (...)."""
+    """Vectorised [route_command][ipclab.geo.route_command]: rp1, rp2 of shape (..., 2) (broadcast) to int64
+    commands (...)."""
     rp1, rp2 = _as_float("rp1", rp1), _as_float("rp2", rp2)
     for name, rp in (("rp1", rp1), ("rp2", rp2)):
         if rp.ndim == 0 or rp.shape[-1] != 2:
@@ -263,10 +268,11 @@ def route_commands(rp1: ArrayLike, rp2: ArrayLike, near: float = NEAR) -> np.nda
 
 
 def route_command(rp1: ArrayLike, rp2: ArrayLike, near: float = NEAR) -> int:
-    """Algorithm 1's command rule in ipclab's frame (x right; SPEC 1).
+    """Algorithm 1's command rule in ipclab's frame (x right; see
+    [Conventions: commands][conventions-commands]).
 
-    ``rp1.x >= near`` or ``rp2.x >= 2 near`` gives :data:`COMMAND_RIGHT` (2); otherwise ``rp1.x <= -near``
-    or ``rp2.x <= -2 near`` gives :data:`COMMAND_LEFT` (1); otherwise :data:`COMMAND_STRAIGHT` (0). Right is
+    ``rp1.x >= near`` or ``rp2.x >= 2 near`` gives ``COMMAND_RIGHT`` (2); otherwise ``rp1.x <= -near``
+    or ``rp2.x <= -2 near`` gives ``COMMAND_LEFT`` (1); otherwise ``COMMAND_STRAIGHT`` (0). Right is
     tested first, like the paper's first branch. The paper's text writes x mirrored ("Rp_x <= -4 m gives
     right"); its figure and reference code put x to the right, as ipclab does.
 
@@ -316,8 +322,8 @@ def resample_polyline(vertices: ArrayLike, spacing: float = ROUTE_SPACING) -> np
 def polyline_poses(vertices: ArrayLike, step: float) -> tuple[np.ndarray, np.ndarray]:
     """Poses every ``step`` metres along an east/north polyline: ``xy`` (N, 2) [m], ``heading`` (N,) [rad].
 
-    Positions are those of :func:`resample_polyline`; each heading (CCW from north) is that of the segment
-    the pose lies on, the outgoing one at a corner, so it jumps at corners.
+    Positions are those of [resample_polyline][ipclab.geo.resample_polyline]; each heading (CCW from north) is
+    that of the segment the pose lies on, the outgoing one at a corner, so it jumps at corners.
     """
     v, s, t = _polyline_samples(vertices, step)
     seg = np.diff(v, axis=0)
@@ -332,7 +338,8 @@ def route_from_polyline(vertices: ArrayLike, origin: tuple[float, float] = CAMPU
     """GNSS route points (lat, lon), each (M,) degrees, every ``spacing`` m along an east/north polyline.
 
     ``vertices`` (K, 2) are metres east and north of ``origin`` (lat, lon degrees); see
-    :func:`resample_polyline` for the spacing rule and :func:`local_to_gnss` for ``method``.
+    [resample_polyline][ipclab.geo.resample_polyline] for the spacing rule and
+    [local_to_gnss][ipclab.geo.local_to_gnss] for ``method``.
     """
     en = resample_polyline(vertices, spacing)
     lat, lon = local_to_gnss(en[:, 0], en[:, 1], origin[0], origin[1], 0.0, method=method)
@@ -340,7 +347,8 @@ def route_from_polyline(vertices: ArrayLike, origin: tuple[float, float] = CAMPU
 
 
 class RouteTracker:
-    """The next two route points, rp1 and rp2, in the ego frame of each new pose (SPEC 3).
+    """The next two route points, rp1 and rp2, in the ego frame of each new pose
+    ([Conventions: commands][conventions-commands]).
 
     Parameters
     ----------
@@ -349,13 +357,14 @@ class RouteTracker:
     reach_radius : float
         rp1 counts as reached within this distance, metres.
     method : {"paper", "wgs84"}
-        How GNSS differences become metres (:func:`gnss_to_local`).
+        How GNSS differences become metres ([gnss_to_local][ipclab.geo.gnss_to_local]).
 
     Attributes
     ----------
     index : int
-        Route index of rp1. :meth:`update` moves it past every reached rp1 while more than two points
-        remain, so the last two points are never dropped. A one-point route gives rp2 = rp1.
+        Route index of rp1. [update][ipclab.geo.RouteTracker.update] moves it past every reached rp1 while
+        more than two points remain, so the last two points are never dropped. A one-point route gives
+        rp2 = rp1.
     """
 
     def __init__(self, lat: ArrayLike, lon: ArrayLike, reach_radius: float = REACH_RADIUS,
@@ -393,7 +402,7 @@ class RouteTracker:
 
     @property
     def command(self) -> int:
-        """Algorithm 1's command (:func:`route_command`) for the last update."""
+        """Algorithm 1's command ([route_command][ipclab.geo.route_command]) for the last update."""
         pts = self.remaining
         return route_command(pts[0], pts[min(1, len(pts) - 1)])
 

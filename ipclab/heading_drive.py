@@ -1,13 +1,14 @@
 """A simulated campus drive for the heading filters: truth, raw IMU readings, and every estimator on them.
 
 The paper (Section III-A, after Eq. 12) takes the bearing theta_ro of Eq. 12 from an EKF on a 9-axis IMU.
-This module gives that filter a drive to be judged on: the WHILL model of :mod:`ipclab.vehicle` follows a
+This module gives that filter a drive to be judged on: the WHILL model of [ipclab.vehicle][] follows a
 scripted 5-minute route (straights, corners, a loop, a U-turn, slopes) past two steel structures, the
-simulated HWT905 of :mod:`ipclab.imu` reads it at 50 Hz, and :func:`simulate_heading_drive` runs the four
-heading methods of :mod:`ipclab.ekf` (magnetometer only, gyro only, complementary, EKF) on the same readings.
-Notebook 03 and the tests use it for the EKF's RMSE, its gate and its NIS consistency.
+simulated HWT905 of [ipclab.imu][] reads it at 50 Hz, and
+[simulate_heading_drive][ipclab.heading_drive.simulate_heading_drive] runs the four heading methods of
+[ipclab.ekf][] (magnetometer only, gyro only, complementary, EKF) on the same readings. Notebook 03 and the
+tests use it for the EKF's RMSE, its gate and its NIS consistency.
 
-Frames as in :mod:`ipclab.imu`: world ENU (x east, y north, z up), heading counter-clockwise from north.
+Frames as in [ipclab.imu][]: world ENU (x east, y north, z up), heading counter-clockwise from north.
 """
 
 from __future__ import annotations
@@ -118,7 +119,7 @@ class ImuDrive:
         True gyro bias at each sample [rad/s].
     anomalies : tuple of DipoleAnomaly
     calibration : MagCalibration
-        Estimated by :func:`ipclab.imu.fit_ellipsoid` from a tumble before the drive.
+        Estimated by [ipclab.imu.fit_ellipsoid][] from a tumble before the drive.
     true_calibration : MagCalibration
         The exact inverse of the IMU's distortion.
     """
@@ -141,7 +142,7 @@ class ImuDrive:
     true_calibration: MagCalibration
 
     def sample(self, k: int) -> ImuSample:
-        """The k-th reading as an :class:`ipclab.imu.ImuSample` (gyro [rad/s], accel [m/s^2], mag [uT])."""
+        """The k-th reading as an [ipclab.imu.ImuSample][] (gyro [rad/s], accel [m/s^2], mag [uT])."""
         return ImuSample(float(self.t[k]), self.gyro[k], self.accel[k], self.mag[k])
 
 
@@ -149,12 +150,12 @@ def simulate_imu_drive(seed: int = 0, duration: float = 300.0, rate: float = 50.
                        config: ImuConfig | None = None, script: Script = CAMPUS_DRIVE_SCRIPT,
                        disturbances: Sequence[tuple[float, float]] = CAMPUS_DRIVE_DISTURBANCES,
                        start_heading: float = CAMPUS_DRIVE_START_HEADING) -> ImuDrive:
-    """Drive the WHILL (:func:`ipclab.vehicle.step`) through a segment script and read the IMU along it.
+    """Drive the WHILL ([ipclab.vehicle.step][]) through a segment script and read the IMU along it.
 
     The terrain only tilts the IMU (the vehicle model is planar). Each disturbance is a
-    :meth:`ipclab.imu.DipoleAnomaly.steel_structure` placed ``offset`` metres beside the path where the
+    [ipclab.imu.DipoleAnomaly.steel_structure][] placed ``offset`` metres beside the path where the
     vehicle is at that time, at the IMU's height; the calibration comes from a tumble of
-    :data:`CALIBRATION_READINGS` random orientations before the drive. Deterministic by ``seed``.
+    ``CALIBRATION_READINGS`` random orientations before the drive. Deterministic by ``seed``.
 
     Parameters
     ----------
@@ -165,7 +166,7 @@ def simulate_imu_drive(seed: int = 0, duration: float = 300.0, rate: float = 50.
         IMU rate [Hz] > 0.
     config : ImuConfig, optional
     script : sequence of (duration, steering, throttle, pitch_deg, roll_deg), shape (S, 5)
-        See :func:`scripted_controls`.
+        See [scripted_controls][ipclab.heading_drive.scripted_controls].
     disturbances : sequence of (time [s], lateral offset [m]), shape (D, 2)
         Offsets positive to the left of the path; times outside ``(0, duration]`` are skipped.
     start_heading : float
@@ -223,7 +224,8 @@ def simulate_imu_drive(seed: int = 0, duration: float = 300.0, rate: float = 50.
 
 @dataclass(frozen=True, eq=False)
 class HeadingDriveResult:
-    """Headings of every method along :func:`simulate_imu_drive`, one row per IMU sample.
+    """Headings of every method along [simulate_imu_drive][ipclab.heading_drive.simulate_imu_drive], one row
+    per IMU sample.
 
     Attributes
     ----------
@@ -283,10 +285,10 @@ def simulate_heading_drive(seed: int = 0, duration: float = 300.0, rate: float =
                            time_constant: float = COMPLEMENTARY_TIME_CONSTANT) -> HeadingDriveResult:
     """Run magnetometer-only, gyro-only, complementary and EKF heading on a simulated campus drive.
 
-    The drive is :func:`simulate_imu_drive` (the scripted 5-minute WHILL drive past two steel structures).
-    Every method starts from nothing but the sensors: the gyro integration starts at the first magnetometer
-    heading. The estimators are :func:`ipclab.ekf.magnetometer_heading`, :func:`ipclab.ekf.integrate_gyro`,
-    :class:`ipclab.ekf.ComplementaryFilter` and :class:`ipclab.ekf.HeadingEKF`.
+    The drive is [simulate_imu_drive][ipclab.heading_drive.simulate_imu_drive] (the scripted 5-minute WHILL
+    drive past two steel structures). Every method starts from nothing but the sensors: the gyro integration
+    starts at the first magnetometer heading. The estimators are [ipclab.ekf.magnetometer_heading][],
+    [ipclab.ekf.integrate_gyro][], [ipclab.ekf.ComplementaryFilter][] and [ipclab.ekf.HeadingEKF][].
 
     Parameters
     ----------

@@ -2,20 +2,22 @@
 
 The DeepIPCv2 paper (Section III-A, the text after Eq. 12) takes the vehicle's bearing theta_ro from an EKF on
 the accelerometer, gyroscope and magnetometer of a WitMotion HWT905 (Table 2). This module is the sensor side
-of that: what such an IMU reports while the WHILL drives. :mod:`ipclab.ekf` is the estimator side, and
-:mod:`ipclab.heading_drive` puts both on a simulated campus drive.
+of that: what such an IMU reports while the WHILL drives. [ipclab.ekf][] is the estimator side, and
+[ipclab.heading_drive][] puts both on a simulated campus drive.
 
 Frames (ROS REP 103): the world is ENU (x east, y north, z up); the IMU body is FLU (x forward, y left, z up).
 Attitude is Z-Y-X Euler: ``R = Rz(heading + pi/2) @ Ry(pitch) @ Rx(roll)`` maps body vectors to ENU.
-ipclab's ``heading`` is counter-clockwise from north (SPEC 1), so the ENU yaw is ``heading + pi/2``.
-Roll and pitch are right-handed about body x and y: positive roll lowers the right side, positive pitch
-lowers the nose.
+ipclab's ``heading`` is counter-clockwise from north ([Conventions: frames][conventions-frames]), so the ENU
+yaw is ``heading + pi/2``. Roll and pitch are right-handed about body x and y: positive roll lowers the right
+side, positive pitch lowers the nose.
 
-Measurement model (one :meth:`Imu9Axis.read`)::
+Measurement model (one [Imu9Axis.read][ipclab.imu.Imu9Axis.read]):
 
-    gyro  = omega_b + b_g + n_g              b_g = turn-on bias + random walk,  n_g ~ N(0, N_g^2 / dt)
-    accel = R^T (a + g e_z) + b_a + n_a      specific force; a = forward and centripetal acceleration
-    mag   = S R^T (B_earth + B_dist) + h + n_m     soft-iron S (3x3), hard-iron h (3,), n_m ~ N(0, s_m^2)
+```text
+gyro  = omega_b + b_g + n_g              b_g = turn-on bias + random walk,  n_g ~ N(0, N_g^2 / dt)
+accel = R^T (a + g e_z) + b_a + n_a      specific force; a = forward and centripetal acceleration
+mag   = S R^T (B_earth + B_dist) + h + n_m     soft-iron S (3x3), hard-iron h (3,), n_m ~ N(0, s_m^2)
+```
 
 Sensor numbers, and where each comes from (no figure here is measured on the real unit):
 
@@ -36,7 +38,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike
 
-# Earth's field at the campus, WMM2025 for late 2026 (SPEC 5).
+# Earth's field at the campus, WMM2025 for late 2026 (docs: Conventions, sensors).
 CAMPUS_DECLINATION_DEG = -7.96  # [deg] east of true north (negative: magnetic north lies west)
 CAMPUS_INCLINATION_DEG = 48.74  # [deg] below the horizontal (positive: field points down)
 CAMPUS_FIELD_NT = 46981.0  # [nT] total intensity
@@ -285,7 +287,7 @@ class DipoleAnomaly:
 
 
 class Imu9Axis:
-    """A simulated HWT905: call :meth:`read` once per IMU period.
+    """A simulated HWT905: call [read][ipclab.imu.Imu9Axis.read] once per IMU period.
 
     Parameters
     ----------
@@ -339,7 +341,8 @@ class Imu9Axis:
         forward_accel : float
             Rate of change of the speed [m/s^2].
         disturbance : ndarray, shape (3,), optional
-            Extra magnetic field at the IMU [uT] in ENU (for example :meth:`DipoleAnomaly.field`).
+            Extra magnetic field at the IMU [uT] in ENU (for example
+            [DipoleAnomaly.field][ipclab.imu.DipoleAnomaly.field]).
         speed : float
             Forward speed [m/s]; with ``yaw_rate`` it gives the centripetal acceleration ``speed * yaw_rate``.
 

@@ -1,14 +1,14 @@
-"""LiDAR file formats and the 20 SemanticKITTI learning classes (SPEC sections 4 and 9).
+"""LiDAR file formats and the 20 SemanticKITTI learning classes ([Conventions: classes][conventions-classes]).
 
 The DeepIPCv2 dataset stores each scan as a PCD file (fields ``x y z intensity``, float32) in the
 sensor frame, with the PolarNet segmentation beside it as a ``.npy`` of learning classes 0..19
 ("lidseg"). SemanticKITTI stores scans as ``.bin`` (float32 x, y, z, remission) and raw labels as
 ``.label`` (uint32, semantic id in the low 16 bits, instance id in the high 16). Both file frames are
 the sensor frame, x forward, y left, z up; everything ipclab computes is in the ego frame, x right,
-y forward, z up (SPEC section 1), and :func:`load_scan` converts.
+y forward, z up ([Conventions: frames][conventions-frames]), and [load_scan][ipclab.io.load_scan] converts.
 
 Every reader checks what it reads: a truncated or corrupt file raises ``ValueError`` naming the file
-and what was expected. Every writer is atomic (:mod:`ipclab._atomic`).
+and what was expected. Every writer is atomic (``ipclab._atomic``).
 """
 
 from __future__ import annotations
@@ -28,7 +28,8 @@ PathLike = str | os.PathLike
 
 NUM_CLASSES = 20  # SemanticKITTI learning classes, 0 = unlabeled (the paper's "None")
 
-# One line per learning class (SPEC section 4): name, RGB colour, raw SemanticKITTI ids that map to it.
+# One line per learning class (docs: Conventions, learning classes): name, RGB colour, raw SemanticKITTI ids
+# that map to it.
 # Colours chosen for ipclab: vehicles in blues, people in reds, drivable ground in purples and pinks, natural
 # surfaces in greens and olive, structures in oranges and browns, thin vertical things in yellow; unlabeled
 # is a mid grey so it stays visible on a black background.
@@ -59,7 +60,8 @@ CLASS_COLORS = np.array([colour for _, colour, _ in _CLASS_TABLE], dtype=np.uint
 # Raw SemanticKITTI semantic id -> learning class (exactly SemanticKITTI's learning map).
 LEARNING_MAP: dict[int, int] = {raw: c for c, (_, _, raws) in enumerate(_CLASS_TABLE) for raw in raws}
 
-# Learning class -> raw id for writing .label files (SPEC's list, plus 0 -> 0 for unlabeled points).
+# Learning class -> raw id for writing .label files (the inverse map in docs: Conventions, learning classes;
+# plus 0 -> 0 for unlabeled points).
 LEARNING_MAP_INV: dict[int, int] = {
     0: 0, 1: 10, 2: 11, 3: 15, 4: 18, 5: 20, 6: 30, 7: 31, 8: 32, 9: 40, 10: 44,
     11: 48, 12: 49, 13: 50, 14: 51, 15: 70, 16: 71, 17: 72, 18: 80, 19: 81,
@@ -93,7 +95,7 @@ class Scan:
 
 # ---------------------------------------------------------------------------------------------- classes
 def raw_to_class(raw: np.ndarray) -> np.ndarray:
-    """Map raw SemanticKITTI semantic ids to learning classes through :data:`LEARNING_MAP`.
+    """Map raw SemanticKITTI semantic ids to learning classes through ``LEARNING_MAP``.
 
     Parameters
     ----------
@@ -116,7 +118,7 @@ def raw_to_class(raw: np.ndarray) -> np.ndarray:
 
 
 def class_to_raw(classes: np.ndarray) -> np.ndarray:
-    """Map learning classes 0..19 to raw SemanticKITTI ids through :data:`LEARNING_MAP_INV`.
+    """Map learning classes 0..19 to raw SemanticKITTI ids through ``LEARNING_MAP_INV``.
 
     Parameters
     ----------
@@ -165,7 +167,7 @@ def kitti_to_ego(points: np.ndarray) -> np.ndarray:
 def ego_to_kitti(points: np.ndarray) -> np.ndarray:
     """Ego frame (x right, y forward, z up) to sensor/KITTI frame (x forward, y left, z up).
 
-    The inverse of :func:`kitti_to_ego`: ``x_kitti = y_ego``, ``y_kitti = -x_ego``.
+    The inverse of [kitti_to_ego][ipclab.io.kitti_to_ego]: ``x_kitti = y_ego``, ``y_kitti = -x_ego``.
     """
     points = _check_xyz(points)
     out = points.copy()
@@ -328,7 +330,7 @@ def read_label(path: PathLike) -> tuple[np.ndarray, np.ndarray]:
     Returns
     -------
     semantic : ndarray, shape (N,), uint16
-        Raw semantic ids (low 16 bits); map them with :func:`raw_to_class`.
+        Raw semantic ids (low 16 bits); map them with [raw_to_class][ipclab.io.raw_to_class].
     instance : ndarray, shape (N,), uint16
         Instance ids (high 16 bits).
     """
@@ -416,7 +418,7 @@ def load_scan(path: PathLike, labels: PathLike | None = None) -> Scan:
     path : str or PathLike
         ``.pcd`` (DeepIPCv2) or ``.bin`` (SemanticKITTI), sensor frame.
     labels : str or PathLike, optional
-        ``.label`` (raw ids, mapped with :data:`LEARNING_MAP`) or ``.npy`` (lidseg classes 0..19).
+        ``.label`` (raw ids, mapped with ``LEARNING_MAP``) or ``.npy`` (lidseg classes 0..19).
 
     Returns
     -------

@@ -1,18 +1,19 @@
-"""The DeepIPCv2 dataset layout as published (SPEC section 9), for reading and writing alike.
+"""The DeepIPCv2 dataset layout as published ([Conventions: layout][conventions-layout]), for reading and
+writing alike.
 
-::
-
-    <root>/{train_routes,val_routes,test_routes}/<condition>/<route>/
-        <route>_routepoint_list.yml      route_point: {latitude: [...], longitude: [...]}
-        meta/<frame>.yml                 one mapping per frame
-        velodyne/lidar/<frame>.pcd       fields x y z intensity (float32), sensor frame
-        velodyne/lidseg/<frame>.npy      per-point learning class 0..19
-        stereolabs/rgb/<frame>.png       camera, only for camera baselines
+```text
+<root>/{train_routes,val_routes,test_routes}/<condition>/<route>/
+    <route>_routepoint_list.yml      route_point: {latitude: [...], longitude: [...]}
+    meta/<frame>.yml                 one mapping per frame
+    velodyne/lidar/<frame>.pcd       fields x y z intensity (float32), sensor frame
+    velodyne/lidseg/<frame>.npy      per-point learning class 0..19
+    stereolabs/rgb/<frame>.png       camera, only for camera baselines
+```
 
 Conventions fixed here (the paper does not state them; ipclab's simulator writes them so):
 
 - ``wit_EKF_rpy`` is roll, pitch, yaw in degrees; yaw is the vehicle heading counter-clockwise from north,
-  the theta_ro of Eq. 12, so it feeds :func:`ipclab.geo.gnss_to_local` directly.
+  the theta_ro of Eq. 12, so it feeds [ipclab.geo.gnss_to_local][] directly.
 - ``whill_local_position_xyz`` is the wheel/IMU odometry position in metres in the odometry frame of the
   recording's first frame (x forward, y left, z up, as ROS odometry); ``whill_local_orientation_rpy`` is
   its roll, pitch, yaw in radians, yaw counter-clockwise from the odometry x axis.
@@ -115,7 +116,7 @@ def list_recordings(root: str | Path, splits: Iterable[str] = SPLITS) -> list[Re
     FileNotFoundError
         If ``root`` is not a folder.
     ValueError
-        If a split name is not one of :data:`SPLITS`.
+        If a split name is not one of ``SPLITS``.
     """
     root = Path(root)
     if not root.is_dir():

@@ -1,7 +1,8 @@
-"""Offline evaluation of DeepIPCv2 (paper Sec. III-D and IV-A, Eq. 13-15; SPEC section 8).
+"""Offline evaluation of DeepIPCv2 (paper Sec. III-D and IV-A, Eq. 13-15;
+[Conventions: training][conventions-training]).
 
 The offline test replays expert recordings: batch 1 in record order, so the PID controllers inside
-:class:`ipclab.policy.ControlPolicy` keep their state from frame to frame (reset at each recording's
+[ipclab.policy.ControlPolicy][] keep their state from frame to frame (reset at each recording's
 start), and the steering and throttle that are scored are the *blended* outputs of Algorithm 1, with the
 blending weights beta taken from the checkpoint's MGN loss weights. Per frame:
 
@@ -109,7 +110,7 @@ def frame_errors(
     Returns
     -------
     ndarray, shape (N, 4)
-        Columns TM, MAE_WP (mean |error| over the 6 coordinates), MAE_ST, MAE_TH (see :data:`METRICS`).
+        Columns TM, MAE_WP (mean |error| over the 6 coordinates), MAE_ST, MAE_TH (see ``METRICS``).
     """
     pw, tw = np.asarray(pred_waypoints, dtype=np.float64), np.asarray(true_waypoints, dtype=np.float64)
     if pw.ndim != 3 or pw.shape[1:] != (3, 2) or pw.shape != tw.shape:
@@ -145,7 +146,7 @@ def summarize(errors: np.ndarray, runs: list[str]) -> tuple[list[Score], list[Sc
     Parameters
     ----------
     errors : ndarray, shape (N, 4)
-        :func:`frame_errors` output.
+        [frame_errors][ipclab.metrics.frame_errors] output.
     runs : list of str, length N
         Run (test condition folder, e.g. ``"noon1"``) of each frame.
 
@@ -261,7 +262,7 @@ def evaluate_model(model: DeepIPCv2, loss_weights, dataset: DrivingDataset, gain
     dataset : DrivingDataset
         Usually the test split; its views must match the model's.
     gains : str
-        PID gain preset for :class:`ipclab.policy.ControlPolicy`.
+        PID gain preset for [ipclab.policy.ControlPolicy][].
     device : str
         Where the network runs.
     batch_size : int
@@ -323,13 +324,13 @@ def evaluate_checkpoint(checkpoint: str | Path | Checkpoint, data_root: str | Pa
     Parameters
     ----------
     checkpoint : str, Path or Checkpoint
-        A ``best.pt``/``last.pt`` of :func:`ipclab.train.train`, or one already loaded.
+        A ``best.pt``/``last.pt`` of [ipclab.train.train][], or one already loaded.
     data_root : str or Path
         Dataset root in the published layout.
     split : {"test", "val", "train"}
         Which recordings to replay (the paper's offline test uses ``test``).
     device, batch_size, gains, progress
-        As for :func:`evaluate_model`.
+        As for [evaluate_model][ipclab.metrics.evaluate_model].
     cache_dir : str or Path, optional
         Projection cache folder; ``<data_root>/.ipclab_cache`` when None.
 

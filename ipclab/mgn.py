@@ -1,4 +1,4 @@
-"""Multi-task loss (paper Eq. 8) and Modified Gradient Normalization, MGN (SPEC section 8).
+"""Multi-task loss (paper Eq. 8) and Modified Gradient Normalization, MGN (paper Sec. III-C).
 
 DeepIPCv2 learns three tasks at once, waypoints (WP), steering (ST) and throttle (TH), with
 
@@ -6,7 +6,7 @@ DeepIPCv2 learns three tasks at once, waypoints (WP), steering (ST) and throttle
 
 where every L_i is an L1 loss (L_WP averages the 6 waypoint coordinates) and the loss weights a_i are learnt
 by MGN, a GradNorm-like rule (Chen et al. 2018; Natan and Miura's compact-perception work). At one shared
-layer W (the fusion 1x1 conv of :class:`ipclab.model.DeepIPCv2`):
+layer W (the fusion 1x1 conv of [ipclab.model.DeepIPCv2][]):
 
     G_i   = || d(a_i L_i) / dW ||_2               gradient norm of the *weighted* task loss
     G_avg = mean_i G_i
@@ -42,7 +42,7 @@ def multitask_losses(output: Any, target: Any) -> tuple[torch.Tensor, torch.Tens
     output : DeepIPCv2Output or mapping
         ``waypoints`` (B, 3, 2) [m], ``steering`` (B,), ``throttle`` (B,).
     target : mapping or object with the same three fields
-        Ground truth of the same shapes (a collated :class:`ipclab.dataset.DrivingDataset` batch works).
+        Ground truth of the same shapes (a collated [ipclab.dataset.DrivingDataset][] batch works).
 
     Returns
     -------
@@ -77,7 +77,8 @@ def _field(obj: Any, name: str, what: str) -> torch.Tensor:
 
 
 class MGN:
-    """Learnt loss weights a_i by Modified Gradient Normalization (SPEC section 8).
+    """Learnt loss weights a_i by Modified Gradient Normalization
+    ([Conventions: training][conventions-training]).
 
     Parameters
     ----------
@@ -86,11 +87,11 @@ class MGN:
     alpha : float
         Restoring-force strength of GradNorm; 1.5 as in the MGN and GradNorm papers.
     lr : float
-        Learning rate of the weights' own Adam optimiser. 1e-4, the network's rate (SPEC 8): with
+        Learning rate of the weights' own Adam optimiser. 1e-4, the network's rate (paper Sec. III-C): with
         ~2,000 steps an epoch the weights can move by up to ~0.2 an epoch.
     update_every : int
-        Update the weights every this many :meth:`backward` calls (1 = every step). The model is
-        back-propagated on every call.
+        Update the weights every this many [backward][ipclab.mgn.MGN.backward] calls (1 = every step). The
+        model is back-propagated on every call.
     unweighted : bool
         Debug flag reproducing the reference defect: G_i on the unweighted L_i, so the weights never move.
     """
@@ -120,7 +121,8 @@ class MGN:
         return self._a.detach().clone()
 
     def start_epoch(self) -> None:
-        """Forget L_i(0); the next :meth:`backward` takes its losses as the epoch's initial losses."""
+        """Forget L_i(0); the next [backward][ipclab.mgn.MGN.backward] takes its losses as the epoch's initial
+        losses."""
         self.initial_losses = None
 
     def backward(self, losses: Sequence[torch.Tensor], shared: torch.nn.Parameter) -> float:
@@ -196,7 +198,8 @@ class MGN:
         }
 
     def load_state_dict(self, state: Mapping[str, Any]) -> None:
-        """Restore from :meth:`state_dict`; the settings stored there replace this instance's."""
+        """Restore from [state_dict][ipclab.mgn.MGN.state_dict]; the settings stored there replace this
+        instance's."""
         missing = {"weights", "optimizer", "steps"} - set(state)
         if missing:
             raise KeyError(f"MGN state is missing {sorted(missing)}")

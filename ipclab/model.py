@@ -1,11 +1,12 @@
-"""The DeepIPCv2 network (paper Section III-A, Fig. 2-3, Eq. 7; SPEC section 7).
+"""The DeepIPCv2 network (paper Section III-A, Fig. 2-3, Eq. 7; sizes in
+[Conventions: network][conventions-network]).
 
 Perception: two convolutional encoders with their own weights, one for the bird's-eye view (BEV,
 C x 128 x 256) and one for the front view (C x 64 x 512). Each has four blocks of (conv, BatchNorm, ReLU)
 twice, then pooling. The first two blocks are atrous (dilated by 2): a 32-beam LiDAR fills only every other
 row of the 64-row front view, and a dilation of 2 puts all of a kernel's taps on rows of one parity, so a
-5x5 kernel reads 5 beams instead of 3 beams and 2 vacant rows (:func:`conv_taps`, notebook 06). Both
-encoders end at 384 x 3 x 7.
+5x5 kernel reads 5 beams instead of 3 beams and 2 vacant rows ([conv_taps][ipclab.model.conv_taps], notebook
+06). Both encoders end at 384 x 3 x 7.
 
 Control: the two feature maps are concatenated (768 channels), fused by a 1x1 convolution to 384 channels,
 averaged over space and mapped to a 192-element latent by a linear layer (no activation). That latent is the
@@ -15,9 +16,10 @@ x_{i+1} = x_i + dx). On the final GRU state, one MLP per command (straight, left
 (o0, o1) >= 0; steering = 2 o0 - 1 and throttle = o1. Each sample uses its own command's MLP, picked by
 indexing.
 
-Presets: :meth:`DeepIPCv2Config.paper` is SPEC section 7 exactly (5,957,768 trainable parameters for
-``seg``); :meth:`DeepIPCv2Config.lite` is a CPU-sized network of the same shape for laptops, notebooks
-and CI. :func:`fuse_for_inference` folds BatchNorm into the convolutions for deployment.
+Presets: [DeepIPCv2Config.paper][ipclab.model.DeepIPCv2Config.paper] is the paper's network exactly (5,957,768
+trainable parameters for ``seg``); [DeepIPCv2Config.lite][ipclab.model.DeepIPCv2Config.lite] is a CPU-sized
+network of the same shape for laptops, notebooks and CI. [fuse_for_inference][ipclab.model.fuse_for_inference]
+folds BatchNorm into the convolutions for deployment.
 """
 
 from __future__ import annotations
@@ -43,7 +45,8 @@ CONFIG_VERSION = 1  # bump when a field changes meaning; from_dict refuses newer
 
 @dataclass(frozen=True)
 class DeepIPCv2Config:
-    """Everything that shapes a DeepIPCv2 network; the defaults are the paper preset (SPEC section 7).
+    """Everything that shapes a DeepIPCv2 network; the defaults are the paper preset
+    ([Conventions: network][conventions-network]).
 
     Attributes
     ----------
@@ -55,16 +58,18 @@ class DeepIPCv2Config:
         Encoder widths. 48 -> 384 doubles per block as in the paper; the 4th sets the fused width.
     kernel_sizes, dilations, paddings : tuple of int, one per block
         Blocks 1-2 are atrous: 5x5 dilation 2 (a 9x9 footprint) then 3x3 dilation 2 (5x5). Dilation 2
-        matches the 2-row beam pitch of the front view (every other row is vacant, SPEC 4): all taps of a
-        kernel fall on rows of one parity, so a kernel on the beam rows spends all 5 row taps on 5 beams,
-        where a dense 5x5 would read 3 beams and 2 empty rows. In the BEV, where points thin out with
-        range, the wider footprint bridges empty cells at no extra cost. Block 1's padding 3 is one short
-        of 'same' (4), so each of its convs trims a pixel a side: the reference behaviour, kept for shapes.
+        matches the 2-row beam pitch of the front view (every other row is vacant, see
+        [Conventions: projections][conventions-projections]): all taps of a kernel fall on rows of one parity,
+        so a kernel on the beam rows spends all 5 row taps on 5 beams, where a dense 5x5 would read 3 beams
+        and 2 empty rows. In the BEV, where points thin out with range, the wider footprint bridges empty
+        cells at no extra cost. Block 1's padding 3 is one short of 'same' (4), so each of its convs trims a
+        pixel a side: the reference behaviour, kept for shapes.
     convs_per_block : tuple of int, one per block
         (conv, BN, ReLU) repeats a block: 2 everywhere in the paper. The lite preset uses 1 in block 1,
         whose full-resolution maps dominate CPU time.
     pool_types : tuple of {"avg", "max"}
-        Average pooling after the two atrous blocks, max pooling after the two dense ones (SPEC 7 table).
+        Average pooling after the two atrous blocks, max pooling after the two dense ones (the table in
+        [Conventions: network][conventions-network]).
     bev_pools, front_pools : tuple of (int, int) per block
         Pooling windows (rows, cols), chosen so both encoders end at the same 3 x 7 grid:
         128x256 -> 124x252 -> 62x126 -> 15x31 -> 7x15 -> 3x7 and 64x512 -> 60x508 -> 30x127 -> 15x31 -> ...
@@ -77,12 +82,14 @@ class DeepIPCv2Config:
     num_waypoints : int
         GRU steps: 3 waypoints at 1, 2, 3 s ahead (4, 8, 12 frames at 4 Hz).
     num_commands : int
-        Command-specific MLPs: 0 straight, 1 left, 2 right (SPEC section 1).
+        Command-specific MLPs: 0 straight, 1 left, 2 right (Algorithm 1;
+        [Conventions: commands][conventions-commands]).
     control_activation : {"relu", "sigmoid"}
         Last activation of the command MLPs. ``relu`` is the paper's; ``sigmoid`` bounds o0, o1 to (0, 1)
         so steering stays in (-1, 1) and cannot die at -1, offered as a named alternative.
     bev_size, front_size : (int, int)
-        Input heights and widths (SPEC section 4): BEV 128 x 256 at 0.125 m, front 64 x 512.
+        Input heights and widths (Sec. III-A; [Conventions: projections][conventions-projections]):
+        BEV 128 x 256 at 0.125 m, front 64 x 512.
     """
 
     inputs: str = "seg"
@@ -127,7 +134,8 @@ class DeepIPCv2Config:
 
     @classmethod
     def paper(cls, inputs: str = "seg", views: str = "both") -> DeepIPCv2Config:
-        """The network of the paper, exactly SPEC section 7 (5,957,768 parameters for ``seg``, both views)."""
+        """The network of the paper, exactly as in [Conventions: network][conventions-network] (5,957,768
+        parameters for ``seg``, both views)."""
         return cls(inputs=inputs, views=views)
 
     @classmethod
@@ -172,7 +180,8 @@ class DeepIPCv2Config:
         return self.channels[-1], h, w
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain dict (lists, str, int) that ``torch.save``/YAML/JSON store and :meth:`from_dict` reads."""
+        """Plain dict (lists, str, int) that ``torch.save``/YAML/JSON store and
+        [from_dict][ipclab.model.DeepIPCv2Config.from_dict] reads."""
         def plain(v: Any) -> Any:
             return [plain(x) for x in v] if isinstance(v, tuple) else v
 
@@ -181,7 +190,8 @@ class DeepIPCv2Config:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> DeepIPCv2Config:
-        """Rebuild a config from :meth:`to_dict` output; unknown keys and newer versions are refused."""
+        """Rebuild a config from [to_dict][ipclab.model.DeepIPCv2Config.to_dict] output; unknown keys and
+        newer versions are refused."""
         if not isinstance(data, Mapping):
             raise ValueError(f"config must be a mapping, got {type(data).__name__}")
         data = dict(data)
@@ -199,7 +209,7 @@ class DeepIPCv2Config:
 
 
 class DeepIPCv2Output(NamedTuple):
-    """What :meth:`DeepIPCv2.forward` returns.
+    """What [DeepIPCv2.forward][ipclab.model.DeepIPCv2.forward] returns.
 
     Attributes
     ----------
@@ -242,18 +252,20 @@ class Encoder(nn.Sequential):
 
 
 def _mlp(config: DeepIPCv2Config, activation: nn.Module | None) -> nn.Sequential:
-    """Linear latent -> head_hidden -> 2, no activation between (SPEC 7), optionally one at the end."""
+    """Linear latent -> head_hidden -> 2, no activation between (the paper's two linear layers, Sec. III-A),
+    optionally one at the end."""
     layers = [nn.Linear(config.latent_size, config.head_hidden), nn.Linear(config.head_hidden, 2)]
     return nn.Sequential(*layers, *([activation] if activation is not None else []))
 
 
 class DeepIPCv2(nn.Module):
-    """DeepIPCv2 (paper Fig. 2-3, Eq. 7). Build with a :class:`DeepIPCv2Config`; see the module docstring.
+    """DeepIPCv2 (paper Fig. 2-3, Eq. 7). Build with a [DeepIPCv2Config][ipclab.model.DeepIPCv2Config]; see
+    the module docstring.
 
     Parameters
     ----------
     config : DeepIPCv2Config, optional
-        Defaults to :meth:`DeepIPCv2Config.paper`.
+        Defaults to [DeepIPCv2Config.paper][ipclab.model.DeepIPCv2Config.paper].
     seed : int, optional
         Seeds the weight initialisation without touching the global RNG; ``None`` uses the global RNG.
     channels_last : bool
@@ -282,7 +294,8 @@ class DeepIPCv2(nn.Module):
             act = nn.ReLU() if config.control_activation == "relu" else nn.Sigmoid()
             self.control_heads = nn.ModuleList(_mlp(config, act) for _ in range(config.num_commands))
             for m in self.modules():
-                if isinstance(m, nn.Conv2d):  # Kaiming-normal (He et al. 2015) for ReLU nets, SPEC 7
+                # Kaiming-normal (He et al. 2015) for ReLU nets (docs: Conventions, network)
+                if isinstance(m, nn.Conv2d):
                     nn.init.kaiming_normal_(m.weight, nonlinearity="relu")
                     nn.init.zeros_(m.bias)
         if channels_last:
@@ -290,7 +303,8 @@ class DeepIPCv2(nn.Module):
 
     @property
     def shared_layer(self) -> nn.Parameter:
-        """The fusion 1x1 conv weight, (fusion_channels, 384 * views, 1, 1): MGN's shared layer (SPEC 8)."""
+        """The fusion 1x1 conv weight, (fusion_channels, 384 * views, 1, 1): MGN's shared layer
+        ([Conventions: training][conventions-training])."""
         return self.fusion_conv.weight
 
     def to_dict(self) -> dict[str, Any]:
@@ -300,7 +314,8 @@ class DeepIPCv2(nn.Module):
     @classmethod
     def from_dict(cls, data: Mapping[str, Any],
                   state_dict: Mapping[str, torch.Tensor] | None = None) -> DeepIPCv2:
-        """Rebuild a model from :meth:`to_dict` output and optionally load its ``state_dict``."""
+        """Rebuild a model from [to_dict][ipclab.model.DeepIPCv2.to_dict] output and optionally load its
+        ``state_dict``."""
         model = cls(DeepIPCv2Config.from_dict(data))
         if state_dict is not None:
             model.load_state_dict(state_dict)

@@ -1,21 +1,23 @@
-"""The PID branch of DeepIPCv2's controller (paper Sec. III-A, Algorithm 1; SPEC section 6).
+"""The PID branch of DeepIPCv2's controller (paper Sec. III-A, Algorithm 1;
+[Conventions: control][conventions-control]).
 
 Two PIDs turn predicted waypoints into steering and throttle: a lateral one on the heading error to an aim
 point, a longitudinal one on the speed error. The reference code uses a *window* PID (TransFuser's): it keeps
 the last n errors (starting as zeros), its "integral" is their mean and its "derivative" the last difference,
-with no dt. :class:`WindowPID` is that form; :class:`StandardPID` is the textbook one in SI units (dt,
-integral anti-windup, filtered derivative).
-:func:`window_to_standard` / :func:`standard_to_window` convert gains.
+with no dt. [WindowPID][ipclab.pid.WindowPID] is that form; [StandardPID][ipclab.pid.StandardPID] is the
+textbook one in SI units (dt, integral anti-windup, filtered derivative).
+[window_to_standard][ipclab.pid.window_to_standard] / [standard_to_window][ipclab.pid.standard_to_window]
+convert gains.
 
 How the two forms relate, exactly:
 
 - the window derivative e_k - e_{k-1} is Kd_s (e_k - e_{k-1}) / dt with Kd_s = Kd_w dt;
 - the window mean (1/n) sum of the last n errors is Ki_s dt * (the same sum) with Ki_s = Ki_w / (n dt).
-  That is a *moving* sum: a :class:`StandardPID` with ``integral_window=n`` reproduces a :class:`WindowPID`
-  step for step, forever; a running integral reproduces it only for the first n steps, while the window is
-  still filling. After that the window forgets: the window mean of a constant error is the error itself, so
-  the window PID has no integral action at all (its DC gain is Kp + Ki, finite) and cannot remove a
-  steady-state error the way a true integral does.
+  That is a *moving* sum: a [StandardPID][ipclab.pid.StandardPID] with ``integral_window=n`` reproduces a
+  [WindowPID][ipclab.pid.WindowPID] step for step, forever; a running integral reproduces it only for the
+  first n steps, while the window is still filling. After that the window forgets: the window mean of a
+  constant error is the error itself, so the window PID has no integral action at all (its DC gain is Kp + Ki,
+  finite) and cannot remove a steady-state error the way a true integral does.
 
 Error scaling (decided here, because the paper gives its gains without units): Algorithm 1 writes
 PID_Lat(theta - 90) in degrees; the reference code feeds the steering PID with degrees * 0.075 (4.297 per
@@ -35,9 +37,9 @@ import numpy as np
 
 from ipclab.vehicle import DT, WHILL_C2
 
-WINDOW = 15  # error window n of the reference PID (SPEC 6)
+WINDOW = 15  # error window n of the reference PID (docs: Conventions, control)
 DESIRED_SPEED_FACTOR = 1.75  # gamma = 1.75 * ||wp1 - wp2|| (Alg. 1), waypoints 1 s apart [1/s]
-WHEEL_RADIUS = WHILL_C2.wheel_radius  # [m] SPEC 5, one home: ipclab.vehicle
+WHEEL_RADIUS = WHILL_C2.wheel_radius  # [m] Algorithm 1's r, one home: ipclab.vehicle
 REFERENCE_STEER_SCALE = 0.075 * 180.0 / math.pi  # reference code: degrees * 0.075 -> 4.297 per rad [1/rad]
 TRANSFUSER_STEER_SCALE = 180.0 / math.pi / 90.0  # TransFuser: degrees / 90 -> 0.637 per rad [1/rad]
 
@@ -90,7 +92,8 @@ class ControllerGains:
     source: str = ""
 
     def si_gains(self, dt: float = DT) -> tuple[PIDGains, PIDGains]:
-        """Equivalent standard-form gains on the unscaled errors (see :func:`window_to_standard`).
+        """Equivalent standard-form gains on the unscaled errors (see
+        [window_to_standard][ipclab.pid.window_to_standard]).
 
         Returns
         -------
@@ -106,15 +109,15 @@ class ControllerGains:
 GAIN_PRESETS: dict[str, ControllerGains] = {
     "paper": ControllerGains(
         PIDGains(1.00, 0.25, 0.15), PIDGains(2.50, 0.25, 0.50),
-        source="DeepIPCv2 paper Sec. III-B, on the reference code's error scaling (degrees * 0.075)",
+        source="DeepIPCv2 paper Sec. III-A, on the reference code's error scaling (degrees * 0.075)",
     ),
     "reference": ControllerGains(
         PIDGains(0.5, 0.25, 0.15), PIDGains(1.5, 0.25, 0.5),
-        source="DeepIPCv2 reference code (SPEC 6)",
+        source="DeepIPCv2 reference code (steering on degrees * 0.075)",
     ),
     "paper_radians": ControllerGains(
         PIDGains(1.00, 0.25, 0.15), PIDGains(2.50, 0.25, 0.50), steer_error_scale=1.0,
-        source="DeepIPCv2 paper Sec. III-B read on the heading error in radians (an alternative reading)",
+        source="DeepIPCv2 paper Sec. III-A read on the heading error in radians (an alternative reading)",
     ),
     "transfuser": ControllerGains(
         PIDGains(1.25, 0.75, 0.3), PIDGains(5.0, 0.5, 1.0),
@@ -142,7 +145,8 @@ def _check_common(error_scale: float, error_limits: tuple[float, float] | None) 
 
 
 class WindowPID:
-    """The reference PID of SPEC 6 (TransFuser's form): a window of the last n errors, no dt.
+    """The reference PID ([Conventions: control][conventions-control]; TransFuser's form): a window of the
+    last n errors, no dt.
 
     u_k = Kp e_k + Ki mean(e_{k-n+1..k}) + Kd (e_k - e_{k-1}), the window starting as n zeros (so the first
     derivative is e_0 - 0), with e_k = ``error_scale`` * clip(error, ``error_limits``).
@@ -195,7 +199,7 @@ class StandardPID:
     u_k = Kp e_k + I_k + D_k with
     I_k = I_{k-1} + Ki dt e_k (rectangle rule, current error included), or, with ``integral_window=n``,
     Ki dt times the sum of the last n errors (a moving-window integral, the exact counterpart of
-    :class:`WindowPID`); and D the backward-Euler discretisation of Kd s / (Tf s + 1):
+    [WindowPID][ipclab.pid.WindowPID]); and D the backward-Euler discretisation of Kd s / (Tf s + 1):
     D_k = Tf / (Tf + dt) D_{k-1} + Kd (e_k - e_{k-1}) / (Tf + dt) (Tf = 0: Kd (e_k - e_{k-1}) / dt).
     The output is clipped to ``output_limits``; against windup the integrator either stops integrating
     while saturated in the direction of the error (``"clamp"``, conditional integration) or is pulled back by
@@ -218,7 +222,7 @@ class StandardPID:
     integral_window : int, optional
         Use a moving-window integral over this many samples.
     error_scale, error_limits
-        As in :class:`WindowPID`.
+        As in [WindowPID][ipclab.pid.WindowPID].
     """
 
     def __init__(
@@ -283,8 +287,9 @@ class StandardPID:
 def window_to_standard(gains: PIDGains, dt: float, n: int, error_scale: float = 1.0) -> PIDGains:
     """Window-form gains to standard (SI) gains: Kp s, Ki s / (n dt), Kd s dt, with s = ``error_scale``.
 
-    Exact against :class:`StandardPID` with ``integral_window=n`` (and unfiltered derivative, no active
-    output limits); against a running integral only for the first n steps (see the module docstring).
+    Exact against [StandardPID][ipclab.pid.StandardPID] with ``integral_window=n`` (and unfiltered derivative,
+    no active output limits); against a running integral only for the first n steps (see the module
+    docstring).
     """
     if not (dt > 0 and n >= 1):
         raise ValueError(f"need dt > 0 and n >= 1, got dt={dt}, n={n}")
@@ -292,7 +297,7 @@ def window_to_standard(gains: PIDGains, dt: float, n: int, error_scale: float = 
 
 
 def standard_to_window(gains: PIDGains, dt: float, n: int, error_scale: float = 1.0) -> PIDGains:
-    """Inverse of :func:`window_to_standard`: Kp / s, Ki n dt / s, Kd / (s dt)."""
+    """Inverse of [window_to_standard][ipclab.pid.window_to_standard]: Kp / s, Ki n dt / s, Kd / (s dt)."""
     if not (dt > 0 and n >= 1) or error_scale == 0:
         raise ValueError(f"need dt > 0, n >= 1 and error_scale != 0, got dt={dt}, n={n}, scale={error_scale}")
     return PIDGains(gains.kp / error_scale, gains.ki * n * dt / error_scale, gains.kd / (error_scale * dt))
@@ -349,7 +354,7 @@ def waypoints_to_control(
     wheel_speeds : ndarray, shape (2,)
         (w_l, w_r) in rad/s.
     steer_pid, throttle_pid : WindowPID or StandardPID
-        The lateral and longitudinal controllers (see :func:`make_controllers`).
+        The lateral and longitudinal controllers (see [make_controllers][ipclab.pid.make_controllers]).
     wheel_radius : float
         r [m].
     speed_factor : float
@@ -378,7 +383,7 @@ def waypoints_to_control(
 
 
 def make_controllers(preset: str | ControllerGains = "paper") -> tuple[WindowPID, WindowPID]:
-    """Fresh (steering, throttle) window PIDs for a :data:`GAIN_PRESETS` name or a ControllerGains."""
+    """Fresh (steering, throttle) window PIDs for a ``GAIN_PRESETS`` name or a ControllerGains."""
     if isinstance(preset, str):
         if preset not in GAIN_PRESETS:
             raise ValueError(f"unknown gain preset {preset!r}; expected one of {sorted(GAIN_PRESETS)}")

@@ -1,7 +1,8 @@
-"""DeepIPCv2's control policy (paper Algorithm 1, lower half; SPEC section 6) and a deployable driving agent.
+"""DeepIPCv2's control policy (paper Algorithm 1, lower half; [Conventions: control][conventions-control]) and
+a deployable driving agent.
 
 Two controllers answer at every frame: the command-specific MLP of the network (steering, throttle
-directly) and two PIDs driving towards the predicted waypoints (:mod:`ipclab.pid`). Algorithm 1 blends them
+directly) and two PIDs driving towards the predicted waypoints ([ipclab.pid][]). Algorithm 1 blends them
 with the control weights
 
     beta_00 = a1 / (a1 + a0),  beta_10 = 1 - beta_00,  beta_01 = a2 / (a2 + a0),  beta_11 = 1 - beta_01
@@ -102,7 +103,7 @@ def blend(mlp_steering: float, mlp_throttle: float, pid_steering: float, pid_thr
     pid_steering, pid_throttle : float
         The PIDs' outputs.
     betas : Betas or 4 floats
-        (beta_00, beta_10, beta_01, beta_11) from :func:`blend_betas`.
+        (beta_00, beta_10, beta_01, beta_11) from [blend_betas][ipclab.policy.blend_betas].
     threshold : float
         0.1 in the paper, on throttle and on |steering|.
     literal : bool
@@ -134,7 +135,7 @@ def blend(mlp_steering: float, mlp_throttle: float, pid_steering: float, pid_thr
 def blend_controls(mlp_st: float, mlp_th: float, pid_st: float, pid_th: float,
                    betas: Betas | tuple[float, float, float, float], threshold: float = THRESHOLD,
                    literal: bool = False) -> tuple[float, float]:
-    """Algorithm 1's final (steering, throttle); :func:`blend` without the case name."""
+    """Algorithm 1's final (steering, throttle); [blend][ipclab.policy.blend] without the case name."""
     out = blend(mlp_st, mlp_th, pid_st, pid_th, betas, threshold, literal)
     return out.steering, out.throttle
 
@@ -154,7 +155,8 @@ def controllers(gains: str | ControllerGains = "paper"):
 
 @dataclass(frozen=True)
 class PolicyOutput:
-    """One frame of :class:`ControlPolicy`: final control, both controllers' outputs and the case taken.
+    """One frame of [ControlPolicy][ipclab.policy.ControlPolicy]: final control, both controllers' outputs and
+    the case taken.
 
     ``steering`` and ``throttle`` are clipped to [-1, 1] and [0, 1] (the MLP's ReLU head is unbounded above).
     """
@@ -182,7 +184,7 @@ class ControlPolicy:
     threshold : float
         Algorithm 1's 0.1.
     literal : bool
-        See :func:`blend`.
+        See [blend][ipclab.policy.blend].
     wheel_radius : float
         r [m] for the measured speed nu.
     mode : str
@@ -236,7 +238,8 @@ class ControlPolicy:
 
 @dataclass(frozen=True)
 class AgentOutput:
-    """Everything one :meth:`DrivingAgent.step` computed, for driving and for plotting.
+    """Everything one [DrivingAgent.step][ipclab.policy.DrivingAgent.step] computed, for driving and for
+    plotting.
 
     Attributes
     ----------
@@ -286,8 +289,9 @@ class DrivingAgent:
     Parameters
     ----------
     model : DeepIPCv2
-        The trained network. A BatchNorm-folded, channels-last copy is used (:func:`fuse_for_inference`)
-        unless ``fuse`` is False; ``model`` itself is left as it is.
+        The trained network. A BatchNorm-folded, channels-last copy is used
+        ([fuse_for_inference][ipclab.model.fuse_for_inference]) unless ``fuse`` is False; ``model`` itself is
+        left as it is.
     loss_weights : array_like, shape (3,)
         Its MGN loss weights (set the blending betas).
     projection : ProjectionConfig, optional
@@ -361,7 +365,7 @@ class DrivingAgent:
         Parameters
         ----------
         points : ndarray, shape (N, 3) or (N, 4)
-            The LiDAR scan in the ego frame (x right, y forward, z up) [m] (:func:`ipclab.io.load_scan`).
+            The LiDAR scan in the ego frame (x right, y forward, z up) [m] ([ipclab.io.load_scan][]).
         classes : ndarray, shape (N,), or None
             Per-point learning classes 0..19 (PolarNet's or recorded lidseg); None only for ``dep`` models.
         lat, lon : float

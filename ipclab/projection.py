@@ -1,4 +1,6 @@
-"""LiDAR points to the bird's-eye view and the front view (paper section III-A, Eq. 1-6; SPEC section 4).
+"""LiDAR points to the bird's-eye view and the front view (paper Sec. III-A, Eq. 1-6).
+
+Grid sizes, ranges and channels are collected in [Conventions: projections][conventions-projections].
 
 Both views are image-like float32 arrays (C, H, W). Channels 0..19 are the SemanticKITTI learning
 classes, multi-hot (channel c is 1 in a cell where any point of class c falls: Eq. 2 and 6); channel 20
@@ -9,14 +11,15 @@ Where ipclab reads the paper rather than copies it:
 
 - Eq. 1 as printed indexes rows by x and columns by y. The paper's array (128 x 256, 16 m ahead and 16 m to
   each side) and its figure (car at the bottom centre) mean columns follow x and rows follow y, with row 0
-  the farthest, and that is what :func:`bev_indices` does.
+  the farthest, and that is what [bev_indices][ipclab.projection.bev_indices] does.
 - Eq. 4 writes theta = atan(y / x), 90 deg straight ahead. The front view is laid out like a camera image,
   left on the left: ipclab uses the azimuth alpha = atan2(-x, y) (0 straight ahead, positive to the left)
   and column 0 at alpha = +90 deg. Only points in front (y > 0) count.
-- SPEC pads the HDL-32E's -30.67..+10.67 deg by half a beam step on both sides, which puts every beam on a
-  row *boundary* (and some beams in neighbouring rows). ipclab keeps the same 64 rows of half a beam step
-  each but shifts the window a quarter step, so each beam sits in the centre of an even row (0, 2, ..., 62)
-  and the odd rows are the "vacant regions" the atrous convolutions are for. See :class:`ProjectionConfig`.
+- Padding the HDL-32E's -30.67..+10.67 deg by half a beam step on both sides would put every beam on a row
+  *boundary* (and some beams in neighbouring rows). ipclab keeps the same 64 rows of half a beam step each
+  but shifts the window a quarter step, so each beam sits in the centre of an even row (0, 2, ..., 62) and
+  the odd rows are the "vacant regions" the atrous convolutions are for. See
+  [ProjectionConfig][ipclab.projection.ProjectionConfig].
 """
 
 from __future__ import annotations
@@ -30,7 +33,7 @@ import numpy as np
 
 from ipclab.io import CLASS_COLORS, NUM_CLASSES
 
-# Velodyne HDL-32E laser elevations in firing order [deg] (SPEC section 5).
+# Velodyne HDL-32E laser elevations in firing order [deg] (docs: Conventions, sensors).
 HDL32E_ELEVATIONS_DEG = (
     -30.67, -9.33, -29.33, -8.00, -28.00, -6.67, -26.67, -5.33, -25.33, -4.00, -24.00, -2.67, -22.67, -1.33,
     -21.33, 0.00, -20.00, 1.33, -18.67, 2.67, -17.33, 4.00, -16.00, 5.33, -14.67, 6.67, -13.33, 8.00,
@@ -60,7 +63,7 @@ class ProjectionConfig:
     front_azimuth_left: float = math.pi / 2  # [rad] +90 deg: left edge of column 0 (alpha = atan2(-x, y))
     front_azimuth_right: float = -math.pi / 2  # [rad] -90 deg: right edge of column 511
     # [rad] top edge of row 0: +10.67 deg plus a quarter beam step (10.67 + 0.333 = 11.00 deg), so the top
-    # beam lies in the centre of row 0 (SPEC writes +10.67 + 0.667, which puts the beams on row boundaries).
+    # beam lies in the centre of row 0 (padding by half a step, +0.667, puts the beams on row boundaries).
     front_elevation_top: float = _HDL_TOP + HDL32E_BEAM_STEP / 4
     # [rad] bottom edge of row 63: -30.67 deg minus three quarters of a beam step (-31.67 deg): 64 rows of
     # half a beam step, the bottom beam in the centre of row 62.
@@ -99,11 +102,12 @@ class ProjectionConfig:
 
 @dataclass(frozen=True)
 class HistogramConfig:
-    """TransFuser's 2-bin LiDAR histogram (the paper's density baseline; SPEC section 4).
+    """TransFuser's 2-bin LiDAR histogram (the paper's density baseline;
+    [Conventions: projections][conventions-projections]).
 
     TransFuser (2022) splits the points at z = -2.3 m in a sensor frame whose LiDAR is mounted 2.5 m high,
     that is 0.2 m above the ground. ipclab stores the two numbers separately so the split keeps its meaning
-    on a lower sensor: pass ``sensor_height`` of the rig (e.g. :data:`ipclab.scenes.LIDAR_HEIGHT`). The
+    on a lower sensor: pass ``sensor_height`` of the rig (e.g. ``ipclab.scenes.LIDAR_HEIGHT``). The
     defaults reproduce TransFuser's split exactly.
     """
 
@@ -303,7 +307,8 @@ def project_views(
     inputs: str = "segdep",
     config: ProjectionConfig | None = None,
 ) -> Views:
-    """Both views of one scan at once (checks, norms and clean-up done once). See :func:`project_bev`."""
+    """Both views of one scan at once (checks, norms and clean-up done once). See
+    [project_bev][ipclab.projection.project_bev]."""
     return _project(points, classes, inputs, config, views=("front", "bev"))
 
 
@@ -342,7 +347,7 @@ def project_front(
     inputs: str = "segdep",
     config: ProjectionConfig | None = None,
 ) -> np.ndarray:
-    """Front-view tensor of a scan (Eq. 4-6); arguments as :func:`project_bev`.
+    """Front-view tensor of a scan (Eq. 4-6); arguments as [project_bev][ipclab.projection.project_bev].
 
     Returns
     -------
@@ -384,7 +389,8 @@ def histogram_bev(points: np.ndarray, config: HistogramConfig | None = None) -> 
     ndarray, shape (2, 256, 256), float32
         Channel 0 counts points with z <= split_z, channel 1 points above; each count is capped at
         ``max_count`` (5) and divided by it, so values lie in {0, 0.2, ..., 1}. Rows and columns are laid
-        out like :func:`project_bev` (row 0 farthest, column 0 at x = -16 m), 0.125 m a pixel.
+        out like [project_bev][ipclab.projection.project_bev] (row 0 farthest, column 0 at x = -16 m), 0.125 m
+        a pixel.
     """
     config = config or HistogramConfig()
     x, y, z, _ = _prepare(points, None, stacklevel=2)
@@ -406,7 +412,7 @@ CLASS_DRAW_ORDER = (0, 17, 12, 10, 9, 11, 13, 14, 15, 16, 18, 19, 4, 5, 1, 3, 2,
 
 
 def class_image(tensor: np.ndarray, background: tuple[int, int, int] = (0, 0, 0)) -> np.ndarray:
-    """RGB picture of the class channels of a projection (:data:`ipclab.io.CLASS_COLORS`).
+    """RGB picture of the class channels of a projection (``ipclab.io.CLASS_COLORS``).
 
     Parameters
     ----------
@@ -418,7 +424,7 @@ def class_image(tensor: np.ndarray, background: tuple[int, int, int] = (0, 0, 0)
     Returns
     -------
     ndarray, shape (H, W, 3), uint8
-        Each cell takes the colour of its highest class in :data:`CLASS_DRAW_ORDER`.
+        Each cell takes the colour of its highest class in ``CLASS_DRAW_ORDER``.
     """
     tensor = np.asarray(tensor)
     if tensor.ndim != 3 or tensor.shape[0] < NUM_CLASSES:

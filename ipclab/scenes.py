@@ -1,15 +1,16 @@
-"""A small synthetic street, ray-cast analytically with the HDL-32E's 32 lasers (SPEC section 5).
+"""A small synthetic street, ray-cast analytically with the HDL-32E's 32 lasers
+([Conventions: sensors][conventions-sensors]).
 
 This is where ipclab's bundled scans (``data_samples/scans``) come from until the simulator lands, and what
 tests and benchmarks use when they need a realistic scan with exact labels. The scene is built in a fixed
 *scene frame* (x right, y forward along the road, z up from the ground, metres); the LiDAR sits
-:data:`LIDAR_HEIGHT` above the ground at a pose (x, y, yaw) and every returned point is in the ego frame
-(SPEC section 1: origin at the LiDAR, x right, y forward, z up).
+``LIDAR_HEIGHT`` above the ground at a pose (x, y, yaw) and every returned point is in the ego frame
+([Conventions: frames][conventions-frames]: origin at the LiDAR, x right, y forward, z up).
 
-The street (:func:`campus_street`): a 7 m road along y, 2.5 m sidewalks either side, terrain beyond, a
-parking strip on the left, a building and a hedge on the right, a low fence and trees on the left, two cars,
-a pedestrian, five poles and a traffic sign. Each surface carries a raw SemanticKITTI label
-(:data:`ipclab.io.LEARNING_MAP`) and a reflectivity that sets the intensity.
+The street ([campus_street][ipclab.scenes.campus_street]): a 7 m road along y, 2.5 m sidewalks either side,
+terrain beyond, a parking strip on the left, a building and a hedge on the right, a low fence and trees on the
+left, two cars, a pedestrian, five poles and a traffic sign. Each surface carries a raw SemanticKITTI label
+(``ipclab.io.LEARNING_MAP``) and a reflectivity that sets the intensity.
 
 Regenerate the bundled scans with ``python -m ipclab.scenes --out data_samples/scans``.
 """
@@ -83,12 +84,12 @@ class SyntheticScan:
 
     @property
     def classes(self) -> np.ndarray:
-        """Learning classes 0..19 of the points (:func:`ipclab.io.raw_to_class`)."""
+        """Learning classes 0..19 of the points ([ipclab.io.raw_to_class][])."""
         return io.raw_to_class(self.raw)
 
     @property
     def xyzi(self) -> np.ndarray:
-        """(N, 4) float32 ego-frame points with intensity, as :func:`ipclab.io.load_scan` returns them."""
+        """(N, 4) float32 ego-frame points with intensity, as [ipclab.io.load_scan][] returns them."""
         return np.column_stack([self.points, self.intensity]).astype(np.float32)
 
 
@@ -126,14 +127,15 @@ def ray_directions(azimuth_step: float = AZIMUTH_STEP) -> tuple[np.ndarray, np.n
     """Unit ray directions of one HDL-32E revolution in the ego frame.
 
     Azimuth alpha runs from -pi (behind) over a full turn in steps of ``azimuth_step`` [rad]; at each azimuth
-    the 32 lasers fire in SPEC's order. Direction = (-sin(alpha) cos(e), cos(alpha) cos(e), sin(e)), alpha = 0
-    straight ahead and positive to the left.
+    the 32 lasers fire in the order of [Conventions: sensors][conventions-sensors].
+    Direction = (-sin(alpha) cos(e), cos(alpha) cos(e), sin(e)), alpha = 0 straight ahead and positive to
+    the left.
 
     Returns
     -------
     directions : ndarray, shape (R, 3), float64
     beam : ndarray, shape (R,), int64
-        Laser index 0..31 into :data:`ipclab.projection.HDL32E_ELEVATIONS_DEG`.
+        Laser index 0..31 into ``ipclab.projection.HDL32E_ELEVATIONS_DEG``.
     """
     if not 0 < azimuth_step <= math.pi:
         raise ValueError(f"azimuth_step must lie in (0, pi] rad, got {azimuth_step}")
@@ -260,7 +262,7 @@ def scan(
     Parameters
     ----------
     scene : Scene, optional
-        :func:`campus_street` by default.
+        [campus_street][ipclab.scenes.campus_street] by default.
     pose : (x, y, yaw)
         LiDAR position on the ground plane [m] and heading [rad] counter-clockwise, in the scene frame
         (yaw 0 faces +y, along the road).
@@ -274,7 +276,7 @@ def scan(
     Returns
     -------
     SyntheticScan
-        Returns only (rays within :data:`MAX_RANGE`), points in the ego frame.
+        Returns only (rays within ``MAX_RANGE``), points in the ego frame.
     """
     scene = scene or campus_street()
     px, py, yaw = pose
@@ -296,7 +298,7 @@ def scan(
 
 
 def write_samples(out: Path, azimuth_step: float = SAMPLE_AZIMUTH_STEP) -> list[Path]:
-    """Write the bundled scans: ``scan_00K.{pcd,npy,bin,label}`` for each pose of :data:`SAMPLE_POSES`.
+    """Write the bundled scans: ``scan_00K.{pcd,npy,bin,label}`` for each pose of ``SAMPLE_POSES``.
 
     PCD (binary_compressed) and ``.bin`` hold the points in the sensor frame (x forward, y left, z up);
     ``.npy`` holds lidseg learning classes, ``.label`` raw SemanticKITTI ids.

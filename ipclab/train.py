@@ -1,7 +1,8 @@
-"""Multi-task training of DeepIPCv2 with MGN (paper Sec. III-D and Eq. 8; SPEC section 8).
+"""Multi-task training of DeepIPCv2 with MGN (paper Sec. III-C and Eq. 8;
+[Conventions: training][conventions-training]).
 
 The loss is L_MTL = a0 L_WP + a1 L_ST + a2 L_TH (Eq. 8), each an L1 loss (Eq. 13-14), with the weights a_i
-set by MGN (:class:`ipclab.mgn.MGN`) at the model's shared layer (the fusion 1x1 conv). The optimiser is
+set by MGN ([ipclab.mgn.MGN][]) at the model's shared layer (the fusion 1x1 conv). The optimiser is
 AdamW (lr 1e-4, decoupled weight decay 1e-3) at batch 10; the learning rate halves when the validation
 L_MTL has not improved for 5 epochs (4 in the reference code: ``schedule="reference"``), and training stops
 after 30 epochs without improvement. The validation L_MTL is Eq. 8 on the validation set with the weights
@@ -63,11 +64,11 @@ SEED_LIMIT = 2**63  # seeds are integers 0 .. 2**63 - 1, the range every ipclab 
 
 @dataclass
 class TrainConfig:
-    """Options of one training run; the defaults are the paper's (Sec. III-D) except the network preset."""
+    """Options of one training run; the defaults are the paper's (Sec. III-C) except the network preset."""
 
     inputs: str = "seg"  # projection channels: the paper's best variant
     views: str = "both"  # front + BEV, the paper's best (Table 4)
-    preset: str = "lite"  # network size: "paper" is SPEC 7; "lite" trains on a laptop CPU
+    preset: str = "lite"  # network size: "paper" (docs: Conventions, network); "lite" trains on a laptop CPU
     projection: str = "paper"  # see PROJECTIONS
     batch_size: int = 10  # paper
     max_epochs: int = 300  # a cap; early stopping usually ends the run first
@@ -76,7 +77,7 @@ class TrainConfig:
     lr_factor: float = 0.5  # the lr halves on a plateau (paper)
     schedule: str = "paper"  # plateau patience preset, see PLATEAU_PATIENCE
     early_stop_patience: int = 30  # [epochs] without val improvement before stopping (paper)
-    mgn_alpha: float = 1.5  # MGN restoring-force exponent (SPEC 8)
+    mgn_alpha: float = 1.5  # MGN restoring-force exponent (docs: Conventions, training)
     mgn_lr: float | None = None  # learning rate of the loss weights; None = ipclab.mgn's default
     seed: int = 0
     device: str = "cpu"  # "cpu", "cuda", "cuda:N" or "mps"
@@ -106,7 +107,8 @@ class TrainConfig:
         return PLATEAU_PATIENCE[self.schedule]
 
     def model_config(self) -> DeepIPCv2Config:
-        """The network this run trains (:meth:`DeepIPCv2Config.lite` or ``.paper``)."""
+        """The network this run trains ([DeepIPCv2Config.lite][ipclab.model.DeepIPCv2Config.lite] or
+        ``.paper``)."""
         return getattr(DeepIPCv2Config, self.preset)(inputs=self.inputs, views=self.views)
 
     def projection_config(self) -> ProjectionConfig:
@@ -143,7 +145,7 @@ class Checkpoint:
 
 @dataclass
 class TrainResult:
-    """What :func:`train` returns."""
+    """What [train][ipclab.train.train] returns."""
 
     out_dir: Path
     epochs: int  # completed epochs, including those of earlier sessions of a resumed run
@@ -278,7 +280,7 @@ def _sensor(value, path: Path) -> dict | None:
 
 
 def read_log(run_dir: str | Path) -> dict[str, np.ndarray]:
-    """Read a run's ``log.csv`` into one float array per column (see :data:`LOG_COLUMNS`)."""
+    """Read a run's ``log.csv`` into one float array per column (see ``LOG_COLUMNS``)."""
     path = Path(run_dir) / LOG if Path(run_dir).is_dir() else Path(run_dir)
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
@@ -306,7 +308,7 @@ class Trainer:
     progress : bool
         Show tqdm bars (projection cache build, each epoch).
     cache_dir : str or Path, optional
-        Projection cache folder (:class:`ipclab.dataset.DrivingDataset`); ``<data_root>/.ipclab_cache``
+        Projection cache folder ([ipclab.dataset.DrivingDataset][]); ``<data_root>/.ipclab_cache``
         when None.
     """
 
@@ -508,7 +510,7 @@ def sync_run(run_dir: str | Path, state: dict | None = None) -> list[str]:
 
 def train(data_root: str | Path, out_dir: str | Path, config: TrainConfig | None = None, resume: bool = False,
           progress: bool = True, cache_dir: str | Path | None = None) -> TrainResult:
-    """Train DeepIPCv2 on a dataset in the published layout (paper Sec. III-D).
+    """Train DeepIPCv2 on a dataset in the published layout (paper Sec. III-C).
 
     Parameters
     ----------

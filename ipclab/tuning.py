@@ -1,19 +1,22 @@
-"""Ziegler-Nichols tuning of the two PIDs of Algorithm 1 (paper Sec. III-B; SPEC section 6).
+"""Ziegler-Nichols tuning of the two PIDs of Algorithm 1 (paper Sec. III-A;
+[Conventions: control][conventions-control]).
 
 The paper says its gains "were tuned experimentally using the Ziegler-Nichols method to ensure stability
 without oscillation". This module holds the methods, pure functions for any SISO python-control plant:
 
-- :func:`ultimate_gain`: the closed-loop method's Ku and Tu, from python-control's stability margins (the
-  gain margin is Ku, the phase-crossover frequency wu gives Tu = 2 pi / wu);
-- :func:`ziegler_nichols`: the classic P / PI / PD / PID rules and the usual variants (Pessen integral,
-  some overshoot, no overshoot);
-- :func:`reaction_curve` and :func:`ziegler_nichols_open_loop`: the open-loop method, K, L, T from the
+- [ultimate_gain][ipclab.tuning.ultimate_gain]: the closed-loop method's Ku and Tu, from python-control's
+  stability margins (the gain margin is Ku, the phase-crossover frequency wu gives Tu = 2 pi / wu);
+- [ziegler_nichols][ipclab.tuning.ziegler_nichols]: the classic P / PI / PD / PID rules and the usual variants
+  (Pessen integral, some overshoot, no overshoot);
+- [reaction_curve][ipclab.tuning.reaction_curve] and
+  [ziegler_nichols_open_loop][ipclab.tuning.ziegler_nichols_open_loop]: the open-loop method, K, L, T from the
   steepest tangent of the step response;
-- :func:`closed_loop_report`: overshoot, rise and settling time, margins and stability of a tuned loop,
-  continuous or sampled; :func:`window_pid_tf` / :func:`standard_pid_tf` are the exact discrete transfer
-  functions of :class:`ipclab.pid.WindowPID` and :class:`ipclab.pid.StandardPID`.
+- [closed_loop_report][ipclab.tuning.closed_loop_report]: overshoot, rise and settling time, margins and
+  stability of a tuned loop, continuous or sampled; [window_pid_tf][ipclab.tuning.window_pid_tf] /
+  [standard_pid_tf][ipclab.tuning.standard_pid_tf] are the exact discrete transfer functions of
+  [ipclab.pid.WindowPID][] and [ipclab.pid.StandardPID][].
 
-:mod:`ipclab.drive` applies them to the WHILL C2's two loops (the plants of :mod:`ipclab.vehicle`).
+[ipclab.drive][] applies them to the WHILL C2's two loops (the plants of [ipclab.vehicle][]).
 """
 
 from __future__ import annotations
@@ -83,7 +86,7 @@ class TunedGains:
 
     @property
     def pid(self) -> PIDGains:
-        """As :class:`ipclab.pid.PIDGains` (SI, for :class:`ipclab.pid.StandardPID`)."""
+        """As [ipclab.pid.PIDGains][] (SI, for [ipclab.pid.StandardPID][])."""
         return PIDGains(self.kp, self.ki, self.kd)
 
 
@@ -93,7 +96,7 @@ def is_stable(system: ct.LTI) -> bool:
     Parameters
     ----------
     system : ct.LTI
-        Continuous or discrete system; margin :data:`STABILITY_TOLERANCE` (marginal poles count as unstable).
+        Continuous or discrete system; margin ``STABILITY_TOLERANCE`` (marginal poles count as unstable).
     """
     poles = system.poles()
     if system.isdtime(strict=True):
@@ -173,7 +176,7 @@ def _rule_gains(kp: float, ti: float | None, td: float, rule: str) -> TunedGains
 def ziegler_nichols(ku: float, tu: float, rule: str = "classic_pid") -> TunedGains:
     """Closed-loop Ziegler-Nichols gains from Ku and Tu.
 
-    Kp = a Ku, Ti = b Tu, Td = c Tu with (a, b, c) = :data:`ZN_RULES` ``[rule]``, e.g. the classic PID
+    Kp = a Ku, Ti = b Tu, Td = c Tu with (a, b, c) = ``ZN_RULES`` ``[rule]``, e.g. the classic PID
     (0.6, 1/2, 1/8), Pessen's integral rule (0.7, 2/5, 3/20), "no overshoot" (1/5, 1/2, 1/3).
 
     Parameters
@@ -183,7 +186,7 @@ def ziegler_nichols(ku: float, tu: float, rule: str = "classic_pid") -> TunedGai
     tu : float
         Ultimate period [s] (> 0).
     rule : str
-        A key of :data:`ZN_RULES`.
+        A key of ``ZN_RULES``.
 
     Returns
     -------
@@ -268,14 +271,14 @@ def reaction_curve(system: ct.LTI | ct.TimeResponseData, final_time: float | Non
 
 
 def ziegler_nichols_open_loop(curve: ReactionCurve, rule: str = "pid") -> TunedGains:
-    """Open-loop (reaction-curve) Ziegler-Nichols gains (:data:`ZN_OPEN_LOOP_RULES`).
+    """Open-loop (reaction-curve) Ziegler-Nichols gains (``ZN_OPEN_LOOP_RULES``).
 
     P: Kp = T / (K L); PI: Kp = 0.9 T / (K L), Ti = L / 0.3; PID: Kp = 1.2 T / (K L), Ti = 2 L, Td = L / 2.
 
     Parameters
     ----------
     curve : ReactionCurve
-        The fit of :func:`reaction_curve`; needs L > 0.
+        The fit of [reaction_curve][ipclab.tuning.reaction_curve]; needs L > 0.
     rule : {"p", "pi", "pid"}
 
     Returns
@@ -315,10 +318,11 @@ def pid_tf(gains: PIDGains | TunedGains, derivative_filter: float = DERIVATIVE_F
 
 
 def window_pid_tf(gains: PIDGains, n: int, dt: float, error_scale: float = 1.0) -> ct.TransferFunction:
-    """Exact z-domain transfer function of :class:`ipclab.pid.WindowPID`.
+    """Exact z-domain transfer function of [ipclab.pid.WindowPID][].
 
     C(z) = s [Kp + (Ki / n) sum_{j=0}^{n-1} z^{-j} + Kd (1 - z^{-1})], an FIR filter (s = ``error_scale``):
-    the reference form of SPEC section 6 (integral = mean of the last n errors, derivative = last difference).
+    the reference form of [Conventions: control][conventions-control] (integral = mean of the last n errors,
+    derivative = last difference).
 
     Parameters
     ----------
@@ -341,7 +345,7 @@ def window_pid_tf(gains: PIDGains, n: int, dt: float, error_scale: float = 1.0) 
 
 
 def standard_pid_tf(gains: PIDGains, dt: float, derivative_time_constant: float = 0.0) -> ct.TransferFunction:
-    """Exact z-domain transfer function of :class:`ipclab.pid.StandardPID` (running integral, unsaturated).
+    """Exact z-domain transfer function of [ipclab.pid.StandardPID][] (running integral, unsaturated).
 
     C(z) = Kp + Ki dt / (1 - z^{-1}) + Kd (1 - z^{-1}) / (Tf + dt - Tf z^{-1}).
 
@@ -395,8 +399,9 @@ def closed_loop_report(plant: ct.LTI, gains: PIDGains | TunedGains | ct.LTI,
                        derivative_filter: float = DERIVATIVE_FILTER_N) -> ClosedLoopReport:
     """Close the loop around ``plant`` with a PID and report its step response and margins.
 
-    ``gains`` is either a controller already built (any LTI, e.g. :func:`window_pid_tf`) or PID gains in
-    SI units: for a continuous plant the PID is :func:`pid_tf`, for a sampled one :func:`standard_pid_tf` with
+    ``gains`` is either a controller already built (any LTI, e.g.
+    [window_pid_tf][ipclab.tuning.window_pid_tf]) or PID gains in SI units: for a continuous plant the PID is
+    [pid_tf][ipclab.tuning.pid_tf], for a sampled one [standard_pid_tf][ipclab.tuning.standard_pid_tf] with
     Tf = Td / N at the plant's sample time. Figures come from ``ct.step_info`` (2% settling) and
     ``ct.stability_margins`` of the open loop C P.
 

@@ -1,19 +1,21 @@
-"""The WHILL Model C2 as a differential-drive unicycle (SPEC sections 1 and 5; paper Sec. III-A).
+"""The WHILL Model C2 as a differential-drive unicycle (paper Sec. III-A, Fig. 5;
+[Conventions: sensors and vehicle][conventions-sensors]).
 
 The paper's controllers "assume the model of the robotic vehicle as a nonholonomic unicycle since it has
 motorised rear wheels and omnidirectional front wheels". This module is the one source of that model for the
 whole of ipclab (the simulator drives it too):
 
-- :class:`WhillC2` holds the vehicle's numbers, each with the reason it was chosen;
-- :func:`controls_to_wheel_targets` maps (steering, throttle) to wheel-speed targets, like the joystick does;
-- :func:`step` advances the pose and the wheels over one held control period, *exactly*: each wheel follows
-  a first-order lag, solved in closed form, and the pose is integrated along the resulting path (a closed-form
-  arc when the wheels are settled, so circles do not drift);
-- :func:`heading_plant` and :func:`speed_plant` are the linear python-control models of the two loops the PIDs
-  of Algorithm 1 close, linearised at 1.25 m/s with the 4 Hz sample-and-hold; :func:`unicycle_nlsys` is the
-  nonlinear model as a ``ct.nlsys``.
+- [WhillC2][ipclab.vehicle.WhillC2] holds the vehicle's numbers, each with the reason it was chosen;
+- [controls_to_wheel_targets][ipclab.vehicle.controls_to_wheel_targets] maps (steering, throttle) to
+  wheel-speed targets, like the joystick does;
+- [step][ipclab.vehicle.step] advances the pose and the wheels over one held control period, *exactly*: each
+  wheel follows a first-order lag, solved in closed form, and the pose is integrated along the resulting path
+  (a closed-form arc when the wheels are settled, so circles do not drift);
+- [heading_plant][ipclab.vehicle.heading_plant] and [speed_plant][ipclab.vehicle.speed_plant] are the linear
+  python-control models of the two loops the PIDs of Algorithm 1 close, linearised at 1.25 m/s with the 4 Hz
+  sample-and-hold; [unicycle_nlsys][ipclab.vehicle.unicycle_nlsys] is the nonlinear model as a ``ct.nlsys``.
 
-Closed-loop drives of this model along a route, with Algorithm 1's PID branch, are in :mod:`ipclab.drive`.
+Closed-loop drives of this model along a route, with Algorithm 1's PID branch, are in [ipclab.drive][].
 
 World frame: x east, y north [m]; heading counter-clockwise from north [rad], so the forward unit vector is
 (-sin h, cos h).
@@ -59,7 +61,7 @@ class WhillC2:
         Time constant tau of the first-order lag from wheel-speed target to wheel speed [s]; 0 = no lag.
     """
 
-    wheel_radius: float = 0.15  # [m] SPEC 5, the paper's number
+    wheel_radius: float = 0.15  # [m] the paper's number (Algorithm 1's r)
     # [m] The C2 is 0.554 m wide overall (WHILL spec sheet); less one tyre width (~0.07 m) between the
     # contact-patch centres. Chosen, not measured; the heading loop does not depend on it (see below).
     track_width: float = 0.48
@@ -105,7 +107,8 @@ class VehicleState:
     w_l, w_r : float
         Left and right wheel angular speeds [rad/s].
     params : WhillC2
-        The vehicle the speeds belong to (used by :attr:`v` and :attr:`omega`).
+        The vehicle the speeds belong to (used by [v][ipclab.vehicle.VehicleState.v] and
+        [omega][ipclab.vehicle.VehicleState.omega]).
     """
 
     x: float = 0.0
@@ -176,7 +179,8 @@ def wheels_to_body(w_l: float, w_r: float, params: WhillC2 = WHILL_C2) -> tuple[
 
 
 def body_to_wheels(v: float, omega: float, params: WhillC2 = WHILL_C2) -> tuple[float, float]:
-    """Body velocities to wheel angular speeds, the inverse of :func:`wheels_to_body`.
+    """Body velocities to wheel angular speeds, the inverse of
+    [wheels_to_body][ipclab.vehicle.wheels_to_body].
 
     Parameters
     ----------
@@ -199,9 +203,9 @@ def controls_to_wheel_targets(
     """Map (steering, throttle) to the wheel-speed targets the motor controller tracks.
 
     throttle -> v = throttle * max_speed, steering -> omega = steering * max_yaw_rate (positive = left),
-    then :func:`body_to_wheels`. Inputs outside their ranges saturate (steering to [-1, 1], throttle to
-    [0, 1]), as the joystick does; if a wheel would exceed ``max_wheel_speed`` both are scaled down together,
-    keeping the turn radius.
+    then [body_to_wheels][ipclab.vehicle.body_to_wheels]. Inputs outside their ranges saturate (steering to
+    [-1, 1], throttle to [0, 1]), as the joystick does; if a wheel would exceed ``max_wheel_speed`` both are
+    scaled down together, keeping the turn radius.
 
     Parameters
     ----------
@@ -239,8 +243,9 @@ def step(
     """Advance the vehicle by ``dt`` with (steering, throttle) held, solved exactly.
 
     Each wheel follows the first-order lag tau dw/dt = w* - w towards its target w* (from
-    :func:`controls_to_wheel_targets`), whose solution is w(t) = w* + (w0 - w*) exp(-t / tau). v and omega
-    are linear in the wheel speeds, so they relax the same way and the heading integrates in closed form:
+    [controls_to_wheel_targets][ipclab.vehicle.controls_to_wheel_targets]), whose solution is
+    w(t) = w* + (w0 - w*) exp(-t / tau). v and omega are linear in the wheel speeds, so they relax the same
+    way and the heading integrates in closed form:
     h(t) = h0 + omega* t + (omega0 - omega*) tau (1 - exp(-t / tau)). The position is the integral of
     v(t) (-sin h(t), cos h(t)): when the wheels are already at their targets this is the exact arc (chord
     formula, well defined at omega = 0), otherwise an 8-point Gauss-Legendre quadrature on panels no wider
@@ -378,12 +383,12 @@ def speed_plant(params: WhillC2 = WHILL_C2, dt: float = DT, pade_order: int = 3,
     V(s) / U(s) = max_speed / (tau s + 1), with the hold delay dt / 2 as a Pade approximation (or, with
     ``discrete=True``, the exact zero-order-hold discretisation). The mapping is linear, so it is the same at
     every operating point below saturation; at 1.25 m/s the throttle is at its limit of 1 (see
-    :class:`WhillC2`), and the linear model describes the deviations that bring it off it.
+    [WhillC2][ipclab.vehicle.WhillC2]), and the linear model describes the deviations that bring it off it.
 
     Parameters
     ----------
     params, dt, pade_order, discrete
-        As in :func:`heading_plant`.
+        As in [heading_plant][ipclab.vehicle.heading_plant].
 
     Returns
     -------
@@ -404,8 +409,9 @@ def speed_plant(params: WhillC2 = WHILL_C2, dt: float = DT, pade_order: int = 3,
 def unicycle_nlsys(params: WhillC2 = WHILL_C2, name: str = "whill") -> ct.NonlinearIOSystem:
     """The nonlinear unicycle with motor lag as a continuous-time ``ct.nlsys``.
 
-    The same equations as :func:`step` (x' = -v sin h, y' = v cos h, h' = omega, tau w' = w* - w), left to
-    python-control's ODE solver, e.g. for ``ct.input_output_response`` or interconnection with controllers.
+    The same equations as [step][ipclab.vehicle.step] (x' = -v sin h, y' = v cos h, h' = omega,
+    tau w' = w* - w), left to python-control's ODE solver, e.g. for ``ct.input_output_response`` or
+    interconnection with controllers.
 
     Parameters
     ----------
@@ -418,7 +424,8 @@ def unicycle_nlsys(params: WhillC2 = WHILL_C2, name: str = "whill") -> ct.Nonlin
     -------
     ct.NonlinearIOSystem
         States = outputs (5,): ``x, y`` [m], ``heading`` [rad], ``w_l, w_r`` [rad/s]; inputs (2,):
-        ``steering, throttle`` [-], saturated as in :func:`controls_to_wheel_targets`.
+        ``steering, throttle`` [-], saturated as in
+        [controls_to_wheel_targets][ipclab.vehicle.controls_to_wheel_targets].
     """
     import control as ct
 

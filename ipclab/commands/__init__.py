@@ -1,1 +1,1 @@
-"""Subcommands of the ``ipclab`` console command, one module each (see :mod:`ipclab.cli`)."""
+"""Subcommands of the ``ipclab`` console command, one module each (see ``ipclab.cli``)."""

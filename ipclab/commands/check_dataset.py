@@ -1,12 +1,12 @@
 """``ipclab check-dataset``: validate a data set in the published DeepIPCv2 layout, ours or the paper's.
 
-::
-
-    ipclab check-dataset data/campus
-    ipclab check-dataset /data/deepipcv2 --names-only     # skip reading the scans (fast)
+```text
+ipclab check-dataset data/campus
+ipclab check-dataset /data/deepipcv2 --names-only     # skip reading the scans (fast)
+```
 
 Prints one line per problem (missing or extra frames, unreadable scans or labels, missing meta keys, lidseg
-lengths that differ from their scans, missing route files; see :mod:`ipclab.check`) and exits with code 2
+lengths that differ from their scans, missing route files; see [ipclab.check][]) and exits with code 2
 when there is any; otherwise prints one summary line and exits with 0.
 """
 

@@ -1,11 +1,11 @@
 """``ipclab online``: the paper's online test (Table 5): a driver in closed loop on the simulated campus.
 
-::
-
-    ipclab online --checkpoint checkpoints/seg_both/best.pt          # 6 routes x 3 conditions x 3 runs
-    ipclab online --checkpoint checkpoints/seg_both/best.pt --quick  # one drive per condition
-    ipclab online --driver expert --out reports/online/expert        # the sanity check
-    ipclab online --driver route-follower                            # GNSS route points only, no LiDAR
+```text
+ipclab online --checkpoint checkpoints/seg_both/best.pt          # 6 routes x 3 conditions x 3 runs
+ipclab online --checkpoint checkpoints/seg_both/best.pt --quick  # one drive per condition
+ipclab online --driver expert --out reports/online/expert        # the sanity check
+ipclab online --driver route-follower                            # GNSS route points only, no LiDAR
+```
 """
 
 from __future__ import annotations

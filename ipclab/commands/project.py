@@ -1,13 +1,13 @@
 """``ipclab project``: draw the bird's-eye view and the front view of one scan (paper Eq. 1-6).
 
-::
-
-    ipclab project data_samples/scans/scan_000.pcd --out views.png
-    ipclab project velodyne/000000.bin --labels labels/000000.label --inputs seg --out views.png
+```text
+ipclab project data_samples/scans/scan_000.pcd --out views.png
+ipclab project velodyne/000000.bin --labels labels/000000.label --inputs seg --out views.png
+```
 
 Reads a PCD or SemanticKITTI ``.bin`` scan (and its ``.npy`` lidseg or ``.label`` labels: given with
-``--labels``, otherwise found beside the scan by :func:`ipclab.io.find_labels`), projects it with
-:mod:`ipclab.projection` and writes one PNG (atomically) with the class colours and the log depth of both
+``--labels``, otherwise found beside the scan by [ipclab.io.find_labels][]), projects it with
+[ipclab.projection][] and writes one PNG (atomically) with the class colours and the log depth of both
 views.
 """
 
@@ -77,7 +77,7 @@ def render_views(
     Parameters
     ----------
     views : Views
-        ``front`` (C, 64, 512) and ``bev`` (C, 128, 256) from :func:`ipclab.projection.project_views`.
+        ``front`` (C, 64, 512) and ``bev`` (C, 128, 256) from [ipclab.projection.project_views][].
     inputs : {"seg", "dep", "segdep"}
         The channel set of ``views``.
     config : ProjectionConfig

@@ -1,15 +1,15 @@
 """``ipclab simulate``: record a driving data set on the simulated campus in the published layout.
 
-::
+```text
+ipclab simulate --out data/campus                      # the default `campus` preset, seed 0
+ipclab simulate --preset tiny --out /tmp/tiny --seed 3
+ipclab simulate --preset paper --out data/paper --labels --azimuth-step 0.166
+```
 
-    ipclab simulate --out data/campus                      # the default `campus` preset, seed 0
-    ipclab simulate --preset tiny --out /tmp/tiny --seed 3
-    ipclab simulate --preset paper --out data/paper --labels --azimuth-step 0.166
-
-Drives the presets' routes with the expert (:mod:`ipclab.sim.record`), writes SPEC section 9's folders, and
-resumes an interrupted run when started again with the same options. An output made with other options is
-only replaced with ``--overwrite``. Ends with the share of straight / left / right commands in each split
-(`ipclab.sim.record.command_distribution`).
+Drives the presets' routes with the expert ([ipclab.sim.record][]), writes the published layout's folders
+([Conventions: layout][conventions-layout]), and resumes an interrupted run when started again with the same
+options. An output made with other options is only replaced with ``--overwrite``. Ends with the share of
+straight / left / right commands in each split (`ipclab.sim.record.command_distribution`).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""``ipclab train``: train DeepIPCv2 with MGN on a dataset in the published layout (paper Sec. III-D)."""
+"""``ipclab train``: train DeepIPCv2 with MGN on a dataset in the published layout (paper Sec. III-C)."""
 
 from __future__ import annotations
 

@@ -3,13 +3,15 @@
 [`run_online`][ipclab.online.campaign.run_online] drives the
 [`online_routes`][ipclab.online.routes.online_routes] under each condition and run
 (6 x 3 x 3 = 54 drives by default, ``QUICK`` for a one-minute subset) and writes
-into its output folder::
+into its output folder:
 
-    online.yml          what was asked for: driver (checkpoint hash), seed, sensor settings, safety rule
-    drives/<route>_<condition><run>.json / .npz     each finished drive's numbers and frame log
-    summary.json        every drive and the per-condition table, byte-identical for the same settings
-    table5.md, .csv     the Table 5 analogue beside the paper's numbers
-    timing.json         wall-clock figures (frames per second), which naturally differ between runs
+```text
+online.yml          what was asked for: driver (checkpoint hash), seed, sensor settings, safety rule
+drives/<route>_<condition><run>.json / .npz     each finished drive's numbers and frame log
+summary.json        every drive and the per-condition table, byte-identical for the same settings
+table5.md, .csv     the Table 5 analogue beside the paper's numbers
+timing.json         wall-clock figures (frames per second), which naturally differ between runs
+```
 
 A killed run continues with the next unfinished drive; a folder written with other settings, or by other code
 (the manifest holds a fingerprint of the source of every module a drive depends on, ``ONLINE_CODE``), is

@@ -6,18 +6,19 @@ three traffic conditions.
 
 World and LiDAR:
 
-- :mod:`ipclab.sim.world`: :class:`World` (roads, lanes, ground, static objects; ``train_val`` and
-  ``test`` areas), with :mod:`ipclab.sim.roads` (lanes, intersections, :class:`Route`),
-  :mod:`ipclab.sim.scenery` (ground painting and placement) and :mod:`ipclab.sim.geometry` (labels,
-  materials, 2.5-D primitives).
-- :mod:`ipclab.sim.traffic`: :class:`Traffic` by condition (noon dense, evening medium, night sparse), the
-  actors of :mod:`ipclab.sim.actors`, and :func:`~ipclab.sim.traffic.path_obstacle` for the expert.
-- :mod:`ipclab.sim.lidar`: :class:`Lidar`, the HDL-32E cast per azimuth over the 2.5-D world.
+- [ipclab.sim.world][]: [World][ipclab.sim.world.World] (roads, lanes, ground, static objects; ``train_val``
+  and ``test`` areas), with [ipclab.sim.roads][] (lanes, intersections, [Route][ipclab.sim.roads.Route]),
+  [ipclab.sim.scenery][] (ground painting and placement) and [ipclab.sim.geometry][] (labels, materials, 2.5-D
+  primitives).
+- [ipclab.sim.traffic][]: [Traffic][ipclab.sim.traffic.Traffic] by condition (noon dense, evening medium,
+  night sparse), the actors of [ipclab.sim.actors][], and [path_obstacle][ipclab.sim.traffic.path_obstacle]
+  for the expert.
+- [ipclab.sim.lidar][]: [Lidar][ipclab.sim.lidar.Lidar], the HDL-32E cast per azimuth over the 2.5-D world.
 
-Sensors, expert, stepping and recording: :mod:`ipclab.sim.sensors`, :mod:`ipclab.sim.expert`,
-:mod:`ipclab.sim.env`, :mod:`ipclab.sim.presets`, :mod:`ipclab.sim.record`; recovery data (the recorder
-perturbs what the vehicle executes, the expert's correction is the label): :mod:`ipclab.sim.recovery`; staged
-encounters along a route for the online test: :mod:`ipclab.sim.situations`.
+Sensors, expert, stepping and recording: [ipclab.sim.sensors][], [ipclab.sim.expert][],
+[ipclab.sim.env][], [ipclab.sim.presets][], [ipclab.sim.record][]; recovery data (the recorder
+perturbs what the vehicle executes, the expert's correction is the label): [ipclab.sim.recovery][]; staged
+encounters along a route for the online test: [ipclab.sim.situations][].
 """
 
 from ipclab.sim.lidar import HDL32E_ELEVATIONS_DEG, Lidar, LidarConfig, LidarScan

@@ -1,9 +1,10 @@
-"""Road users of the simulated campus: shapes, labels and footprints (used by :mod:`ipclab.sim.traffic`).
+"""Road users of the simulated campus: shapes, labels and footprints (used by [ipclab.sim.traffic][]).
 
-An :class:`Actor` is a car, truck, person, bicyclist or parked bicycle with a pose, a speed and the track it
-moves along. For the LiDAR a car is a body box up to 0.95 m with a glass cabin on top, a truck a cab and a
-cargo box, a person a cylinder, a bicycle or bicyclist a box. The raw label switches to SemanticKITTI's moving
-class (252 car, 258 truck, 254 person, 253 bicyclist) while the actor moves faster than :data:`MOVING_SPEED`.
+An [Actor][ipclab.sim.actors.Actor] is a car, truck, person, bicyclist or parked bicycle with a pose, a speed
+and the track it moves along. For the LiDAR a car is a body box up to 0.95 m with a glass cabin on top, a
+truck a cab and a cargo box, a person a cylinder, a bicycle or bicyclist a box. The raw label switches to
+SemanticKITTI's moving class (252 car, 258 truck, 254 person, 253 bicyclist) while the actor moves faster than
+``MOVING_SPEED``.
 """
 
 from __future__ import annotations

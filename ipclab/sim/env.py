@@ -1,14 +1,14 @@
 """A stepping interface to the simulated campus: ``reset(route, condition, seed)``, then ``step(st, th)``.
 
 One step is one frame of the data set (4 Hz, paper Section III-B). Within it the joystick command is held
-while the WHILL (:func:`ipclab.vehicle.step`, the only vehicle model), the IMU, the heading EKF and the
-odometry run at :data:`ipclab.sim.sensors.IMU_RATE`; at the end of the frame the traffic moves, the LiDAR
-scans and the GNSS fixes. The :class:`Observation` holds what the vehicle's sensors report (the inputs of
-DeepIPCv2: scan, GNSS, EKF heading, wheel speeds) and what only a simulator knows (true pose, labels,
-collision and off-road flags).
+while the WHILL ([ipclab.vehicle.step][], the only vehicle model), the IMU, the heading EKF and the
+odometry run at ``ipclab.sim.sensors.IMU_RATE``; at the end of the frame the traffic moves, the LiDAR
+scans and the GNSS fixes. The [Observation][ipclab.sim.env.Observation] holds what the vehicle's sensors
+report (the inputs of DeepIPCv2: scan, GNSS, EKF heading, wheel speeds) and what only a simulator knows (true
+pose, labels, collision and off-road flags).
 
-The recorder (:mod:`ipclab.sim.record`) drives it with :class:`ipclab.sim.expert.Expert`; a closed-loop test
-drives it with a trained model (:class:`ipclab.policy.DrivingAgent`) through the same two calls.
+The recorder ([ipclab.sim.record][]) drives it with [ipclab.sim.expert.Expert][]; a closed-loop test
+drives it with a trained model ([ipclab.policy.DrivingAgent][]) through the same two calls.
 """
 
 from __future__ import annotations
@@ -48,7 +48,7 @@ class Observation:
     Attributes
     ----------
     frame : int
-        Frame index since :meth:`CampusEnv.reset` (0 = the reset observation).
+        Frame index since [CampusEnv.reset][ipclab.sim.env.CampusEnv.reset] (0 = the reset observation).
     time : float
         Seconds since the start [s].
     points : ndarray, shape (N, 4), float32
@@ -68,7 +68,7 @@ class Observation:
     off_road : bool
         A corner of the footprint is on ground other than road.
     done : bool
-        Within :data:`FINISH_DISTANCE` of the route's end.
+        Within ``FINISH_DISTANCE`` of the route's end.
     progress : float
         Arc length of the route at the vehicle [m].
     lateral_offset : float
@@ -124,7 +124,7 @@ class CampusEnv:
         Seed of the world when ``world`` is an area name.
     lidar_config : LidarConfig, optional
     gnss_mode : str
-        Key of :data:`ipclab.sim.sensors.GNSS_MODES`.
+        Key of ``ipclab.sim.sensors.GNSS_MODES``.
     params : WhillC2
     scan : bool
         Cast LiDAR scans (False skips them: an empty cloud, for fast driving tests).
@@ -339,9 +339,9 @@ def drive_expert(env: CampusEnv, route, condition: str = "noon", seed: int | np.
                  max_frames: int | None = None) -> Iterator[tuple[Observation, ExpertAction]]:
     """Drive ``route`` with the expert, yielding each frame's observation and the joystick output for it.
 
-    The expert reads the route only as GNSS points (:func:`ipclab.sim.expert.plan_path`). Streams: the
+    The expert reads the route only as GNSS points ([ipclab.sim.expert.plan_path][]). Streams: the
     environment and the expert each get a child of ``seed``. Stops after the frame that reaches the end, after
-    ``max_frames``, or after :data:`FRAME_LIMIT_FACTOR` times the frames the route takes at cruise speed.
+    ``max_frames``, or after ``FRAME_LIMIT_FACTOR`` times the frames the route takes at cruise speed.
 
     Yields
     ------

@@ -4,9 +4,10 @@ The paper's expert is a person with a joystick who follows GNSS route points 12 
 keeps to the left lane (Japan), turns at intersections and waits for pedestrians and cars. This one does the
 same with textbook parts:
 
-1. :func:`plan_path` recovers the lane-level path from the route points alone: each stretch of the
-   piecewise-linear route is matched to the lane it runs along (close and parallel), and consecutive lanes
-   are joined by the world's intersection connectors, so the expert knows the route only as the model does.
+1. [plan_path][ipclab.sim.expert.plan_path] recovers the lane-level path from the route points alone: each
+   stretch of the piecewise-linear route is matched to the lane it runs along (close and parallel), and
+   consecutive lanes are joined by the world's intersection connectors, so the expert knows the route only as
+   the model does.
 2. Lateral control is pure pursuit (Coulter, CMU-RI-TR-92-01, 1992): aim at the path point a lookahead
    L_d ahead; the arc through it has curvature kappa = 2 x_left / L_d^2, commanded as the yaw rate
    omega = v* kappa, i.e. steering = omega / max_yaw_rate (the WHILL's joystick x axis is a turn rate).
@@ -107,7 +108,7 @@ class ExpertAction:
     target : ndarray, shape (2,)
         The pure-pursuit aim point in the ego frame (x right, y forward) [m].
     obstacle : object or None
-        The :class:`ipclab.sim.traffic.PathObstacle` it is slowing for, if any.
+        The [ipclab.sim.traffic.PathObstacle][] it is slowing for, if any.
     progress : float
         Arc length of the path at the vehicle [m].
     """
@@ -147,7 +148,7 @@ def plan_path(world, lat: np.ndarray, lon: np.ndarray) -> np.ndarray:
     Returns
     -------
     ndarray, shape (K, 2)
-        Path in the world frame [m], points :data:`ipclab.sim.roads.PATH_SPACING` apart, from the lane point
+        Path in the world frame [m], points ``ipclab.sim.roads.PATH_SPACING`` apart, from the lane point
         nearest the first route point to the one nearest the last.
 
     Raises
@@ -216,7 +217,8 @@ class Expert:
     Parameters
     ----------
     path : ndarray, shape (K, 2)
-        Lane-centre path in the world frame [m] (:func:`plan_path`, or a route's ``xy``).
+        Lane-centre path in the world frame [m] ([plan_path][ipclab.sim.expert.plan_path], or a route's
+        ``xy``).
     params : WhillC2
     config : ExpertConfig, optional
     seed : int or numpy.random.SeedSequence
@@ -240,7 +242,7 @@ class Expert:
 
     @classmethod
     def from_gnss(cls, world, lat: np.ndarray, lon: np.ndarray, **kwargs) -> Expert:
-        """An expert for route points [deg] of ``world`` (:func:`plan_path`)."""
+        """An expert for route points [deg] of ``world`` ([plan_path][ipclab.sim.expert.plan_path])."""
         return cls(plan_path(world, lat, lon), **kwargs)
 
     @property

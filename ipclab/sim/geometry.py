@@ -2,12 +2,13 @@
 
 Everything the LiDAR can hit above the ground is a vertical prism over a 2-D footprint (an oriented box, a
 segment = a box of zero width, or a circle) spanning a height interval [z0, z1]. This is the representation
-that lets :mod:`ipclab.sim.lidar` cast all 32 HDL-32E beams of one azimuth at once (SPEC section 5): the 2-D
-ray gives where the footprint is entered and left, the height interval says which beams hit it.
+that lets [ipclab.sim.lidar][] cast all 32 HDL-32E beams of one azimuth at once
+([Conventions: sensors][conventions-sensors]): the 2-D ray gives where the footprint is entered and left, the
+height interval says which beams hit it.
 
-Each surface carries its SemanticKITTI raw label (SPEC section 4) and a :class:`Material` with a colour (for
-a camera added later), a LiDAR reflectivity at 905 nm and a porosity (chance that a beam passes through
-foliage or a mesh fence).
+Each surface carries its SemanticKITTI raw label ([Conventions: classes][conventions-classes]) and a
+[Material][ipclab.sim.geometry.Material] with a colour (for a camera added later), a LiDAR reflectivity at
+905 nm and a porosity (chance that a beam passes through foliage or a mesh fence).
 """
 
 from __future__ import annotations
@@ -16,7 +17,8 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-# SemanticKITTI raw label ids (SPEC section 4); the "moving-*" ids are SemanticKITTI's moving classes.
+# SemanticKITTI raw label ids (docs: Conventions, learning classes); the "moving-*" ids are SemanticKITTI's
+# moving classes.
 LABELS: dict[str, int] = {
     "unlabeled": 0, "car": 10, "bicycle": 11, "truck": 18, "person": 30, "bicyclist": 31, "road": 40,
     "parking": 44, "sidewalk": 48, "other-ground": 49, "building": 50, "fence": 51, "vegetation": 70,

@@ -1,4 +1,5 @@
-"""A Velodyne HDL-32E model over the 2.5-D campus (SPEC section 5; the paper's LiDAR, Table 1).
+"""A Velodyne HDL-32E model over the 2.5-D campus (the paper's LiDAR, Table 2;
+[Conventions: sensors][conventions-sensors]).
 
 How a scan is cast: everything above the ground is a vertical prism (box, segment or cylinder over a 2-D
 footprint, with a height interval [z0, z1]). For one azimuth the horizontal ray enters a footprint at
@@ -26,7 +27,7 @@ import numpy as np
 from ipclab.projection import HDL32E_ELEVATIONS_DEG as _HDL32E_ELEVATIONS_DEG
 from ipclab.sim.geometry import CYLINDER, MATERIAL_LABEL, MATERIAL_POROSITY, MATERIAL_REFLECTIVITY, Primitives
 
-# Elevations of the 32 lasers in firing order [deg] (SPEC section 5); one home: ipclab.projection.
+# Elevations of the 32 lasers in firing order [deg] (docs: Conventions, sensors); one home: ipclab.projection.
 HDL32E_ELEVATIONS_DEG = np.asarray(_HDL32E_ELEVATIONS_DEG)
 REAL_AZIMUTH_STEP_DEG = 0.166  # [deg] the real sensor at 10 Hz: about 69,400 points a revolution
 # condition -> (range-noise factor, detection-range factor): solar background raising the noise floor
@@ -299,7 +300,7 @@ def _ray_footprint(sa, ca, cx, cy, ux, uy, hl, hw, is_cyl):
 
 
 def _raw_to_class(labels: np.ndarray) -> np.ndarray:
-    """Learning classes via :func:`ipclab.io.raw_to_class` (SPEC section 4)."""
+    """Learning classes via [ipclab.io.raw_to_class][] ([Conventions: classes][conventions-classes])."""
     from ipclab.io import raw_to_class
 
     return np.asarray(raw_to_class(labels), dtype=np.int64)

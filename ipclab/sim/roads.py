@@ -1,13 +1,13 @@
 """The campus road network: intersections, roads, left-hand lanes and routes along them.
 
-Roads are two-lane (one lane per direction) with :data:`ROAD_HALF_WIDTH`; Japan drives on the left, so each
-lane centreline runs :data:`LANE_OFFSET` to the left of the road centreline. Lanes stop :data:`TRIM` metres
+Roads are two-lane (one lane per direction) with ``ROAD_HALF_WIDTH``; Japan drives on the left, so each
+lane centreline runs ``LANE_OFFSET`` to the left of the road centreline. Lanes stop ``TRIM`` metres
 before an intersection centre; crossing an intersection follows a cubic Bezier connector from the end of the
 incoming lane to the start of the outgoing one (a tight curve for a left turn, a wide one across the opposite
 lane for a right turn, as in left-hand traffic).
 
-A :class:`Route` is the lane-centre polyline the expert drives; its GNSS route points are 12 m apart
-(SPEC section 3) via :func:`ipclab.geo.route_from_polyline`.
+A [Route][ipclab.sim.roads.Route] is the lane-centre polyline the expert drives; its GNSS route points are
+12 m apart (paper Sec. III-B) via [ipclab.geo.route_from_polyline][].
 """
 
 from __future__ import annotations
@@ -35,7 +35,7 @@ def _wrap(a: np.ndarray | float) -> np.ndarray | float:
 
 def build_network(area, rng: np.random.Generator
                   ) -> tuple[np.ndarray, list[tuple[int, int]], list[np.ndarray]]:
-    """Intersections, roads and road centrelines of an :class:`~ipclab.sim.world.Area`.
+    """Intersections, roads and road centrelines of an [Area][ipclab.sim.world.Area].
 
     Returns
     -------
@@ -212,7 +212,7 @@ class Route:
 
     def route_points(self, spacing: float = 12.0) -> np.ndarray:
         """(M, 2) route points every ``spacing`` m of arc length, plus the end point
-        (:func:`ipclab.geo.resample_polyline`)."""
+        ([ipclab.geo.resample_polyline][])."""
         from ipclab.geo import resample_polyline
 
         return resample_polyline(self.xy, spacing)

@@ -1,4 +1,4 @@
-"""Ground painting and object placement for the campus of :mod:`ipclab.sim.world`.
+"""Ground painting and object placement for the campus of [ipclab.sim.world][].
 
 The ground is a raster of material indices (0.1 m cells by default): lawn everywhere, then parking lots,
 sidewalks, roads with a dashed centre line, edge lines and zebra crossings. Objects are placed by rejection:

@@ -1,19 +1,22 @@
 """The simulated vehicle's own sensors: GNSS, wheel encoders, 9-axis IMU with heading EKF, and odometry.
 
-The paper (Section III-B, Table 1) records, at 4 Hz, a u-blox ZED-F9P GNSS fix, a WitMotion HWT905 9-axis IMU
+The paper (Section III-B, Table 2) records, at 4 Hz, a u-blox ZED-F9P GNSS fix, a WitMotion HWT905 9-axis IMU
 (its EKF heading is the ``wit_EKF_rpy`` of the data set and the theta_ro of Eq. 12), the WHILL's two wheel
 speeds, and the WHILL's "built-in IMU-based odometry", whose future poses are the waypoint ground truth
-(SPEC section 9). This module models each of them from the true vehicle state of :mod:`ipclab.vehicle`:
+(paper Sec. III-B; [Conventions: layout][conventions-layout]). This module models each of them from the true
+vehicle state of [ipclab.vehicle][]:
 
-- :class:`GnssReceiver`: fixes with a time-correlated (first-order Gauss-Markov) error plus white jitter, at
-  the accuracy of the ZED-F9P's datasheet for the chosen correction mode (:data:`GNSS_MODES`);
-- :class:`WheelEncoders`: each wheel's speed as the motor controller reports it (scale error, ripple noise,
-  quantised to the reported resolution);
-- :class:`WheelImuOdometry`: speed from the encoders, yaw from the gyroscope zeroed at standstill, integrated
-  into ``whill_local_position_xyz`` / ``whill_local_orientation_rpy`` (frames in :mod:`ipclab.layout`), so it
-  drifts the way dead reckoning does: in distance with the wheel scale error, sideways with the gyro bias;
-- :class:`SensorSuite`: all of them together with :class:`ipclab.imu.Imu9Axis` and
-  :class:`ipclab.ekf.HeadingEKF`, seeded from one :class:`numpy.random.SeedSequence`.
+- [GnssReceiver][ipclab.sim.sensors.GnssReceiver]: fixes with a time-correlated (first-order Gauss-Markov)
+  error plus white jitter, at the accuracy of the ZED-F9P's datasheet for the chosen correction mode
+  (``GNSS_MODES``);
+- [WheelEncoders][ipclab.sim.sensors.WheelEncoders]: each wheel's speed as the motor controller reports it
+  (scale error, ripple noise, quantised to the reported resolution);
+- [WheelImuOdometry][ipclab.sim.sensors.WheelImuOdometry]: speed from the encoders, yaw from the gyroscope
+  zeroed at standstill, integrated into ``whill_local_position_xyz`` / ``whill_local_orientation_rpy`` (frames
+  in [ipclab.layout][]), so it drifts the way dead reckoning does: in distance with the wheel scale error,
+  sideways with the gyro bias;
+- [SensorSuite][ipclab.sim.sensors.SensorSuite]: all of them together with [ipclab.imu.Imu9Axis][] and
+  [ipclab.ekf.HeadingEKF][], seeded from one ``numpy.random.SeedSequence``.
 """
 
 from __future__ import annotations
@@ -93,7 +96,7 @@ class GnssFix:
     Attributes
     ----------
     latitude, longitude : float
-        Reported position [deg], rounded to :data:`GNSS_DECIMALS` decimals.
+        Reported position [deg], rounded to ``GNSS_DECIMALS`` decimals.
     error : ndarray, shape (2,)
         The error that was added, east and north [m] (known only in simulation).
     fix_type : str
@@ -119,10 +122,11 @@ class GnssReceiver:
     Parameters
     ----------
     to_gnss : callable (x, y) -> (lat, lon)
-        The world's east/north [m] to latitude/longitude [deg] conversion (:meth:`World.to_gnss`).
+        The world's east/north [m] to latitude/longitude [deg] conversion
+        ([World.to_gnss][ipclab.sim.world.World.to_gnss]).
     rng : numpy.random.Generator
     mode : str
-        A key of :data:`GNSS_MODES`.
+        A key of ``GNSS_MODES``.
     """
 
     def __init__(self, to_gnss, rng: np.random.Generator, mode: str = DEFAULT_GNSS_MODE) -> None:
@@ -201,7 +205,7 @@ class WheelEncoders:
 class WheelImuOdometry:
     """Dead reckoning: encoder speed along the gyro-integrated yaw (the WHILL's "IMU-based odometry").
 
-    Frame (:mod:`ipclab.layout`): origin at the first pose, x forward, y left, yaw counter-clockwise from x.
+    Frame ([ipclab.layout][]): origin at the first pose, x forward, y left, yaw counter-clockwise from x.
     Each update integrates v = r (w_l + w_r) / 2 from the encoders along the mid-step yaw, with the yaw
     advanced by (gyro_z - zero) dt, where ``zero`` is the gyro's mean during the standstill before the start.
 
@@ -243,7 +247,7 @@ def world_to_odometry(xy: np.ndarray, heading: np.ndarray, start_xy: np.ndarray,
                       ) -> tuple[np.ndarray, np.ndarray]:
     """True poses in the odometry frame of a recording (what a drift-free odometry would report).
 
-    Odometry frame (:mod:`ipclab.layout`): origin at the start, x along the start's forward vector
+    Odometry frame ([ipclab.layout][]): origin at the start, x along the start's forward vector
     (-sin h0, cos h0), y along its left vector (-cos h0, -sin h0), yaw = heading - h0.
 
     Parameters
@@ -305,7 +309,7 @@ def steel_field(position: np.ndarray, steel_xy: np.ndarray, moment: float = STEE
     """Disturbance field [uT, ENU] at ``position`` (3,) [m] of parked vehicles at ``steel_xy`` (K, 2) [m].
 
     Each is soft steel magnetised along the Earth's field, a point dipole of ``moment`` A m^2 at
-    :data:`STEEL_HEIGHT` (:class:`ipclab.imu.DipoleAnomaly`): B = mu0/(4 pi) (3 (m.u) u - m) / r^3, summed.
+    ``STEEL_HEIGHT`` ([ipclab.imu.DipoleAnomaly][]): B = mu0/(4 pi) (3 (m.u) u - m) / r^3, summed.
     Passing a car at 1.5 m (2 m) bends the heading the magnetometer sees by about 17 (6) degrees.
     """
     if len(steel_xy) == 0:
@@ -323,17 +327,18 @@ def steel_field(position: np.ndarray, steel_xy: np.ndarray, moment: float = STEE
 class SensorSuite:
     """All the vehicle's sensors, driven by the true state at the IMU rate.
 
-    Call :meth:`start` once at standstill, then per 4 Hz frame :meth:`imu_step` for every IMU period and
-    :meth:`frame` at the end of the frame.
+    Call [start][ipclab.sim.sensors.SensorSuite.start] once at standstill, then per 4 Hz frame
+    [imu_step][ipclab.sim.sensors.SensorSuite.imu_step] for every IMU period and
+    [frame][ipclab.sim.sensors.SensorSuite.frame] at the end of the frame.
 
     Parameters
     ----------
     to_gnss : callable (x, y) -> (lat, lon)
-        East/north [m] to degrees (the world's :meth:`to_gnss`).
+        East/north [m] to degrees (the world's [to_gnss][ipclab.sim.world.World.to_gnss]).
     seed : numpy.random.SeedSequence or int
         Every noise stream is spawned from it (GNSS, encoders, IMU, magnetometer calibration).
     gnss_mode : str
-        Key of :data:`GNSS_MODES`.
+        Key of ``GNSS_MODES``.
     imu_config : ImuConfig, optional
     encoder_config : EncoderConfig, optional
     params : WhillC2
@@ -362,10 +367,11 @@ class SensorSuite:
 
     @staticmethod
     def _calibrate_magnetometer(config: ImuConfig, rng: np.random.Generator):
-        """Hard/soft-iron calibration from a tumble of the IMU on the vehicle (:func:`fit_ellipsoid`).
+        """Hard/soft-iron calibration from a tumble of the IMU on the vehicle
+        ([fit_ellipsoid][ipclab.imu.fit_ellipsoid]).
 
         Done once, away from steel, so it is good to the magnetometer noise; by the recording the hard iron
-        has moved by :data:`HARD_IRON_DRIFT`, which the EKF cannot see.
+        has moved by ``HARD_IRON_DRIFT``, which the EKF cannot see.
         """
         n = MAG_CALIBRATION_READINGS
         heading = rng.uniform(-math.pi, math.pi, n)
@@ -375,7 +381,7 @@ class SensorSuite:
         return fit_ellipsoid(tumble.magnetometer(heading, roll, pitch))
 
     def start(self, state: VehicleState, steel_xy: np.ndarray | None = None) -> None:
-        """Stand still for :data:`STANDSTILL_TIME`: zero the odometry gyro and let the EKF settle.
+        """Stand still for ``STANDSTILL_TIME``: zero the odometry gyro and let the EKF settle.
 
         Parameters
         ----------

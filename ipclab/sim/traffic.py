@@ -1,7 +1,7 @@
 """Traffic of the simulated campus: what changes between the paper's noon, evening and night recordings.
 
 LiDAR does not care about light, so the conditions differ by traffic (paper Section III-B; its model did best
-at night, with the fewest road users): :data:`DENSITY` sets how many cars, pedestrians and bicyclists move
+at night, with the fewest road users): ``DENSITY`` sets how many cars, pedestrians and bicyclists move
 and how full the parking lots and bicycle racks are, dense at noon, medium in the evening, sparse at night.
 
 Behaviour, kept simple and safe for the ego vehicle (the WHILL):
@@ -11,11 +11,11 @@ Behaviour, kept simple and safe for the ego vehicle (the WHILL):
   move into the ego's clearance circle, so a collision can only be the ego's own doing.
 - Pedestrians and bicyclists go back and forth along sidewalks (Japanese bicyclists ride there too).
 - Crossing pedestrians wait beside a zebra crossing and start across only while the ego is more than
-  :data:`CROSS_CLEARANCE` away; once on the road they keep walking, so the ego has to wait for them. Half of
-  them (:data:`CROSS_EAGER`) step out as soon as the ego comes within :data:`CROSS_EAGER_RANGE`, as people
+  ``CROSS_CLEARANCE`` away; once on the road they keep walking, so the ego has to wait for them. Half of
+  them (``CROSS_EAGER``) step out as soon as the ego comes within ``CROSS_EAGER_RANGE``, as people
   do at a zebra crossing where they have the right of way: that is when the expert has to stop.
 
-Shapes and labels of the actors live in :mod:`ipclab.sim.actors` (moving labels while they move).
+Shapes and labels of the actors live in [ipclab.sim.actors][] (moving labels while they move).
 """
 
 from __future__ import annotations
@@ -68,7 +68,8 @@ __all__ = ["DENSITY", "MOVING_SPEED", "SHAPES", "Actor", "PathObstacle", "Traffi
 
 
 class Traffic:
-    """All actors of one recording. ``Traffic(world, "noon", seed, ego=pose)``; then :meth:`step` at 4 Hz."""
+    """All actors of one recording. ``Traffic(world, "noon", seed, ego=pose)``; then
+    [step][ipclab.sim.traffic.Traffic.step] at 4 Hz."""
 
     def __init__(self, world, condition: str = "noon", seed: int = 0, ego=None):
         group = condition.rstrip("0123456789")
@@ -353,8 +354,8 @@ def path_obstacle(world, traffic: Traffic | None, path: np.ndarray, half_width: 
 
     Counted: static objects whose bottom is below ``height`` m, parked actors, and moving actors where they
     are now and where they will be after 0.5, 1, ..., ``horizon`` s moving along their own tracks
-    (:meth:`Traffic.predict`). Actors behind the start of the path (more than 0.5 m back along its initial
-    direction) are ignored: they follow the ego, they are not in its way.
+    ([Traffic.predict][ipclab.sim.traffic.Traffic.predict]). Actors behind the start of the path (more than
+    0.5 m back along its initial direction) are ignored: they follow the ego, they are not in its way.
 
     Returns
     -------

@@ -3,12 +3,12 @@
 The campus is a jittered grid of two-lane roads (some edges removed, some bent into gentle curves) with
 sidewalks, parking lots, lawns, buildings, fences, hedges, trees (trunk and crown), street lights and traffic
 signs, in an east/north metre frame whose origin is the area's GNSS origin. Two areas exist, as in the paper:
-``train_val`` at :data:`ipclab.geo.CAMPUS_ORIGIN` and a separate ``test`` area about 1.2 km south-east with
+``train_val`` at ``ipclab.geo.CAMPUS_ORIGIN`` and a separate ``test`` area about 1.2 km south-east with
 another layout. The ground is the plane z = 0, painted into a raster of materials (road 40, parking 44,
-sidewalk 48, terrain 72); everything above it is a :class:`~ipclab.sim.geometry.Primitives` set.
+sidewalk 48, terrain 72); everything above it is a [Primitives][ipclab.sim.geometry.Primitives] set.
 
 Japan drives on the left: every road has one lane per direction and each lane's centreline runs
-:data:`LANE_OFFSET` to the left of the road centreline. Routes (:class:`~ipclab.sim.roads.Route`) follow lane
+``LANE_OFFSET`` to the left of the road centreline. Routes ([Route][ipclab.sim.roads.Route]) follow lane
 centrelines and turn at intersections on Bezier connectors.
 
 Same area, seed and config give the same world (``World.generate`` caches it, so treat it as read-only).
@@ -100,7 +100,7 @@ class WorldConfig:
 
 
 class World:
-    """The static campus. Build with :meth:`World.generate`.
+    """The static campus. Build with [World.generate][ipclab.sim.world.World.generate].
 
     Attributes
     ----------
@@ -148,7 +148,7 @@ class World:
         """A hand-built world: the given primitives over a uniform ground of one material, no roads.
 
         For experiments and tests ("a wall 10 m ahead"): ``ground`` is a material name of
-        :data:`~ipclab.sim.geometry.MATERIALS`, ``extent`` the half size of the ground square [m].
+        ``ipclab.sim.geometry.MATERIALS``, ``extent`` the half size of the ground square [m].
         """
         if ground not in MATERIAL_INDEX:
             raise ValueError(f"ground must be a material name such as 'asphalt', got {ground!r}")
@@ -198,14 +198,14 @@ class World:
         return bool(np.any(near.overlaps_rectangle(x, y, heading, length, width)))
 
     def to_gnss(self, x: np.ndarray, y: np.ndarray, method: str = "wgs84") -> tuple[np.ndarray, np.ndarray]:
-        """World east/north [m] to (lat, lon) degrees (:func:`ipclab.geo.local_to_gnss`, heading 0)."""
+        """World east/north [m] to (lat, lon) degrees ([ipclab.geo.local_to_gnss][], heading 0)."""
         from ipclab.geo import local_to_gnss
 
         return local_to_gnss(x, y, self.origin[0], self.origin[1], 0.0, method=method)
 
     def from_gnss(self, lat: np.ndarray, lon: np.ndarray,
                   method: str = "wgs84") -> tuple[np.ndarray, np.ndarray]:
-        """(lat, lon) degrees to world east/north [m] (:func:`ipclab.geo.gnss_to_local`, heading 0)."""
+        """(lat, lon) degrees to world east/north [m] ([ipclab.geo.gnss_to_local][], heading 0)."""
         from ipclab.geo import gnss_to_local
 
         return gnss_to_local(lat, lon, self.origin[0], self.origin[1], 0.0, method=method)
@@ -213,7 +213,7 @@ class World:
     # -- routes --------------------------------------------------------------------------------------------
     def random_route(self, length: float, rng: np.random.Generator, name: str = "route") -> Route:
         """One route of ``length`` m along lane centrelines from a random start
-        (:func:`ipclab.sim.roads.random_route`)."""
+        ([ipclab.sim.roads.random_route][])."""
         return random_route(self.lanes, length, rng, name=name, origin=self.origin)
 
     def make_routes(self, count: int, length: float, seed: int = 0, min_turns: int = 1) -> list[Route]:
@@ -272,7 +272,7 @@ class World:
         """``count`` routes of ``length`` m whose left and right turns balance over the set.
 
         Draws ``count * candidates`` routes with [make_routes][ipclab.sim.world.World.make_routes] (random
-        walks that turn with the grid's :data:`~ipclab.sim.roads.TURN_WEIGHTS`), then picks greedily: each
+        walks that turn with the grid's ``ipclab.sim.roads.TURN_WEIGHTS``), then picks greedily: each
         pick is the candidate that leaves the set's left and right counts closest, then one starting on a
         lane not used yet, then one with both kinds of turn, then the first drawn. Deterministic in ``seed``;
         the picks are renamed ``route00``, ``route01``, ... in pick order, so every prefix of the set is
