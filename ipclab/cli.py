@@ -79,6 +79,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not getattr(args, "func", None):
         parser.print_help()
         return 0
+    if hasattr(args, "quiet") and not sys.stderr.isatty():
+        # A bar redraws its line with carriage returns: on a terminal that animates, in a captured log it
+        # leaves hundreds of half lines. Off a terminal the commands print their plain summary lines only.
+        args.quiet = True
 
     def one_line(message, category, filename, lineno, file=None, line=None) -> None:
         print(f"ipclab {args.command}: warning: {message}".splitlines()[0], file=sys.stderr)

@@ -143,3 +143,12 @@ def test_check_meta_reports_each_published_key():
         "meta key 'wit_EKF_rpy' must be a list of 3 numbers, got [0.0, 0.0]",
         "meta key 'whill_throttle' must be numeric, got 'full'",
     ]
+
+
+def test_progress_bars_leave_no_carriage_returns_in_a_captured_log(dataset, capsys):
+    # capsys is not a terminal: the bar that redraws with "\r" on a terminal stays off, the summary stays.
+    root, _ = dataset
+    assert cli.main(["check-dataset", str(root)]) == 0
+    captured = capsys.readouterr()
+    assert "\r" not in captured.err and "\r" not in captured.out
+    assert "ok; 3 recordings" in captured.out
