@@ -1,0 +1,35 @@
+"""Content hashes: the code fingerprint that keeps stale online results from being reused."""
+
+from __future__ import annotations
+
+import hashlib
+
+from ipclab._hash import _code_only, sha256_file, source_fingerprint
+
+CODE = '''"""Module docstring."""
+LIMIT = 2.0  # metres
+
+
+def rule(x):
+    """Say what it does."""
+    return x > LIMIT
+'''
+
+
+def test_documentation_edits_keep_the_fingerprint():
+    edited = CODE.replace("Say what it does.", "Say it better,\n    over two lines.").replace("# metres", "")
+    assert _code_only(edited) == _code_only(CODE)
+    assert _code_only(CODE.replace('    """Say what it does."""\n', "")) == _code_only(CODE)
+
+
+def test_code_edits_change_the_fingerprint():
+    assert _code_only(CODE.replace("2.0", "2.5")) != _code_only(CODE)
+    assert _code_only(CODE.replace("x > LIMIT", "x >= LIMIT")) != _code_only(CODE)
+    assert source_fingerprint(("geo",)) != source_fingerprint(("pid",))
+    assert source_fingerprint(("geo", "pid")) == source_fingerprint(("geo", "pid"))
+
+
+def test_sha256_file_matches_hashlib(tmp_path):
+    path = tmp_path / "x.bin"
+    path.write_bytes(b"ipclab" * 100_000)
+    assert sha256_file(path) == hashlib.sha256(b"ipclab" * 100_000).hexdigest()
