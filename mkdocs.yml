@@ -93,7 +93,10 @@ nav:
           - ipclab.sim.situations: api/sim.situations.md
           - ipclab.sim.recovery: api/sim.recovery.md
           - ipclab.sim.env: api/sim.env.md
+          - ipclab.sim.recording: api/sim.recording.md
           - ipclab.sim.record: api/sim.record.md
+          - ipclab.sim.windows: api/sim.windows.md
+          - ipclab.sim.cut: api/sim.cut.md
           - ipclab.sim.presets: api/sim.presets.md
       - Network, training, evaluation:
           - ipclab.model: api/model.md
@@ -102,8 +105,15 @@ nav:
           - ipclab.dataset: api/dataset.md
           - ipclab.train: api/train.md
           - ipclab.metrics: api/metrics.md
+          - ipclab.variants: api/variants.md
           - ipclab.reproduce: api/reproduce.md
+          - ipclab.scratch: api/scratch.md
+          - ipclab.workers: api/workers.md
+          - ipclab.replay: api/replay.md
+          - ipclab.agreement: api/agreement.md
           - ipclab.report: api/report.md
+          - ipclab.report_tables: api/report_tables.md
+          - ipclab.report_figures: api/report_figures.md
       - The online test:
           - ipclab.online.safety: api/online.safety.md
           - ipclab.online.drivers: api/online.drivers.md

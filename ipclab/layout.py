@@ -49,6 +49,7 @@ META_KEYS = (
     "whill_LR_wheel_angular_velo",  # [w_l, w_r] rad/s
 )
 FRAME_DIGITS = 5  # frame names are zero-padded record indices: 00000, 00001, ...
+YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml's where PyYAML has it: 10x faster
 _FRAME_RE = re.compile(r"^\d+$")
 
 
@@ -278,7 +279,7 @@ def _read_yaml(path: str | Path):
     path = Path(path)
     try:
         with open(path) as f:
-            return yaml.safe_load(f)
+            return yaml.load(f, Loader=YAML_LOADER)
     except FileNotFoundError:
         raise
     except yaml.YAMLError as exc:

@@ -339,7 +339,8 @@ def test_hashing_the_bundled_split_is_cheap():
     start = time.perf_counter()
     fingerprint = reproduce.data_fingerprint(bundled, "test")
     seconds = time.perf_counter() - start
-    assert fingerprint["frames"] == 216 and fingerprint["files"] > 3 * 216
+    assert fingerprint["frames"] == sum(len(r.frames()) for r in list_recordings(bundled)) > 0
+    assert fingerprint["files"] > fingerprint["frames"]  # meta of every frame, scan and lidseg of most
     assert seconds < 10, f"hashing {fingerprint['files']} files took {seconds:.1f} s"
 
 

@@ -6,18 +6,27 @@
     ipclab reproduce --checkpoints runs/mine --data data/campus --out reports/mine
     ipclab reproduce --from-scratch                   # simulate campus, train five variants, evaluate
     ipclab reproduce --from-scratch --data /data/deepipcv2 --epochs 30 --device cuda   # the paper's data
+    ipclab reproduce --data data/campus --write-reference   # full split: the bundled split's reference
 
 Prints per condition the Table 3 and Table 4 analogues beside the paper's numbers, the orderings of the
-variants (here and in the paper), and the Table 1 parameter counts; writes the report folder (tables as
-markdown and CSV, figures, ``versions.json``, ``README.md``). ``--from-scratch`` resumes where it stopped.
+variants (here and in the paper), and the Table 1 parameter counts, with a caveat line under results that
+differ from the paper's; on the bundled split also how its numbers compare with the full simulated test
+split's (``checkpoints/full_test_reference.json``, [ipclab.agreement][]). Writes the report folder (tables
+as markdown and CSV, figures, ``versions.json``, ``README.md``). ``--from-scratch`` resumes where it
+stopped. Run without ``--checkpoints`` and ``--data`` outside the repository root, it says in one line
+which options point it at the bundled folders (exit code 2).
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import shlex
 import sys
 from pathlib import Path
+
+EVAL_THREADS = 1  # torch CPU threads of an evaluation without --threads (timings: data_samples/README.md)
+EVAL_JOBS = min(2, os.cpu_count() or 1)  # processes evaluating variants side by side without --jobs
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -48,7 +57,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--cache-dir", type=Path, help="projection cache folder (default <DATA>/.ipclab_cache)")
     p.add_argument("--recompute", action="store_true", help="ignore the cached evaluations in <OUT>/.cache")
     p.add_argument("--threads", type=int, metavar="N",
-                   help="torch CPU threads (default torch's; 1 is often faster on a busy machine)")
+                   help=f"torch CPU threads (default {EVAL_THREADS} when only evaluating: a lite network at "
+                   "batch 1 gains nothing from more, and a busy machine loses much; torch's own default with "
+                   "--from-scratch)")
+    p.add_argument("--jobs", type=int, default=EVAL_JOBS, metavar="N",
+                   help=f"processes evaluating variants side by side on the CPU, one torch thread each "
+                   f"(default {EVAL_JOBS}; the numbers are the same with any N)")
+    p.add_argument("--write-reference", action="store_true",
+                   help="also write the scores as the full-split reference of the checkpoints "
+                   "(<CHECKPOINTS>/full_test_reference.json) that the bundled split is compared with; "
+                   "--data must be a full test split such as data/campus")
     g = p.add_argument_group("--from-scratch", "simulate, train and evaluate; resumes an interrupted run")
     g.add_argument("--from-scratch", action="store_true", help="make data and checkpoints first")
     g.add_argument("--preset", default=r.SCRATCH_PRESET, choices=tuple(PRESETS),
@@ -80,6 +98,7 @@ def run(args: argparse.Namespace) -> int:
     # every option first: nothing is simulated, trained or scored with one of them wrong
     check_at_least(args.batch_size, 1, "--batch-size")
     check_at_least(args.threads, 1, "--threads")
+    check_at_least(args.jobs, 1, "--jobs")
     check_at_least(args.frames, 0, "--frames")
     check_at_least(args.epochs, 1, "--epochs")
     check_seed(args.seed)
@@ -90,23 +109,31 @@ def run(args: argparse.Namespace) -> int:
         r.variant_spec(name)
     if args.online and args.online_quick:
         raise ValueError("--online and --online-quick exclude each other: choose one")
-    if args.threads:
+    if args.write_reference and args.from_scratch:
+        raise ValueError("--write-reference evaluates existing checkpoints: run it without --from-scratch")
+    if not args.from_scratch and args.checkpoints is None and args.data is None:
+        r.check_defaults(r.DEFAULT_CHECKPOINTS, r.DEFAULT_DATA)  # run outside the repository root?
+    if args.threads or not args.from_scratch:
         import torch
 
-        torch.set_num_threads(args.threads)
+        torch.set_num_threads(args.threads or EVAL_THREADS)
     command = "ipclab " + shlex.join(sys.argv[1:]) if sys.argv[1:2] == ["reproduce"] else None
     common = dict(variants=args.variants, split=args.split, device=args.device, batch_size=args.batch_size,
                   gains=args.gains, cache_dir=args.cache_dir, recompute=args.recompute, frames=args.frames,
                   command=command, progress=not args.quiet,
                   online="full" if args.online else "quick" if args.online_quick else None,
-                  online_seed=args.online_seed)
+                  online_seed=args.online_seed, jobs=args.jobs)
     if args.from_scratch:
         repro = r.from_scratch(args.data or r.SCRATCH_DATA, args.checkpoints or r.SCRATCH_CHECKPOINTS,
                                args.out or r.SCRATCH_OUT, preset=args.preset, seed=args.seed,
                                epochs=args.epochs, network=args.network, **common)
     else:
         repro = r.reproduce(args.checkpoints or r.DEFAULT_CHECKPOINTS, args.data or r.DEFAULT_DATA,
-                            args.out or r.DEFAULT_OUT, **common)
+                            args.out or r.DEFAULT_OUT, write_reference=args.write_reference, **common)
     print(summary_text(repro), end="")
     print(f"\nreport: {repro.out_dir / 'README.md'} ({len(repro.files)} files)")
+    if args.write_reference:
+        from ipclab.agreement import REFERENCE_FILE
+
+        print(f"reference: {(args.checkpoints or r.DEFAULT_CHECKPOINTS) / REFERENCE_FILE}")
     return 0

@@ -9,25 +9,36 @@ separate test area whose routes are recorded three times per condition (``noon0.
 preset  train / val test routes frames   LiDAR   recovery use
 ======= =========== =========== ======== ======= ======== ==============================================
 tiny    1 / 1       1 (x1)      144      2.0 deg off      tests: a few seconds
-samples 0 / 0       1 (x3)      216      1.0 deg off      ``data_samples/campus_test`` (about 34 MB)
+samples 0 / 0       2 (x3)      582      1.0 deg (on)     ``data_samples/campus_test``: windows of campus
 campus  6 / 2       2 (x3)      ~29,500  1.0 deg on       the default: a laptop-sized set, about 4.6 GB
 c.-v1   8 / 4       6 (x3)      ~14,700  1.0 deg off      ``campus-v1``: the bundled checkpoints' data
 paper   8 / 4       6 (x3)      ~58,900  0.4 deg on       the paper's 19,781 / 9,695 / 29,123 samples, 23 GB
 ======= =========== =========== ======== ======= ======== ==============================================
 
 Routes: ``campus`` and ``paper`` drive routes as long as the paper's (about 250 m train-val, 163 m test, from
-`_paper_length`) chosen for a balanced mix of left and right turns
+``_paper_length``) chosen for a balanced mix of left and right turns
 ([make_balanced_routes][ipclab.sim.world.World.make_balanced_routes]); ``campus`` has fewer of them than
 ``paper`` so that it stays about twice the size of its earlier 60 m / 40 m version (12 / 6 routes, 14,721
 frames) and simulates in about 10 minutes. That earlier ``campus``, on which the bundled checkpoints were
 trained, is the preset ``campus-v1`` (the same routes and seeds; the expert's later fix for a mutual wait with
 a stopped car can change a recording where that wait happened).
 
+Windows: ``samples`` (``Preset.windows``, a [WindowConfig][ipclab.sim.windows.WindowConfig]) records
+exactly the ``campus`` preset's test recordings (the same routes, seeds and sensor settings: every file it
+writes is byte for byte a file of ``ipclab simulate --preset campus``'s test split, renamed) and keeps only
+windows of them ([ipclab.sim.windows][]): per condition a left and a right turn, an obstacle stop, an
+obstacle passed, and one straight run a recording, 74 scored frames, chosen so that the scored frames mix
+situations roughly as the whole split does. The 12 frames after a window that only supply its waypoint
+ground truth are written without a scan. That is 222 scored frames (582 in all) and 36.7 MB: small enough
+for git, and close enough to the full split that ``ipclab reproduce`` can say how far its numbers lie from
+the full split's ([ipclab.agreement][]). It has no train or val routes, so its recovery setting (campus's)
+only decides which meta keys are written.
+
 Recovery (``Preset.recovery``, a [RecoveryConfig][ipclab.sim.recovery.RecoveryConfig] or None): while the
 train and val routes are recorded the vehicle executes a perturbed command and the data set records the
 expert's correction ([ipclab.sim.recovery][]), so a cloned driver sees how to come back to its lane. The
 test routes are always driven clean: the offline test scores the model against the expert's own driving.
-``tiny`` and ``samples`` have none, and record exactly what they recorded before recovery existed.
+``tiny`` has none, and records exactly what it recorded before recovery existed.
 
 Sizes: a binary_compressed PCD barely compresses (LZF finds little to repeat in float coordinates), so a
 frame costs about 16 bytes a point plus 1 byte of lidseg: 160 kB at 1.0 deg (9,000 points), 390 kB at 0.4 deg
@@ -36,16 +47,17 @@ expert, writing), so ``campus`` takes about 10-13 minutes of CPU and ``paper`` a
 
 Route lengths of ``paper`` follow from the sample counts: a train-val recording holds 19,781 / 24 = 824 and
 9,695 / 12 = 808 frames, a test recording 29,123 / 54 = 539; at 4 Hz and 1.25 m/s that is about 258 m and
-168 m of route, less what the expert's start and stop, turns and waits add (`START_FRAMES`,
-`SLOWDOWN`, measured over the ``campus`` and ``paper`` routes).
+168 m of route, less what the expert's start and stop, turns and waits add (``START_FRAMES``,
+``SLOWDOWN``, measured over the ``campus`` and ``paper`` routes).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 
 from ipclab.sim.recovery import RecoveryConfig
+from ipclab.sim.windows import KINDS, WAYPOINT_HORIZON, WindowConfig
 from ipclab.vehicle import CRUISE_SPEED, DT
 
 FRAMES_PER_METRE = 1.0 / (CRUISE_SPEED * DT)  # [1/m] frames recorded per metre at cruise speed (3.2)
@@ -91,6 +103,9 @@ class Preset:
     recovery : RecoveryConfig or None
         Perturb the executed command while the train and val routes are recorded, recording the expert's
         correction ([ipclab.sim.recovery][]); None = clean driving. Test routes are always clean.
+    windows : WindowConfig or None
+        Keep only windows of each test recording ([ipclab.sim.windows][]), each written as its own
+        recording folder; None = every frame.
     """
 
     name: str
@@ -107,6 +122,7 @@ class Preset:
     first_turn_within: float | None = None
     balance_turns: bool = False
     recovery: RecoveryConfig | None = None
+    windows: WindowConfig | None = None
 
     def __post_init__(self) -> None:
         for name in ("train_routes", "val_routes", "test_routes", "test_repeats"):
@@ -127,6 +143,12 @@ class Preset:
                              f"got {type(self.recovery).__name__}")
         if self.balance_turns and self.first_turn_within is not None:
             raise ValueError("Preset.balance_turns and Preset.first_turn_within cannot be combined")
+        if self.windows is not None and not isinstance(self.windows, WindowConfig):
+            raise ValueError(f"Preset.windows must be a WindowConfig or None, "
+                             f"got {type(self.windows).__name__}")
+        if self.windows is not None and (self.train_routes or self.val_routes or self.max_frames is not None):
+            raise ValueError("Preset.windows cuts test recordings only: train_routes and val_routes must be "
+                             "0 and max_frames None")
 
     @property
     def train_val_routes(self) -> int:
@@ -138,8 +160,26 @@ class Preset:
         return {"train_routes": 3 * self.train_routes, "val_routes": 3 * self.val_routes,
                 "test_routes": 3 * self.test_repeats * self.test_routes}
 
+    def window_frames(self) -> tuple[int, int]:
+        """Scored frames and future-pose frames of the windows of a windowed preset (0, 0 without windows).
+
+        Per condition: one window of each kind but ``straight`` (left, right, stop, obstacle) and one
+        straight window per recording; a condition may lack a kind its recordings do not hold.
+        """
+        w = self.windows
+        if w is None:
+            return 0, 0
+        per_recording = self.test_routes * self.test_repeats
+        kinds = {"left": w.turn_frames, "right": w.turn_frames, "stop": w.stop_frames,
+                 "obstacle": w.obstacle_frames}
+        scored = 3 * (sum(kinds[k] for k in KINDS if k != "straight") + per_recording * w.straight_frames)
+        windows = 3 * (len(KINDS) - 1 + per_recording)
+        return scored, windows * WAYPOINT_HORIZON
+
     def estimated_frames(self) -> dict[str, int]:
-        """Expected frames per split (route length, cruise speed, `SLOWDOWN`, `START_FRAMES`)."""
+        """Expected frames per split (route length, cruise speed, ``SLOWDOWN``, ``START_FRAMES``; windows)."""
+        if self.windows is not None:
+            return {"train_routes": 0, "val_routes": 0, "test_routes": sum(self.window_frames())}
         out = {}
         for split, n in self.recordings().items():
             length = self.test_route_length if split == "test_routes" else self.route_length
@@ -150,19 +190,23 @@ class Preset:
         return out
 
     def estimated_bytes(self) -> int:
-        """Expected size on disk [bytes], from `estimated_frames` and the measured sizes above."""
+        """Expected size [bytes] from [estimated_frames][ipclab.sim.presets.Preset.estimated_frames] and the
+        measured sizes above (a windowed preset's future-pose frames: meta only)."""
         per_point = BYTES_PER_POINT + (LABEL_BYTES_PER_POINT if self.labels else 0)
         per_frame = per_point * POINTS_PER_DEGREE / self.azimuth_step_deg + META_BYTES
+        if self.windows is not None:
+            scored, future = self.window_frames()
+            return int(scored * per_frame + future * (per_frame if self.windows.future_scans else META_BYTES))
         return int(sum(self.estimated_frames().values()) * per_frame)
 
     def to_dict(self) -> dict:
         """Plain mapping of every field, tuples as lists (written to the data set's manifest).
 
-        ``balance_turns`` and ``recovery`` are left out while they are off, so the manifest of a preset
-        without them reads as it did before they existed.
+        ``balance_turns``, ``recovery`` and ``windows`` are left out while they are off, so the manifest of
+        a preset without them reads as it did before they existed.
         """
         out = asdict(self)
-        for name, off in (("balance_turns", False), ("recovery", None)):
+        for name, off in (("balance_turns", False), ("recovery", None), ("windows", None)):
             if out[name] == off:
                 del out[name]
         if out.get("recovery") is not None:
@@ -175,19 +219,22 @@ def _paper_length(samples: int, recordings: int) -> float:
     return round((samples / recordings - START_FRAMES) / (FRAMES_PER_METRE * SLOWDOWN), 1)
 
 
+CAMPUS = Preset("campus", "a laptop-sized data set: the paper's route lengths and splits, fewer routes, "
+                "recovery on train/val (the default)", 6, 2, 2,
+                route_length=_paper_length(PAPER_SAMPLES["train_routes"], 24),
+                test_route_length=_paper_length(PAPER_SAMPLES["test_routes"], 54), azimuth_step_deg=1.0,
+                balance_turns=True, recovery=RecoveryConfig())
 PRESETS: dict[str, Preset] = {
     "tiny": Preset("tiny", "one train, one val and one test route, 16 frames each (4 with waypoint ground "
                    "truth); for tests", 1, 1, 1,
                    route_length=40.0, test_route_length=40.0, test_repeats=1, max_frames=16,
                    azimuth_step_deg=2.0),
-    "samples": Preset("samples", "the bundled test split data_samples/campus_test (1 route x 9)", 0, 0, 1,
-                      route_length=40.0, test_route_length=40.0, max_frames=24, azimuth_step_deg=1.0,
-                      first_turn_within=6.5),
-    "campus": Preset("campus", "a laptop-sized data set: the paper's route lengths and splits, fewer routes, "
-                     "recovery on train/val (the default)", 6, 2, 2,
-                     route_length=_paper_length(PAPER_SAMPLES["train_routes"], 24),
-                     test_route_length=_paper_length(PAPER_SAMPLES["test_routes"], 54), azimuth_step_deg=1.0,
-                     balance_turns=True, recovery=RecoveryConfig()),
+    # the bundled test split: exactly campus's test recordings, windows only (see the module docstring)
+    "samples": replace(CAMPUS, name="samples", train_routes=0, val_routes=0,
+                       description="the bundled test split data_samples/campus_test: windows of the campus "
+                       "preset's test recordings (turns, stops, straight runs)",
+                       windows=WindowConfig(source="campus")),
+    "campus": CAMPUS,
     "campus-v1": Preset("campus-v1", "the campus preset before recovery and long routes (ipclab 0.1 as "
                         "first released): the data the bundled checkpoints were trained on", 8, 4, 6,
                         route_length=60.0, test_route_length=40.0, azimuth_step_deg=1.0),

@@ -1,4 +1,4 @@
-"""Record driving data in the published DeepIPCv2 layout (SPEC section 9; paper Section III-B, Table 2).
+"""Record driving data in the published DeepIPCv2 layout ([ipclab.layout][]; paper Section III-B, Table 2).
 
 [simulate][ipclab.sim.record.simulate] drives every route of a preset ([ipclab.sim.presets][]) with the
 expert through [CampusEnv][ipclab.sim.env.CampusEnv] and writes, through [ipclab.layout][] and
@@ -9,16 +9,23 @@ expert through [CampusEnv][ipclab.sim.env.CampusEnv] and writes, through [ipclab
         <route>_routepoint_list.yml   meta/<frame>.yml   velodyne/lidar/<frame>.pcd (sensor frame,
         binary_compressed)   velodyne/lidseg/<frame>.npy   [velodyne/labels/<frame>.label with --labels]
 
-Each frame's meta holds every key of `ipclab.layout.META_KEYS` (``whill_steering`` and ``whill_throttle``
-are the expert's joystick output at that frame) plus the keys of `EXTRA_META_KEYS`. With a preset's recovery
-([ipclab.sim.recovery][]) the train and val routes are driven with a perturbed command: the vehicle executes
-``sim_executed_steering_throttle`` while ``whill_steering`` / ``whill_throttle`` stay the expert's clean
-correction at the state reached; the keys of `RECOVERY_META_KEYS` are only written by such presets.
+Each frame's meta holds every key of ``ipclab.layout.META_KEYS`` (``whill_steering`` and ``whill_throttle``
+are the expert's joystick output at that frame) plus the keys of ``EXTRA_META_KEYS``. With a preset's
+recovery ([ipclab.sim.recovery][]) the train and val routes are driven with a perturbed command: the vehicle
+executes ``sim_executed_steering_throttle`` while ``whill_steering`` / ``whill_throttle`` stay the expert's
+clean correction at the state reached; the keys of ``RECOVERY_META_KEYS`` are only written by such presets.
+
+A windowed preset (``samples``: ``Preset.windows``) records the same test recordings and keeps windows of
+them, each its own recording folder ([ipclab.sim.cut][], [ipclab.sim.windows][]).
+
+The pieces of one recording (its plan, the drive, each frame's meta and files) live in
+[ipclab.sim.recording][] and are importable from here too.
 
 Bookkeeping lives in the hidden ``<out>/.ipclab/`` folder (ignored by the layout's readers):
-``simulation.yml`` (preset, seed, options; written first) and one ``done/<split>/<condition>/<route>.yml``
-per recording, written after its last file. A rerun skips recordings that are done and records the others
-again from scratch; every file is written atomically (`ipclab._atomic`), and an output written with
+``simulation.yml`` (preset, seed, options; written first), ``windows/<condition>.yml`` (a windowed
+preset's choice of windows) and one ``done/<split>/<condition>/<route>.yml`` per recording, written after
+its last file. A rerun skips recordings that are done and records the others
+again from scratch; every file is written atomically (``ipclab._atomic``), and an output written with
 other settings is never touched without ``overwrite=True``.
 
 Determinism: every random stream of a recording (traffic, LiDAR noise, sensor noise, the expert's hand, the
@@ -42,81 +49,30 @@ import yaml
 from tqdm.auto import tqdm
 
 import ipclab
-from ipclab import io
 from ipclab._atomic import atomic_write
-from ipclab.layout import (
-    SPLITS,
-    TEST_CONDITIONS,
-    TRAIN_CONDITIONS,
-    Recording,
-    frame_name,
-    write_meta,
-    write_route,
-)
-from ipclab.sim.env import CampusEnv, Observation
-from ipclab.sim.expert import ExpertAction
+from ipclab.layout import SPLITS, TEST_CONDITIONS, TRAIN_CONDITIONS, condition_group, write_route
+from ipclab.sim.cut import record_condition
 from ipclab.sim.lidar import LidarConfig
 from ipclab.sim.presets import FRAMES_PER_METRE, SLOWDOWN, START_FRAMES, Preset, get_preset
-from ipclab.sim.recovery import Perturbation, RecoveryConfig, drive_recovering, perturbation_seed
+from ipclab.sim.recording import (  # noqa: F401  (re-exported: ipclab.sim.record is the public home)
+    DONE_DIR,
+    EXTRA_META_KEYS,
+    LABEL_DIR,
+    RECOVERY_META_KEYS,
+    STATE_DIR,
+    RecordingPlan,
+    RecordingResult,
+    done_path,
+    drive,
+    frame_meta,
+    write_frame,
+)
+from ipclab.sim.windows import STOP_SPEED
 from ipclab.sim.world import AREA_NAMES, World
 
-STATE_DIR = ".ipclab"  # hidden bookkeeping folder in the output root
 MANIFEST = "simulation.yml"  # in STATE_DIR: what was asked for
-DONE_DIR = "done"  # in STATE_DIR: one marker per finished recording
-LABEL_DIR = "velodyne/labels"  # SemanticKITTI .label files (optional)
 STALE_CACHES = (".ipclab_cache",)  # ipclab.dataset's projection cache: removed with the data it was made from
-# Extra meta keys written by the simulator, beyond the published META_KEYS (units in the comments).
-EXTRA_META_KEYS = {
-    "sim_time": "s since the recording started",
-    "ublox_fix_type": "GNSS correction mode (3d, 3d_sbas, rtk_fixed)",
-    "ublox_h_acc": "m, the receiver's 1-sigma horizontal accuracy",
-    "wit_angular_velocity_xyz": "rad/s, last raw gyroscope sample of the frame (body x fwd, y left, z up)",
-    "wit_linear_acceleration_xyz": "m/s^2, last raw accelerometer sample (specific force, +g on z at rest)",
-    "wit_magnetic_field_xyz": "uT, last raw magnetometer sample (hard/soft iron included)",
-    "sim_true_position_xy": "m, true [east, north] of the pose point in the area's frame",
-    "sim_true_heading": "rad, true heading counter-clockwise from north",
-    "sim_true_latitude": "deg, true latitude (WGS84)",
-    "sim_true_longitude": "deg, true longitude (WGS84)",
-    "sim_true_wheel_angular_velo": "rad/s, true [w_l, w_r]",
-    "sim_gnss_error_en": "m, [east, north] error of the GNSS fix",
-    "sim_target_speed": "m/s, the speed the expert aimed for",
-    "sim_obstacle": "kind of obstacle the expert slowed for ('' if none)",
-    "sim_collision": "bool, the footprint touched something during the frame",
-    "sim_off_road": "bool, a corner of the footprint was off the road",
-    "sim_executed_steering_throttle": "[-1..1, 0..1], the command the vehicle executed (recovery presets)",
-    "sim_perturbation": "perturbation acting on it: drift, lag, kick or '' (recovery presets)",
-}
-RECOVERY_META_KEYS = ("sim_executed_steering_throttle", "sim_perturbation")  # only with Preset.recovery
-COMMAND_NAMES = ("straight", "left", "right")  # Algorithm 1's commands 0, 1, 2 (SPEC section 1)
-
-
-@dataclass(frozen=True)
-class RecordingPlan:
-    """One recording to make: a route of an area driven under one condition (``recovery``: train/val only)."""
-
-    split: str
-    condition: str
-    area: str
-    route_index: int
-    route: object  # ipclab.sim.roads.Route
-    seed: np.random.SeedSequence
-    world_seed: int = 0
-    recovery: RecoveryConfig | None = None
-
-    def recording(self, root: Path) -> Recording:
-        return Recording(Path(root), self.split, self.condition, self.route.name)
-
-
-@dataclass
-class RecordingResult:
-    """What one recording produced: frames, whether the route was finished, frames in collision/off road."""
-
-    key: str
-    frames: int
-    finished: bool
-    collisions: int = 0
-    off_road: int = 0
-    stops: int = 0
+COMMAND_NAMES = ("straight", "left", "right")  # Algorithm 1's commands 0, 1, 2
 
 
 @dataclass
@@ -179,88 +135,29 @@ def _seed(seed: int, area: str, route: int, condition: int) -> np.random.SeedSeq
     return np.random.SeedSequence(int(seed), spawn_key=(AREA_NAMES.index(area), route, condition))
 
 
-def frame_meta(obs: Observation, action: ExpertAction, world: World,
-               executed: tuple[float, float] | None = None, perturbation: str = "") -> dict:
-    """The meta mapping of one frame: `ipclab.layout.META_KEYS` then `EXTRA_META_KEYS`.
-
-    ``action`` is the recorded label; the `RECOVERY_META_KEYS` (``executed`` (steering, throttle) and the
-    ``perturbation`` acting on it) are written only when ``executed`` is given.
-    """
-    s, r = obs.state, obs.sensors
-    imu = r.imu[-1]
-    true_lat, true_lon = world.to_gnss(s.x, s.y)
-    meta = {
-        "ublox_latitude": r.gnss.latitude,
-        "ublox_longitude": r.gnss.longitude,
-        "wit_EKF_rpy": [float(v) for v in r.ekf_rpy_deg],
-        "whill_local_position_xyz": [float(v) for v in r.odom_position],
-        "whill_local_orientation_rpy": [float(v) for v in r.odom_rpy],
-        "whill_steering": float(action.steering),
-        "whill_throttle": float(action.throttle),
-        "whill_LR_wheel_angular_velo": [float(v) for v in r.wheels],
-        "sim_time": round(obs.time, 6),
-        "ublox_fix_type": r.gnss.fix_type,
-        "ublox_h_acc": round(float(r.gnss.h_acc), 4),
-        "wit_angular_velocity_xyz": [float(v) for v in imu.gyro],
-        "wit_linear_acceleration_xyz": [float(v) for v in imu.accel],
-        "wit_magnetic_field_xyz": [float(v) for v in imu.mag],
-        "sim_true_position_xy": [float(s.x), float(s.y)],
-        "sim_true_heading": float(s.heading),
-        "sim_true_latitude": float(true_lat),
-        "sim_true_longitude": float(true_lon),
-        "sim_true_wheel_angular_velo": [float(s.w_l), float(s.w_r)],
-        "sim_gnss_error_en": [float(v) for v in r.gnss.error],
-        "sim_target_speed": float(action.target_speed),
-        "sim_obstacle": "" if action.obstacle is None else str(action.obstacle.kind),
-        "sim_collision": bool(obs.collision),
-        "sim_off_road": bool(obs.off_road),
-    }
-    if executed is not None:
-        meta["sim_executed_steering_throttle"] = [float(executed[0]), float(executed[1])]
-        meta["sim_perturbation"] = str(perturbation)
-    return meta
-
-
-def write_frame(rec: Recording, index: int, obs: Observation, meta: dict, labels: bool = False) -> None:
-    """Write one frame: scan (sensor frame) and lidseg (and ``.label``) first, the meta YAML last."""
-    frame = frame_name(index)
-    io.write_pcd(rec.pcd_path(frame), io.ego_to_kitti(obs.points), compression="binary_compressed")
-    io.write_lidseg(rec.lidseg_path(frame), obs.classes)
-    if labels:
-        io.write_label(rec.path / LABEL_DIR / f"{frame}.label", obs.labels.astype(np.int64),
-                       obs.instances.astype(np.int64) & 0xFFFF)
-    write_meta(rec.meta_path(frame), meta)
-
-
 def record_one(plan: RecordingPlan, root: Path, preset: Preset, lidar_config: LidarConfig,
                labels: bool = False, progress: bool = False) -> RecordingResult:
     """Drive one planned recording with the expert and write it (any earlier partial copy is removed).
 
-    With ``plan.recovery`` the vehicle executes a [Perturbation][ipclab.sim.recovery.Perturbation] of the
-    expert's command, seeded by [perturbation_seed][ipclab.sim.recovery.perturbation_seed]; the recovery
-    meta keys are written when ``preset.recovery`` is set (on test routes too, equal to the labels there).
+    The frames come from [drive][ipclab.sim.recording.drive] (with ``plan.recovery`` the vehicle executes a
+    perturbed command); the recovery meta keys are written when ``preset.recovery`` is set (on test routes
+    too, equal to the labels there).
     """
     rec = plan.recording(root)
     if rec.path.exists():
         shutil.rmtree(rec.path)
-    world = World.generate(plan.area, plan.world_seed)
     write_route(rec.route_file, *plan.route.gnss())
-    env = CampusEnv(world, lidar_config=lidar_config)
     result = RecordingResult(str(rec), 0, False)
     total = preset.max_frames or math.ceil(plan.route.length * FRAMES_PER_METRE * SLOWDOWN) + START_FRAMES
     obs = None
-    hand = None if plan.recovery is None else Perturbation(plan.recovery, perturbation_seed(plan.seed))
-    drive = drive_recovering(env, plan.route, plan.condition, plan.seed, hand, max_frames=preset.max_frames)
-    with tqdm(total=total, desc=str(rec), unit="frame", leave=False, disable=not progress) as bar:
-        for index, step in enumerate(drive):
-            obs, action = step.obs, step.action
-            executed = step.executed if preset.recovery is not None else None
-            write_frame(rec, index, obs, frame_meta(obs, action, world, executed, step.perturbation), labels)
-            result.frames += 1
-            result.collisions += int(obs.collision)
-            result.off_road += int(obs.off_road)
-            result.stops += int(action.obstacle is not None and action.target_speed < 0.05)
-            bar.update(1)
+    frames = drive(plan, lidar_config, preset.recovery is not None, max_frames=preset.max_frames)
+    for index, obs, action, meta in tqdm(frames, total=total, desc=str(rec), unit="frame", leave=False,
+                                         disable=not progress):
+        write_frame(rec, index, obs, meta, labels)
+        result.frames += 1
+        result.collisions += int(obs.collision)
+        result.off_road += int(obs.off_road)
+        result.stops += int(action.obstacle is not None and action.target_speed < STOP_SPEED)
     result.finished = bool(obs.done) or preset.max_frames is not None and result.frames >= preset.max_frames
     return result
 
@@ -268,10 +165,10 @@ def record_one(plan: RecordingPlan, root: Path, preset: Preset, lidar_config: Li
 def command_distribution(root: str | Path) -> dict[str, dict[str, int]]:
     """Samples per command (straight, left, right) in each split of a recorded data set.
 
-    The commands are the training's (`ipclab.dataset.index_recording`: Algorithm 1's rule,
-    `ipclab.geo.route_command` of rp1 and rp2 from a `ipclab.geo.RouteTracker` fed the recorded GNSS and EKF
-    heading); like the training it counts the frames with waypoint ground truth (all but the last 12 of a
-    recording).
+    The commands are the training's ([index_recording][ipclab.dataset.index_recording]: Algorithm 1's rule,
+    [route_command][ipclab.geo.route_command] of rp1 and rp2 from a [RouteTracker][ipclab.geo.RouteTracker]
+    fed the recorded GNSS and EKF heading); like the training it counts the frames with waypoint ground
+    truth (all but the last 12 of a recording).
 
     Returns
     -------
@@ -302,10 +199,6 @@ def command_summary(counts: dict[str, dict[str, int]]) -> str:
 def _manifest(preset: Preset, seed: int) -> dict:
     return {"ipclab_simulation": 1, "ipclab_version": ipclab.__version__, "seed": int(seed),
             "preset": preset.to_dict()}
-
-
-def _done_path(root: Path, rec: Recording) -> Path:
-    return root / STATE_DIR / DONE_DIR / rec.split / rec.condition / f"{rec.route}.yml"
 
 
 def prepare_output(root: Path, manifest: dict, overwrite: bool) -> None:
@@ -384,17 +277,25 @@ def simulate(preset: str | Preset = "campus", out: str | Path = "data/campus", s
     plans = plan_recordings(preset, seed)
     prepare_output(root, _manifest(preset, seed), overwrite)
     if check_space:
-        done = sum(_done_path(root, p.recording(root)).is_file() for p in plans)
+        done = sum(done_path(root, p.recording(root)).is_file() for p in plans)
         needed = preset.estimated_bytes() * (len(plans) - done) // max(len(plans), 1)
         free = shutil.disk_usage(root).free
         if needed > free:
             raise OSError(f"{root}: about {needed / 1e9:.1f} GB needed for preset {preset.name!r}, "
                           f"{free / 1e9:.1f} GB free")
     report = SimulationReport(root, preset.name, int(seed))
+    if preset.windows is not None:
+        report.skipped = sum(done_path(root, p.recording(root)).is_file() for p in plans)
+        groups = {condition_group(p.condition): [q for q in plans if condition_group(q.condition)
+                                                 == condition_group(p.condition)] for p in plans}
+        for group in tqdm(groups.values(), desc=f"simulate {preset.name}", unit="condition",
+                          disable=not progress):
+            report.results += record_condition(group, root, preset, lidar_config, progress)
+        return report
     with tqdm(plans, desc=f"simulate {preset.name}", unit="rec", disable=not progress) as bar:
         for plan in bar:
             rec = plan.recording(root)
-            done = _done_path(root, rec)
+            done = done_path(root, rec)
             if done.is_file():
                 with open(done) as f:
                     report.results.append(RecordingResult(**yaml.safe_load(f)))

@@ -1,0 +1,11 @@
+key: test_routes/night2/route01
+frames: 21
+finished: true
+collisions: 0
+off_road: 0
+stops: 0
+windows:
+- kind: straight
+  start: 451
+  scored: 9
+  folder: route01_0451_straight

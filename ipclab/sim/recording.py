@@ -1,0 +1,167 @@
+"""One simulated recording, frame by frame: what is planned, what each frame's files hold, what came out.
+
+The pieces [ipclab.sim.record][] (whole recordings) and [ipclab.sim.cut][] (windows of them) share:
+[RecordingPlan][ipclab.sim.recording.RecordingPlan] (a route of an area driven under one condition, with
+its random streams), [drive][ipclab.sim.recording.drive] (the expert's drive of a plan, each frame with
+its meta mapping), [frame_meta][ipclab.sim.recording.frame_meta] (every key of
+``ipclab.layout.META_KEYS`` and ``EXTRA_META_KEYS``), [write_frame][ipclab.sim.recording.write_frame]
+(scan, lidseg and meta in the published layout) and [RecordingResult][ipclab.sim.recording.RecordingResult].
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ipclab import io
+from ipclab.layout import Recording, frame_name, write_meta
+from ipclab.sim.env import CampusEnv, Observation
+from ipclab.sim.expert import ExpertAction
+from ipclab.sim.lidar import LidarConfig
+from ipclab.sim.recovery import Perturbation, RecoveryConfig, drive_recovering, perturbation_seed
+from ipclab.sim.world import World
+
+STATE_DIR = ".ipclab"  # hidden bookkeeping folder in the output root
+DONE_DIR = "done"  # in STATE_DIR: one marker per finished recording
+LABEL_DIR = "velodyne/labels"  # SemanticKITTI .label files (optional)
+# Extra meta keys written by the simulator, beyond the published META_KEYS (units in the comments).
+EXTRA_META_KEYS = {
+    "sim_time": "s since the recording started",
+    "ublox_fix_type": "GNSS correction mode (3d, 3d_sbas, rtk_fixed)",
+    "ublox_h_acc": "m, the receiver's 1-sigma horizontal accuracy",
+    "wit_angular_velocity_xyz": "rad/s, last raw gyroscope sample of the frame (body x fwd, y left, z up)",
+    "wit_linear_acceleration_xyz": "m/s^2, last raw accelerometer sample (specific force, +g on z at rest)",
+    "wit_magnetic_field_xyz": "uT, last raw magnetometer sample (hard/soft iron included)",
+    "sim_true_position_xy": "m, true [east, north] of the pose point in the area's frame",
+    "sim_true_heading": "rad, true heading counter-clockwise from north",
+    "sim_true_latitude": "deg, true latitude (WGS84)",
+    "sim_true_longitude": "deg, true longitude (WGS84)",
+    "sim_true_wheel_angular_velo": "rad/s, true [w_l, w_r]",
+    "sim_gnss_error_en": "m, [east, north] error of the GNSS fix",
+    "sim_target_speed": "m/s, the speed the expert aimed for",
+    "sim_obstacle": "kind of obstacle the expert slowed for ('' if none)",
+    "sim_collision": "bool, the footprint touched something during the frame",
+    "sim_off_road": "bool, a corner of the footprint was off the road",
+    "sim_executed_steering_throttle": "[-1..1, 0..1], the command the vehicle executed (recovery presets)",
+    "sim_perturbation": "perturbation acting on it: drift, lag, kick or '' (recovery presets)",
+}
+RECOVERY_META_KEYS = ("sim_executed_steering_throttle", "sim_perturbation")  # only with Preset.recovery
+
+
+@dataclass(frozen=True)
+class RecordingPlan:
+    """One recording to make: a route of an area driven under one condition (``recovery``: train/val only)."""
+
+    split: str
+    condition: str
+    area: str
+    route_index: int
+    route: object  # ipclab.sim.roads.Route
+    seed: np.random.SeedSequence
+    world_seed: int = 0
+    recovery: RecoveryConfig | None = None
+
+    def recording(self, root: Path) -> Recording:
+        return Recording(Path(root), self.split, self.condition, self.route.name)
+
+
+@dataclass
+class RecordingResult:
+    """What one recording produced: frames written, whether the route was finished, frames in collision or off
+    road, obstacle stops, and (a windowed preset) the windows cut from it."""
+
+    key: str
+    frames: int
+    finished: bool
+    collisions: int = 0
+    off_road: int = 0
+    stops: int = 0
+    windows: list[dict] = field(default_factory=list)  # a windowed preset's: kind, start, scored, folder
+
+
+def frame_meta(obs: Observation, action: ExpertAction, world: World,
+               executed: tuple[float, float] | None = None, perturbation: str = "") -> dict:
+    """The meta mapping of one frame: ``ipclab.layout.META_KEYS`` then ``EXTRA_META_KEYS``.
+
+    ``action`` is the recorded label; the ``RECOVERY_META_KEYS`` (``executed`` (steering, throttle) and the
+    ``perturbation`` acting on it) are written only when ``executed`` is given.
+    """
+    s, r = obs.state, obs.sensors
+    imu = r.imu[-1]
+    true_lat, true_lon = world.to_gnss(s.x, s.y)
+    meta = {
+        "ublox_latitude": r.gnss.latitude,
+        "ublox_longitude": r.gnss.longitude,
+        "wit_EKF_rpy": [float(v) for v in r.ekf_rpy_deg],
+        "whill_local_position_xyz": [float(v) for v in r.odom_position],
+        "whill_local_orientation_rpy": [float(v) for v in r.odom_rpy],
+        "whill_steering": float(action.steering),
+        "whill_throttle": float(action.throttle),
+        "whill_LR_wheel_angular_velo": [float(v) for v in r.wheels],
+        "sim_time": round(obs.time, 6),
+        "ublox_fix_type": r.gnss.fix_type,
+        "ublox_h_acc": round(float(r.gnss.h_acc), 4),
+        "wit_angular_velocity_xyz": [float(v) for v in imu.gyro],
+        "wit_linear_acceleration_xyz": [float(v) for v in imu.accel],
+        "wit_magnetic_field_xyz": [float(v) for v in imu.mag],
+        "sim_true_position_xy": [float(s.x), float(s.y)],
+        "sim_true_heading": float(s.heading),
+        "sim_true_latitude": float(true_lat),
+        "sim_true_longitude": float(true_lon),
+        "sim_true_wheel_angular_velo": [float(s.w_l), float(s.w_r)],
+        "sim_gnss_error_en": [float(v) for v in r.gnss.error],
+        "sim_target_speed": float(action.target_speed),
+        "sim_obstacle": "" if action.obstacle is None else str(action.obstacle.kind),
+        "sim_collision": bool(obs.collision),
+        "sim_off_road": bool(obs.off_road),
+    }
+    if executed is not None:
+        meta["sim_executed_steering_throttle"] = [float(executed[0]), float(executed[1])]
+        meta["sim_perturbation"] = str(perturbation)
+    return meta
+
+
+def write_frame(rec: Recording, index: int, obs: Observation, meta: dict, labels: bool = False) -> None:
+    """Write one frame: scan (sensor frame) and lidseg (and ``.label``) first, the meta YAML last."""
+    frame = frame_name(index)
+    io.write_pcd(rec.pcd_path(frame), io.ego_to_kitti(obs.points), compression="binary_compressed")
+    io.write_lidseg(rec.lidseg_path(frame), obs.classes)
+    if labels:
+        io.write_label(rec.path / LABEL_DIR / f"{frame}.label", obs.labels.astype(np.int64),
+                       obs.instances.astype(np.int64) & 0xFFFF)
+    write_meta(rec.meta_path(frame), meta)
+
+
+def drive(plan: RecordingPlan, lidar_config: LidarConfig, recovery_keys: bool = False,
+          max_frames: int | None = None) -> Iterator[tuple[int, Observation, ExpertAction, dict]]:
+    """Drive one planned recording with the expert; yield each frame's index, observation, action and meta.
+
+    With ``plan.recovery`` the vehicle executes a [Perturbation][ipclab.sim.recovery.Perturbation] of the
+    expert's command, seeded by [perturbation_seed][ipclab.sim.recovery.perturbation_seed]. The same plan
+    gives the same frames however often it is driven (every stream is spawned from ``plan.seed``).
+
+    Parameters
+    ----------
+    plan : RecordingPlan
+    lidar_config : LidarConfig
+    recovery_keys : bool
+        Write ``RECOVERY_META_KEYS`` into the meta (a preset with recovery does, on test routes too).
+    max_frames : int, optional
+        Stop after this many frames (None: drive to the end of the route).
+    """
+    world = World.generate(plan.area, plan.world_seed)
+    env = CampusEnv(world, lidar_config=lidar_config)
+    hand = None if plan.recovery is None else Perturbation(plan.recovery, perturbation_seed(plan.seed))
+    steps = drive_recovering(env, plan.route, plan.condition, plan.seed, hand, max_frames=max_frames)
+    for index, step in enumerate(steps):
+        executed = step.executed if recovery_keys else None
+        meta = frame_meta(step.obs, step.action, world, executed, step.perturbation)
+        yield index, step.obs, step.action, meta
+
+
+def done_path(root: Path, rec: Recording) -> Path:
+    """The marker written once a recording (or all the windows cut from it) is complete."""
+    return Path(root) / STATE_DIR / DONE_DIR / rec.split / rec.condition / f"{rec.route}.yml"
