@@ -1,4 +1,4 @@
-"""The offline test (paper Sec. V-A, Eq. 13-15) run through the deployable agent instead of the bare network.
+"""The offline test (paper Sec. IV-A, Eq. 13-15) run through the deployable agent instead of the bare network.
 
 [replay_agent][ipclab.replay.replay_agent] drives a recording's frames through a
 [DrivingAgent][ipclab.policy.DrivingAgent] exactly as the vehicle would have seen them (scan and classes,

@@ -1,6 +1,6 @@
 """The tables of ``ipclab reproduce``: the paper's Tables 1, 3 and 4 beside ipclab's numbers, and rankings.
 
-Tables 3 and 4 (offline test, Sec. V-A) put each variant's TM, MAE_WP, MAE_ST and MAE_TH per condition
+Tables 3 and 4 (offline test, Sec. IV-A) put each variant's TM, MAE_WP, MAE_ST and MAE_TH per condition
 (mean and std over the test runs) next to the published values of ``ipclab.metrics.PAPER_TABLE3`` and
 ``ipclab.metrics.PAPER_TABLE4`` ([comparison_rows][ipclab.report_tables.comparison_rows]);
 [orderings][ipclab.report_tables.orderings] ranks the variants as the data ranked them and as the paper did

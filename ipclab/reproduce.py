@@ -1,4 +1,4 @@
-"""Re-run the paper's offline study (Sec. V-A, Tables 1, 3 and 4) from checkpoints, or from nothing.
+"""Re-run the paper's offline study (Sec. IV-A, Tables 1, 3 and 4) from checkpoints, or from nothing.
 
 Five DeepIPCv2 variants ([ipclab.variants][]): three input sets with both views (Table 3: depth,
 segmentation, both) and segmentation with one view (Table 4: front, BEV). Each is scored offline

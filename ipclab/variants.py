@@ -1,4 +1,4 @@
-"""The five DeepIPCv2 variants of the paper's offline study (Sec. V-A, Tables 3 and 4) and their checkpoints.
+"""The five DeepIPCv2 variants of the paper's offline study (Sec. IV-A, Tables 3 and 4) and their checkpoints.
 
 Three input sets with both views (Table 3: depth, segmentation, both) and segmentation with one view
 (Table 4: front, BEV). A folder of checkpoints holds one subfolder per variant, named after it (optionally

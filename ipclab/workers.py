@@ -1,6 +1,6 @@
 """Evaluate several variants at once, one process per input set (``ipclab reproduce --jobs``).
 
-The offline test of one variant (paper Sec. V-A, Eq. 13-15) runs in record order at batch 1 and keeps one
+The offline test of one variant (paper Sec. IV-A, Eq. 13-15) runs in record order at batch 1 and keeps one
 CPU core busy; the five variants of Tables 3 and 4 are independent, so on a machine with two cores two of
 them can run side by side. Variants that read the same projections (the same input set and projection
 config: ``seg_both``, ``seg_front`` and ``seg_bev``) go to the same process, one after another, so each

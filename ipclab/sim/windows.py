@@ -4,7 +4,7 @@ A full test split (the ``campus`` preset's: 2 routes x 9 recordings, about 9,600
 is too big for git, and the first seconds of each recording (what the bundle held before) score only a
 standstill into a turn. The ``samples`` preset records the same test recordings (same routes, same seeds,
 byte for byte) and keeps **windows** of them, chosen per condition (noon, evening, night) so that the
-scored frames mix situations roughly as the full split does (paper Sec. V-A scores every test frame alike):
+scored frames mix situations roughly as the full split does (paper Sec. IV-A scores every test frame alike):
 
 - a **left turn** and a **right turn** (Algorithm 1's command, and the expert steering into the turn): the
   window starts ``turn_lead`` frames before the expert's steering passes ``TURN_STEERING``;
