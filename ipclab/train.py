@@ -82,6 +82,7 @@ class TrainConfig:
     seed: int = 0
     device: str = "cpu"  # "cpu", "cuda", "cuda:N" or "mps"
     num_workers: int = 0  # DataLoader worker processes
+    init: str | None = None  # warm start: a checkpoint whose network weights a fresh run starts from
 
     def __post_init__(self) -> None:
         for name, options in (("inputs", INPUT_SETS), ("views", VIEWS), ("preset", PRESETS),
@@ -100,6 +101,8 @@ class TrainConfig:
                 raise ValueError(f"{name} must be a finite number >= 0, got {getattr(self, name)!r}")
         if not 0 < self.lr_factor < 1:
             raise ValueError(f"lr_factor must be in (0, 1), got {self.lr_factor}")
+        if self.init is not None and not isinstance(self.init, str):
+            raise ValueError(f"init must be a checkpoint path (str) or None, got {self.init!r}")
 
     @property
     def lr_patience(self) -> int:
@@ -107,7 +110,7 @@ class TrainConfig:
         return PLATEAU_PATIENCE[self.schedule]
 
     def model_config(self) -> DeepIPCv2Config:
-        """The network this run trains ([DeepIPCv2Config.lite][ipclab.model.DeepIPCv2Config.lite] or
+        """The network this run trains ([DeepIPCv2Config.lite][ipclab.model_config.DeepIPCv2Config.lite] or
         ``.paper``)."""
         return getattr(DeepIPCv2Config, self.preset)(inputs=self.inputs, views=self.views)
 
@@ -295,6 +298,12 @@ def _seed_worker(worker_id: int) -> None:
     random.seed(seed)
 
 
+def _check_warm_start(source: Checkpoint, config: DeepIPCv2Config) -> None:
+    if source.config != config:
+        raise ValueError(f"{source.path}: its network ({source.config}) differs from this run's "
+                         f"({config}); a warm start needs the same preset, inputs and views")
+
+
 class Trainer:
     """One training run: datasets, model, AdamW, plateau scheduler, MGN, checkpoints and the CSV log.
 
@@ -335,6 +344,25 @@ class Trainer:
         self.mgn = MGN(num_tasks=len(TASKS), alpha=config.mgn_alpha, **mgn_kw)
         self.epoch, self.best_val, self.best_epoch, self.bad_epochs = 0, math.inf, 0, 0
         self.stopped_early, self.history = False, []
+        self.init_from: dict | None = None  # the warm start's checkpoint: path, sha256, epoch
+
+    def warm_start(self, source: Checkpoint) -> None:
+        """Start from the network weights of a loaded checkpoint (fine-tuning on new data).
+
+        Only the weights are taken: the optimiser, the learning-rate schedule, MGN's loss weights, the epoch
+        count and early stopping start fresh, as in any new run. The checkpoint's path, SHA-256 and epoch are
+        kept in every checkpoint of this run (``init_from``), so its history can be traced.
+
+        Raises
+        ------
+        ValueError
+            If the checkpoint's network (preset, inputs, views) differs from this run's.
+        """
+        from ipclab._hash import sha256_file
+
+        _check_warm_start(source, self.model.config)
+        self.model.load_state_dict(source.model.state_dict())
+        self.init_from = {"path": str(source.path), "sha256": sha256_file(source.path), "epoch": source.epoch}
 
     # ----------------------------------------------------------------------------------- state
     def state_dict(self) -> dict:
@@ -346,7 +374,8 @@ class Trainer:
                 "train_config": self.config.to_dict(),
                 "projection_config": dataclasses.asdict(self.projection), "rng": _rng_state(),
                 "history": self.history, "best_val": self.best_val, "best_epoch": self.best_epoch,
-                "bad_epochs": self.bad_epochs, "stopped_early": self.stopped_early, "sensor": self.sensor}
+                "bad_epochs": self.bad_epochs, "stopped_early": self.stopped_early, "sensor": self.sensor,
+                "init_from": self.init_from}
 
     def load_state_dict(self, state: dict) -> None:
         self.model.load_state_dict(state["model_state"])
@@ -356,6 +385,7 @@ class Trainer:
         self.epoch, self.history = int(state["epoch"]), list(state["history"])
         self.best_val, self.best_epoch = float(state["best_val"]), int(state["best_epoch"])
         self.bad_epochs, self.stopped_early = int(state["bad_epochs"]), bool(state["stopped_early"])
+        self.init_from = state.get("init_from")
         _set_rng_state(state["rng"])
 
     @property
@@ -519,8 +549,10 @@ def train(data_root: str | Path, out_dir: str | Path, config: TrainConfig | None
     out_dir : str or Path
         Run folder. A fresh run refuses a folder that already holds ``last.pt``.
     config : TrainConfig, optional
-        Options; defaults to ``TrainConfig()``. When resuming, ``None`` takes the run's own config, and a
-        given one may differ from it only in ``max_epochs``, ``device`` and ``num_workers``.
+        Options; defaults to ``TrainConfig()``. A fresh run with ``config.init`` starts from that checkpoint's
+        network weights ([Trainer.warm_start][ipclab.train.Trainer.warm_start]). When resuming, ``None`` takes
+        the run's own config, and a given one may differ from it only in ``max_epochs``, ``device`` and
+        ``num_workers``.
     resume : bool
         Continue from ``out_dir/last.pt`` (the epoch in progress when a run was killed is repeated);
         ``best.pt`` and ``log.csv`` are first brought in line with it ([`sync_run`][ipclab.train.sync_run]).
@@ -541,7 +573,13 @@ def train(data_root: str | Path, out_dir: str | Path, config: TrainConfig | None
                 f"{out_dir} already holds a run ({LAST}); pass resume=True (--resume) to continue "
                 "it or choose another output folder"
             )
-        trainer = Trainer(data_root, out_dir, config or TrainConfig(), progress, cache_dir)
+        config = config or TrainConfig()
+        source = None if config.init is None else load_checkpoint(config.init)  # checked before any work
+        if source is not None:
+            _check_warm_start(source, config.model_config())
+        trainer = Trainer(data_root, out_dir, config, progress, cache_dir)
+        if source is not None:
+            trainer.warm_start(source)
         return trainer.fit()
     if not last.is_file():
         raise FileNotFoundError(f"nothing to resume: {last} does not exist")

@@ -163,3 +163,31 @@ def test_cli_exit_code_2_for_bad_input(tmp_path, synthetic_root, trained_run, ca
     with pytest.raises(SystemExit) as exc:
         cli.main(["train", "--data", str(synthetic_root), "--out", str(tmp_path / "r"), "--inputs", "rgb"])
     assert exc.value.code == 2
+
+
+def test_warm_start_takes_only_the_weights_and_is_checked_before_any_work(
+        synthetic_root, trained_run, tmp_path, capsys):
+    from ipclab._hash import sha256_file
+
+    init = str(trained_run / LAST)
+    source = load_checkpoint(init)
+    trainer = Trainer(synthetic_root, tmp_path / "warm", TrainConfig(max_epochs=1, init=init), progress=False)
+    fresh = {k: v.clone() for k, v in trainer.model.state_dict().items()}
+    trainer.warm_start(source)
+    state = trainer.model.state_dict()
+    assert all(torch.equal(state[k], v) for k, v in source.model.state_dict().items())
+    assert any(not torch.equal(fresh[k], state[k]) for k in state)  # it did replace the seeded init
+    assert trainer.epoch == 0 and trainer.history == [] and trainer.best_val == math.inf  # a new run
+    result = train(synthetic_root, tmp_path / "run", TrainConfig(max_epochs=1, init=init), progress=False)
+    saved = load_checkpoint(result.out_dir / LAST).state
+    assert saved["init_from"] == {"path": str(trained_run / LAST), "sha256": sha256_file(trained_run / LAST),
+                                  "epoch": source.epoch}
+    assert saved["train_config"]["init"] == str(trained_run / LAST)
+    # another network: refused before the data set is read
+    with pytest.raises(ValueError, match="a warm start needs the same preset, inputs and views"):
+        train(tmp_path / "no-data", tmp_path / "dep", TrainConfig(inputs="dep", init=init), progress=False)
+    out = ["--data", str(synthetic_root), "--out", str(tmp_path / "cli")]
+    assert cli.main(["train", *out, "--init", str(tmp_path / "missing.pt")]) == 2
+    assert "--init checkpoint not found" in capsys.readouterr().err
+    assert cli.main(["train", *out, "--init", str(trained_run / LAST), "--resume"]) == 2
+    assert "give only one of them" in capsys.readouterr().err

@@ -39,6 +39,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--num-workers", type=int, help="DataLoader workers (default 0)")
     p.add_argument("--cache-dir", type=Path, help="projection cache folder (default <DATA>/.ipclab_cache)")
     p.add_argument("--resume", action="store_true", help=f"continue the run in --out from its {LAST}")
+    p.add_argument("--init", type=Path, help="warm start: begin a new run from this checkpoint's network "
+                   "weights (same preset, inputs and views); optimiser, schedule and MGN start fresh")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.set_defaults(func=run)
 
@@ -55,6 +57,12 @@ def run(args: argparse.Namespace) -> int:
     if not args.data.is_dir():
         raise FileNotFoundError(f"dataset folder not found: {args.data}")
     given = {field: getattr(args, arg) for arg, field in _FIELDS.items() if getattr(args, arg) is not None}
+    if args.init is not None:
+        if args.resume:
+            raise UserError("--init starts a new run and --resume continues one: give only one of them")
+        if not args.init.is_file():
+            raise UserError(f"--init checkpoint not found: {args.init}")
+        given["init"] = str(args.init)
     if args.resume:
         if not (args.out / LAST).is_file():
             raise UserError(f"nothing to resume: {args.out / LAST} does not exist")

@@ -149,7 +149,7 @@ def record_condition(plans: list[RecordingPlan], root: Path, preset: Preset, lid
         for plan in todo:
             result = record_windows(plan, chosen[_key(plan)], root, preset, lidar_config, progress)
             with atomic_write(done_path(root, plan.recording(root)), "w") as f:
-                yaml.safe_dump(result.__dict__, f, sort_keys=False)
+                yaml.safe_dump(result.to_dict(), f, sort_keys=False)
     results = []
     for plan in plans:
         with open(done_path(root, plan.recording(root))) as f:

@@ -40,6 +40,13 @@ expert's correction ([ipclab.sim.recovery][]), so a cloned driver sees how to co
 test routes are always driven clean: the offline test scores the model against the expert's own driving.
 ``tiny`` has none, and records exactly what it recorded before recovery existed.
 
+Staged situations (``Preset.situations``): ``campus`` and ``paper`` also place the online test's encounters
+([ipclab.sim.situations][]) on every train and val recording, at places drawn from the recording's own seed:
+two pedestrians stepping out from the far sidewalk, a truck stopped half on the left sidewalk and a car parked
+at the kerb (``TRAIN_SITUATIONS``). The background traffic only has pedestrians at zebra crossings, so without
+them a cloned driver has never seen a person step out in front of it, nor passed a truck narrowing its lane.
+The test routes get none: the offline test's split is the same with or without them, byte for byte.
+
 Sizes: a binary_compressed PCD barely compresses (LZF finds little to repeat in float coordinates), so a
 frame costs about 16 bytes a point plus 1 byte of lidseg: 160 kB at 1.0 deg (9,000 points), 390 kB at 0.4 deg
 (22,700 points). Time: about 20-27 ms of one core a frame at 1.0 deg, 35 ms at 0.4 deg (scan, traffic,
@@ -57,6 +64,7 @@ import math
 from dataclasses import asdict, dataclass, replace
 
 from ipclab.sim.recovery import RecoveryConfig
+from ipclab.sim.situations import KINDS as SITUATION_KINDS
 from ipclab.sim.windows import KINDS, WAYPOINT_HORIZON, WindowConfig
 from ipclab.vehicle import CRUISE_SPEED, DT
 
@@ -106,6 +114,11 @@ class Preset:
     windows : WindowConfig or None
         Keep only windows of each test recording ([ipclab.sim.windows][]), each written as its own
         recording folder; None = every frame.
+    situations : tuple of str
+        Staged encounters ([ipclab.sim.situations][], kinds of ``ipclab.sim.situations.KINDS``, one per
+        entry) placed on every train and val recording, at places drawn from the recording's own seed
+        ([draw_situations][ipclab.sim.situations.draw_situations]; one that finds no room is left out);
+        () = background traffic only. Test routes never get any.
     """
 
     name: str
@@ -123,6 +136,7 @@ class Preset:
     balance_turns: bool = False
     recovery: RecoveryConfig | None = None
     windows: WindowConfig | None = None
+    situations: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         for name in ("train_routes", "val_routes", "test_routes", "test_repeats"):
@@ -146,6 +160,10 @@ class Preset:
         if self.windows is not None and not isinstance(self.windows, WindowConfig):
             raise ValueError(f"Preset.windows must be a WindowConfig or None, "
                              f"got {type(self.windows).__name__}")
+        bad = [k for k in self.situations if k not in SITUATION_KINDS]
+        if not isinstance(self.situations, tuple) or bad:
+            raise ValueError(f"Preset.situations must be a tuple of {SITUATION_KINDS}, "
+                             f"got {self.situations!r}")
         if self.windows is not None and (self.train_routes or self.val_routes or self.max_frames is not None):
             raise ValueError("Preset.windows cuts test recordings only: train_routes and val_routes must be "
                              "0 and max_frames None")
@@ -202,13 +220,16 @@ class Preset:
     def to_dict(self) -> dict:
         """Plain mapping of every field, tuples as lists (written to the data set's manifest).
 
-        ``balance_turns``, ``recovery`` and ``windows`` are left out while they are off, so the manifest of
-        a preset without them reads as it did before they existed.
+        ``balance_turns``, ``recovery``, ``windows`` and ``situations`` are left out while they are off, so
+        the manifest of a preset without them reads as it did before they existed.
         """
         out = asdict(self)
-        for name, off in (("balance_turns", False), ("recovery", None), ("windows", None)):
+        offs = (("balance_turns", False), ("recovery", None), ("windows", None), ("situations", ()))
+        for name, off in offs:
             if out[name] == off:
                 del out[name]
+        if "situations" in out:
+            out["situations"] = list(out["situations"])
         if out.get("recovery") is not None:
             out["recovery"] = {k: list(v) if isinstance(v, tuple) else v for k, v in out["recovery"].items()}
         return out
@@ -219,11 +240,14 @@ def _paper_length(samples: int, recordings: int) -> float:
     return round((samples / recordings - START_FRAMES) / (FRAMES_PER_METRE * SLOWDOWN), 1)
 
 
+# staged on every train/val recording: the online test's situations (a route there meets one of each), the
+# crossing twice, since a pedestrian stepping out is the encounter a clone must learn to stop for
+TRAIN_SITUATIONS = ("crossing", "crossing", "stopped-truck", "parked-car")
 CAMPUS = Preset("campus", "a laptop-sized data set: the paper's route lengths and splits, fewer routes, "
-                "recovery on train/val (the default)", 6, 2, 2,
+                "recovery and staged situations on train/val (the default)", 6, 2, 2,
                 route_length=_paper_length(PAPER_SAMPLES["train_routes"], 24),
                 test_route_length=_paper_length(PAPER_SAMPLES["test_routes"], 54), azimuth_step_deg=1.0,
-                balance_turns=True, recovery=RecoveryConfig())
+                balance_turns=True, recovery=RecoveryConfig(), situations=TRAIN_SITUATIONS)
 PRESETS: dict[str, Preset] = {
     "tiny": Preset("tiny", "one train, one val and one test route, 16 frames each (4 with waypoint ground "
                    "truth); for tests", 1, 1, 1,
@@ -233,16 +257,16 @@ PRESETS: dict[str, Preset] = {
     "samples": replace(CAMPUS, name="samples", train_routes=0, val_routes=0,
                        description="the bundled test split data_samples/campus_test: windows of the campus "
                        "preset's test recordings (turns, stops, straight runs)",
-                       windows=WindowConfig(source="campus")),
+                       windows=WindowConfig(source="campus"), situations=()),
     "campus": CAMPUS,
     "campus-v1": Preset("campus-v1", "the campus preset before recovery and long routes (ipclab 0.1 as "
                         "first released): the data the bundled checkpoints were trained on", 8, 4, 6,
                         route_length=60.0, test_route_length=40.0, azimuth_step_deg=1.0),
-    "paper": Preset("paper", "route lengths giving the paper's 19,781 / 9,695 / 29,123 samples, recovery on "
-                    "train/val", 8, 4, 6,
+    "paper": Preset("paper", "route lengths giving the paper's 19,781 / 9,695 / 29,123 samples, recovery and "
+                    "staged situations on train/val", 8, 4, 6,
                     route_length=_paper_length(PAPER_SAMPLES["train_routes"], 24),
                     test_route_length=_paper_length(PAPER_SAMPLES["test_routes"], 54), azimuth_step_deg=0.4,
-                    balance_turns=True, recovery=RecoveryConfig()),
+                    balance_turns=True, recovery=RecoveryConfig(), situations=TRAIN_SITUATIONS),
 }
 DEFAULT_PRESET = "campus"
 

@@ -67,12 +67,14 @@ from ipclab.sim.recording import (  # noqa: F401  (re-exported: ipclab.sim.recor
     frame_meta,
     write_frame,
 )
+from ipclab.sim.situations import draw_situations
 from ipclab.sim.windows import STOP_SPEED
 from ipclab.sim.world import AREA_NAMES, World
 
 MANIFEST = "simulation.yml"  # in STATE_DIR: what was asked for
 STALE_CACHES = (".ipclab_cache",)  # ipclab.dataset's projection cache: removed with the data it was made from
 COMMAND_NAMES = ("straight", "left", "right")  # Algorithm 1's commands 0, 1, 2
+SITUATION_STREAM = 7_002  # spawn-key word of the staged situations' stream (recovery's is 7_001)
 
 
 @dataclass
@@ -118,8 +120,11 @@ def plan_recordings(preset: Preset, seed: int = 0) -> list[RecordingPlan]:
     for i, route in enumerate(routes):
         split = "train_routes" if i < preset.train_routes else "val_routes"
         for c, condition in enumerate(TRAIN_CONDITIONS):
-            plans.append(RecordingPlan(split, condition, area, i, route, _seed(seed, area, i, c), int(seed),
-                                       preset.recovery))
+            rec_seed = _seed(seed, area, i, c)
+            staged = draw_situations(route, situation_rng(rec_seed), preset.situations) if preset.situations \
+                else ()
+            plans.append(RecordingPlan(split, condition, area, i, route, rec_seed, int(seed), preset.recovery,
+                                       staged))
     area = "test"  # driven clean: the offline test scores the model against the expert's own driving
     routes = World.generate(area, int(seed)).select_routes(preset.test_routes, preset.test_route_length,
                                                            int(seed), *turn_choice)
@@ -135,6 +140,13 @@ def _seed(seed: int, area: str, route: int, condition: int) -> np.random.SeedSeq
     return np.random.SeedSequence(int(seed), spawn_key=(AREA_NAMES.index(area), route, condition))
 
 
+def situation_rng(seed: np.random.SeedSequence) -> np.random.Generator:
+    """The generator that places a recording's staged situations: a sibling stream of the recording's
+    (spawn key + ``SITUATION_STREAM``), so its traffic, sensors, expert and perturbation do not change."""
+    return np.random.default_rng(np.random.SeedSequence(seed.entropy, spawn_key=(*seed.spawn_key,
+                                                                                   SITUATION_STREAM)))
+
+
 def record_one(plan: RecordingPlan, root: Path, preset: Preset, lidar_config: LidarConfig,
                labels: bool = False, progress: bool = False) -> RecordingResult:
     """Drive one planned recording with the expert and write it (any earlier partial copy is removed).
@@ -147,7 +159,7 @@ def record_one(plan: RecordingPlan, root: Path, preset: Preset, lidar_config: Li
     if rec.path.exists():
         shutil.rmtree(rec.path)
     write_route(rec.route_file, *plan.route.gnss())
-    result = RecordingResult(str(rec), 0, False)
+    result = RecordingResult(str(rec), 0, False, situations=[sit.to_dict() for sit in plan.situations])
     total = preset.max_frames or math.ceil(plan.route.length * FRAMES_PER_METRE * SLOWDOWN) + START_FRAMES
     obs = None
     frames = drive(plan, lidar_config, preset.recovery is not None, max_frames=preset.max_frames)
@@ -165,7 +177,7 @@ def record_one(plan: RecordingPlan, root: Path, preset: Preset, lidar_config: Li
 def command_distribution(root: str | Path) -> dict[str, dict[str, int]]:
     """Samples per command (straight, left, right) in each split of a recorded data set.
 
-    The commands are the training's ([index_recording][ipclab.dataset.index_recording]: Algorithm 1's rule,
+    The commands are the training's ([index_recording][ipclab.dataset_index.index_recording]: Algorithm 1's rule,
     [route_command][ipclab.geo.route_command] of rp1 and rp2 from a [RouteTracker][ipclab.geo.RouteTracker]
     fed the recorded GNSS and EKF heading); like the training it counts the frames with waypoint ground
     truth (all but the last 12 of a recording).
@@ -303,7 +315,7 @@ def simulate(preset: str | Preset = "campus", out: str | Path = "data/campus", s
                 continue
             result = record_one(plan, root, preset, lidar_config, preset.labels, progress)
             with atomic_write(done, "w") as f:
-                yaml.safe_dump(result.__dict__, f, sort_keys=False)
+                yaml.safe_dump(result.to_dict(), f, sort_keys=False)
             report.results.append(result)
             bar.set_postfix(frames=sum(r.frames for r in report.results))
     return report

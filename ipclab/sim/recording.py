@@ -53,7 +53,8 @@ RECOVERY_META_KEYS = ("sim_executed_steering_throttle", "sim_perturbation")  # o
 
 @dataclass(frozen=True)
 class RecordingPlan:
-    """One recording to make: a route of an area driven under one condition (``recovery``: train/val only)."""
+    """One recording to make: a route of an area driven under one condition (``recovery`` and the staged
+    ``situations`` of [ipclab.sim.situations][]: train/val only)."""
 
     split: str
     condition: str
@@ -63,6 +64,7 @@ class RecordingPlan:
     seed: np.random.SeedSequence
     world_seed: int = 0
     recovery: RecoveryConfig | None = None
+    situations: tuple = ()  # of ipclab.sim.situations.Situation
 
     def recording(self, root: Path) -> Recording:
         return Recording(Path(root), self.split, self.condition, self.route.name)
@@ -80,6 +82,14 @@ class RecordingResult:
     off_road: int = 0
     stops: int = 0
     windows: list[dict] = field(default_factory=list)  # a windowed preset's: kind, start, scored, folder
+    situations: list[dict] = field(default_factory=list)  # staged encounters: kind, s (Situation.to_dict)
+
+    def to_dict(self) -> dict:
+        """The fields as written to the recording's done marker (``situations`` only when there are some)."""
+        out = dict(self.__dict__)
+        if not out["situations"]:
+            del out["situations"]
+        return out
 
 
 def frame_meta(obs: Observation, action: ExpertAction, world: World,
@@ -155,7 +165,8 @@ def drive(plan: RecordingPlan, lidar_config: LidarConfig, recovery_keys: bool = 
     world = World.generate(plan.area, plan.world_seed)
     env = CampusEnv(world, lidar_config=lidar_config)
     hand = None if plan.recovery is None else Perturbation(plan.recovery, perturbation_seed(plan.seed))
-    steps = drive_recovering(env, plan.route, plan.condition, plan.seed, hand, max_frames=max_frames)
+    steps = drive_recovering(env, plan.route, plan.condition, plan.seed, hand, max_frames=max_frames,
+                             situations=plan.situations)
     for index, step in enumerate(steps):
         executed = step.executed if recovery_keys else None
         meta = frame_meta(step.obs, step.action, world, executed, step.perturbation)

@@ -340,8 +340,11 @@ class DrivenFrame:
 
 def drive_recovering(env: CampusEnv, route, condition: str = "noon", seed: int | np.random.SeedSequence = 0,
                      perturbation: Perturbation | None = None,
-                     max_frames: int | None = None) -> Iterator[DrivenFrame]:
+                     max_frames: int | None = None, situations=()) -> Iterator[DrivenFrame]:
     """Drive ``route`` with the expert, executing ``perturbation``'s command; yield what to record.
+
+    ``situations`` (of [Situation][ipclab.sim.situations.Situation]) are staged on the route
+    ([CampusEnv.reset][ipclab.sim.env.CampusEnv.reset]).
 
     The same drive as [ipclab.sim.env.drive_expert][] (the same streams from ``seed``, the same frame
     limit), which it equals frame for frame when ``perturbation`` is None. The perturbation is reset first
@@ -358,7 +361,7 @@ def drive_recovering(env: CampusEnv, route, condition: str = "noon", seed: int |
     # seq.spawn(2) without counting the children on seq: the same streams, however often seq is used
     env_seed, expert_seed = (np.random.SeedSequence(seq.entropy, spawn_key=(*seq.spawn_key, i),
                                                     pool_size=seq.pool_size) for i in range(2))
-    obs = env.reset(route, condition, seed=env_seed)
+    obs = env.reset(route, condition, seed=env_seed, situations=situations)
     expert = Expert.from_gnss(env.world, *route.gnss(), params=env.params, seed=expert_seed)
     if perturbation is not None:
         perturbation.reset()
