@@ -67,7 +67,7 @@ def run_status(run_dir: str | Path, epochs: int) -> str:
 
     A folder with ``best.pt`` and no ``last.pt`` (bundled checkpoints) is done: it cannot be resumed. A done
     run's ``best.pt`` and ``log.csv`` are brought in line with its ``last.pt``
-    ([`sync_run`][ipclab.train.sync_run]: a kill after the last epoch's ``last.pt``); a run to resume is
+    ([`sync_run`][ipclab.checkpoint.sync_run]: a kill after the last epoch's ``last.pt``); a run to resume is
     brought in line by [`train`][ipclab.train.train].
     """
     run_dir = Path(run_dir)

@@ -10,29 +10,27 @@ at the end of the epoch; it drives the schedule, early stopping and ``best.pt``.
 ``ReduceLROnPlateau(patience=5)``: the rate halves on the 6th epoch in a row that does not beat the best by
 its relative threshold of 1e-4 (the paper's "not dropping in 5 epochs in a row" allows both readings).
 
-Every epoch ends with ``last.pt`` (and ``best.pt`` when the validation L_MTL is the lowest so far), written
-atomically, holding everything needed to rebuild the model (its config) and to resume bit for bit (optimiser,
-scheduler, MGN and RNG states); ``log.csv`` is rewritten from the history stored in the checkpoint. A run
-killed mid-epoch resumes from ``last.pt`` and repeats only that epoch. The shuffling of epoch e is seeded by
-(seed, e) alone, which is what makes a resumed run equal an uninterrupted one.
+The run's options are a [TrainConfig][ipclab.train_config.TrainConfig]; its files are read and repaired by
+[ipclab.checkpoint][]. Every epoch ends with ``last.pt`` (and ``best.pt`` when the validation L_MTL is the
+lowest so far), written atomically, holding everything needed to rebuild the model (its config) and to resume
+bit for bit (optimiser, scheduler, MGN and RNG states); ``log.csv`` is rewritten from the history stored in
+the checkpoint. A run killed mid-epoch resumes from ``last.pt`` and repeats only that epoch. The shuffling of
+epoch e is seeded by (seed, e) alone, which is what makes a resumed run equal an uninterrupted one.
 
 ``last.pt`` is the commit point of an epoch: it is written first, then ``best.pt`` (a copy of the same state
 when the epoch improved), then ``log.csv``. A kill between these writes leaves ``best.pt`` or ``log.csv``
 behind ``last.pt``, never ahead of it, and only ever for the epoch ``last.pt`` holds, so both can be derived
-from ``last.pt`` again: [`sync_run`][ipclab.train.sync_run] does that on ``--resume`` (also of a finished
+from ``last.pt`` again: [`sync_run`][ipclab.checkpoint.sync_run] does that on ``--resume`` (also of a finished
 run), in ``ipclab evaluate`` and ``ipclab reproduce``. ``best.pt`` then holds the best epoch's weights bit for
 bit, and ``log.csv`` one row per epoch of ``last.pt``'s history.
 """
 
 from __future__ import annotations
 
-import csv
 import dataclasses
-import io
 import math
 import random
 import time
-import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -42,108 +40,35 @@ from torch.utils.data import DataLoader
 from tqdm.auto import tqdm
 
 import ipclab
-from ipclab._atomic import atomic_write, write_error
-from ipclab.dataset import VIEWS, DrivingDataset
+from ipclab._atomic import atomic_write
+from ipclab.checkpoint import (  # noqa: F401  (re-exported: ipclab.train was their first home)
+    BEST,
+    CHECKPOINT_FORMAT,
+    CHECKPOINT_VERSION,
+    LAST,
+    LOG,
+    LOG_COLUMNS,
+    Checkpoint,
+    load_checkpoint,
+    log_text,
+    read_log,
+    save_checkpoint,
+    sync_run,
+)
+from ipclab.dataset import DrivingDataset
 from ipclab.layout import sensor_settings
 from ipclab.mgn import MGN, multitask_losses
 from ipclab.model import DeepIPCv2, DeepIPCv2Config
-from ipclab.projection import INPUT_SETS, ProjectionConfig
-
-PLATEAU_PATIENCE = {"paper": 5, "reference": 4}  # [epochs] without val improvement before the lr halves
-PRESETS = ("lite", "paper")
-PROJECTIONS = ("paper", "reference")  # ProjectionConfig() (BEV from y = 0) or .reference() (from 1.25 m)
-TASKS = ("wp", "st", "th")  # waypoints, steering, throttle: the order of the loss weights a0, a1, a2
-LAST, BEST, LOG = "last.pt", "best.pt", "log.csv"
-CHECKPOINT_FORMAT = "ipclab.deepipcv2"
-CHECKPOINT_VERSION = 1
-LOG_COLUMNS = ("epoch", *(f"train_{t}" for t in TASKS), "train_total", *(f"val_{t}" for t in TASKS),
-               "val_total", "val_metric", "lr", *(f"a_{t}" for t in TASKS), "epoch_time_s")
-_RESUMABLE_CHANGES = ("max_epochs", "device", "num_workers")  # may differ between a run and its resume
-SEED_LIMIT = 2**63  # seeds are integers 0 .. 2**63 - 1, the range every ipclab command accepts
-
-
-@dataclass
-class TrainConfig:
-    """Options of one training run; the defaults are the paper's (Sec. III-C) except the network preset."""
-
-    inputs: str = "seg"  # projection channels: the paper's best variant
-    views: str = "both"  # front + BEV, the paper's best (Table 4)
-    preset: str = "lite"  # network size: "paper" (docs: Conventions, network); "lite" trains on a laptop CPU
-    projection: str = "paper"  # see PROJECTIONS
-    batch_size: int = 10  # paper
-    max_epochs: int = 300  # a cap; early stopping usually ends the run first
-    lr: float = 1e-4  # AdamW initial learning rate (paper)
-    weight_decay: float = 1e-3  # AdamW decoupled weight decay (paper)
-    lr_factor: float = 0.5  # the lr halves on a plateau (paper)
-    schedule: str = "paper"  # plateau patience preset, see PLATEAU_PATIENCE
-    early_stop_patience: int = 30  # [epochs] without val improvement before stopping (paper)
-    mgn_alpha: float = 1.5  # MGN restoring-force exponent (docs: Conventions, training)
-    mgn_lr: float | None = None  # learning rate of the loss weights; None = ipclab.mgn's default
-    seed: int = 0
-    device: str = "cpu"  # "cpu", "cuda", "cuda:N" or "mps"
-    num_workers: int = 0  # DataLoader worker processes
-    init: str | None = None  # warm start: a checkpoint whose network weights a fresh run starts from
-
-    def __post_init__(self) -> None:
-        for name, options in (("inputs", INPUT_SETS), ("views", VIEWS), ("preset", PRESETS),
-                              ("projection", PROJECTIONS), ("schedule", tuple(PLATEAU_PATIENCE))):
-            if getattr(self, name) not in options:
-                raise ValueError(f"{name} must be one of {options}, got {getattr(self, name)!r}")
-        for name in ("batch_size", "max_epochs", "early_stop_patience"):
-            if not isinstance(getattr(self, name), int) or getattr(self, name) < 1:
-                raise ValueError(f"{name} must be an integer >= 1, got {getattr(self, name)!r}")
-        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or not 0 <= self.seed < SEED_LIMIT:
-            raise ValueError(f"seed must be an integer from 0 to 2**63 - 1, got {self.seed!r}")
-        if not isinstance(self.num_workers, int) or self.num_workers < 0:
-            raise ValueError(f"num_workers must be an integer >= 0, got {self.num_workers!r}")
-        for name in ("lr", "weight_decay", "lr_factor", "mgn_alpha"):
-            if not (math.isfinite(getattr(self, name)) and getattr(self, name) >= 0):
-                raise ValueError(f"{name} must be a finite number >= 0, got {getattr(self, name)!r}")
-        if not 0 < self.lr_factor < 1:
-            raise ValueError(f"lr_factor must be in (0, 1), got {self.lr_factor}")
-        if self.init is not None and not isinstance(self.init, str):
-            raise ValueError(f"init must be a checkpoint path (str) or None, got {self.init!r}")
-
-    @property
-    def lr_patience(self) -> int:
-        """Epochs without validation improvement before the learning rate is multiplied by ``lr_factor``."""
-        return PLATEAU_PATIENCE[self.schedule]
-
-    def model_config(self) -> DeepIPCv2Config:
-        """The network this run trains ([DeepIPCv2Config.lite][ipclab.model_config.DeepIPCv2Config.lite] or
-        ``.paper``)."""
-        return getattr(DeepIPCv2Config, self.preset)(inputs=self.inputs, views=self.views)
-
-    def projection_config(self) -> ProjectionConfig:
-        return ProjectionConfig() if self.projection == "paper" else ProjectionConfig.reference()
-
-    def to_dict(self) -> dict:
-        return dataclasses.asdict(self)
-
-    @classmethod
-    def from_dict(cls, data: dict) -> TrainConfig:
-        names = {f.name for f in dataclasses.fields(cls)}
-        unknown = sorted(set(data) - names)
-        if unknown:
-            raise ValueError(f"unknown TrainConfig keys {unknown}; expected some of {sorted(names)}")
-        return cls(**data)
-
-
-@dataclass
-class Checkpoint:
-    """A loaded checkpoint: the rebuilt model (eval mode) and what was saved with it."""
-
-    model: DeepIPCv2
-    config: DeepIPCv2Config
-    loss_weights: np.ndarray  # (3,) MGN weights a0 (waypoints), a1 (steering), a2 (throttle)
-    epoch: int  # completed epochs
-    train_config: TrainConfig
-    projection: ProjectionConfig
-    history: list[dict]
-    best_val: float
-    path: Path
-    state: dict = field(repr=False)  # the raw saved mapping (optimizer, scheduler, MGN and RNG states)
-    sensor: dict | None = None  # training data sensor settings (layout.sensor_settings); None: older file
+from ipclab.train_config import (  # noqa: F401  (re-exported, as above)
+    PLATEAU_PATIENCE,
+    PRESETS,
+    PROJECTIONS,
+    RESUMABLE_CHANGES,
+    SEED_LIMIT,
+    TASKS,
+    TrainConfig,
+    resolve_device,
+)
 
 
 @dataclass
@@ -157,23 +82,6 @@ class TrainResult:
     stopped_early: bool
     history: list[dict]
     notes: list[str] = field(default_factory=list)  # files brought in line on resume (sync_run)
-
-
-def resolve_device(name: str) -> torch.device:
-    """A torch device for ``"cpu"``, ``"cuda"``/``"cuda:N"`` or ``"mps"``, checked to be available."""
-    if name == "cpu":
-        return torch.device("cpu")
-    if name == "cuda" or name.startswith("cuda:"):
-        if not torch.cuda.is_available():
-            raise ValueError(
-                f"device {name!r} asked for, but this torch ({torch.__version__}) sees no CUDA GPU"
-            )
-        return torch.device(name)
-    if name == "mps":
-        if not torch.backends.mps.is_available():
-            raise ValueError("device 'mps' asked for, but torch.backends.mps.is_available() is False")
-        return torch.device("mps")
-    raise ValueError(f"device must be 'cpu', 'cuda', 'cuda:N' or 'mps', got {name!r}")
 
 
 def seed_everything(seed: int) -> None:
@@ -207,89 +115,6 @@ def _set_rng_state(state: dict) -> None:
 
 def _tuples(x):
     return tuple(_tuples(v) for v in x) if isinstance(x, (list, tuple)) else x
-
-
-def save_checkpoint(path: str | Path, state: dict) -> None:
-    """Write a checkpoint mapping atomically (a crash leaves the previous file intact).
-
-    Raises
-    ------
-    ipclab._atomic.WriteError
-        An ``OSError`` naming ``path`` when it cannot be written (disk full, read-only, no permission);
-        ``torch.save``'s ``RuntimeError`` on a short write becomes one too. No temporary file is left.
-    """
-    try:
-        with atomic_write(path) as f:
-            torch.save(state, f)
-    except RuntimeError as exc:
-        raise write_error(path, exc) from exc
-
-
-def load_checkpoint(path: str | Path, device: str = "cpu") -> Checkpoint:
-    """Load a training checkpoint and rebuild its model from the stored config alone.
-
-    Uses ``torch.load(..., weights_only=True)``: checkpoints hold only tensors and plain Python values.
-
-    Raises
-    ------
-    FileNotFoundError
-        If ``path`` does not exist.
-    ValueError
-        If the file is not a readable ipclab checkpoint (truncated, corrupt, foreign or missing keys).
-    """
-    path = Path(path)
-    if not path.is_file():
-        raise FileNotFoundError(f"checkpoint not found: {path}")
-    try:
-        state = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as exc:  # truncated zip, foreign pickle, ...: all mean "not a checkpoint"
-        reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-        raise ValueError(f"{path}: not a readable ipclab checkpoint ({reason[:200]})") from exc
-    if not isinstance(state, dict) or state.get("format") != CHECKPOINT_FORMAT:
-        raise ValueError(
-            f"{path}: not an ipclab DeepIPCv2 checkpoint (expected format {CHECKPOINT_FORMAT!r})"
-        )
-    if state.get("version", 0) > CHECKPOINT_VERSION:
-        raise ValueError(f"{path}: checkpoint version {state['version']} is newer than this ipclab reads")
-    required = ("model_config", "model_state", "loss_weights", "epoch", "train_config", "projection_config",
-                "history", "best_val")
-    missing = [k for k in required if k not in state]
-    if missing:
-        raise ValueError(f"{path}: checkpoint lacks keys {missing}")
-    config = DeepIPCv2Config.from_dict(state["model_config"])
-    model = DeepIPCv2(config)
-    try:
-        model.load_state_dict(state["model_state"])
-    except RuntimeError as exc:
-        raise ValueError(
-            f"{path}: weights do not fit the stored model config ({str(exc).splitlines()[0]})"
-        ) from exc
-    model.to(resolve_device(device)).eval()
-    weights = np.asarray(state["loss_weights"], dtype=np.float64)
-    if weights.shape != (3,) or not np.all(np.isfinite(weights)):
-        raise ValueError(f"{path}: loss_weights must be 3 finite numbers, got {state['loss_weights']!r}")
-    return Checkpoint(model, config, weights, int(state["epoch"]),
-                      TrainConfig.from_dict(state["train_config"]),
-                      ProjectionConfig(**state["projection_config"]), list(state["history"]),
-                      float(state["best_val"]), path, state, _sensor(state.get("sensor"), path))
-
-
-def _sensor(value, path: Path) -> dict | None:
-    if value is None:
-        return None
-    if not isinstance(value, dict) or "source" not in value:
-        raise ValueError(f"{path}: sensor settings must be a mapping with a 'source', got {value!r:.80}")
-    return dict(value)
-
-
-def read_log(run_dir: str | Path) -> dict[str, np.ndarray]:
-    """Read a run's ``log.csv`` into one float array per column (see ``LOG_COLUMNS``)."""
-    path = Path(run_dir) / LOG if Path(run_dir).is_dir() else Path(run_dir)
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    if not rows:
-        raise ValueError(f"{path}: the training log has no epochs yet")
-    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
 
 
 def _seed_worker(worker_id: int) -> None:
@@ -474,70 +299,6 @@ class Trainer:
             f.write(log_text(self.history))
 
 
-def log_text(history: list[dict]) -> str:
-    """The ``log.csv`` text of a run's history (one row per epoch, floats to 8 significant digits)."""
-    buf = io.StringIO()
-    writer = csv.DictWriter(buf, fieldnames=LOG_COLUMNS, lineterminator="\n")
-    writer.writeheader()
-    for row in history:
-        writer.writerow({k: (f"{v:.8g}" if isinstance(v, float) else v) for k, v in row.items()})
-    return buf.getvalue()
-
-
-def sync_run(run_dir: str | Path, state: dict | None = None) -> list[str]:
-    """Bring ``best.pt`` and ``log.csv`` of a run folder in line with its ``last.pt``.
-
-    An epoch ends with three writes, ``last.pt``, then ``best.pt`` when it improved, then ``log.csv``
-    ([`Trainer.fit`][ipclab.train.Trainer.fit]); a kill between them leaves the later files one epoch
-    behind. ``last.pt`` then holds the epoch that was being committed, so ``best.pt`` becomes a byte copy of
-    ``last.pt`` when that epoch is its best one and ``best.pt`` holds another, and ``log.csv`` is rewritten
-    from ``last.pt``'s history when its text differs. Both writes are atomic.
-
-    Parameters
-    ----------
-    run_dir : str or Path
-        Run folder of [`train`][ipclab.train.train].
-    state : dict, optional
-        ``last.pt``'s mapping when already loaded (it is read otherwise).
-
-    Returns
-    -------
-    list of str
-        One note per file brought in line (empty when nothing needed it, or the folder has no ``last.pt``).
-        A ``best.pt`` that differs from ``last.pt``'s best epoch when that epoch is no longer in ``last.pt``
-        cannot be rebuilt; it is left as it is, with a RuntimeWarning.
-    """
-    run_dir = Path(run_dir)
-    last, best, log = run_dir / LAST, run_dir / BEST, run_dir / LOG
-    if state is None:
-        if not last.is_file():
-            return []
-        state = load_checkpoint(last).state
-    epoch, best_epoch = int(state["epoch"]), int(state.get("best_epoch", 0))
-    notes = []
-    if best_epoch > 0:
-        try:
-            best_state = torch.load(best, map_location="cpu", weights_only=True) if best.is_file() else {}
-            held = int(best_state.get("epoch", 0)) if isinstance(best_state, dict) else 0
-        except Exception:  # a truncated or foreign best.pt is simply not in line
-            held = 0
-        if held != best_epoch and best_epoch == epoch:
-            with atomic_write(best) as f:
-                f.write(last.read_bytes())
-            notes.append(f"{best}: restored epoch {best_epoch} (the best) from {LAST}; it held "
-                         + (f"epoch {held}" if held else "no readable checkpoint"))
-        elif held != best_epoch:
-            warnings.warn(f"{best} holds epoch {held or 'none'}, but {LAST} names epoch {best_epoch} the "
-                          f"best, and {LAST} has moved on to epoch {epoch}: those weights are not kept "
-                          "anywhere; best.pt is left as it is", RuntimeWarning, stacklevel=2)
-    text = log_text(list(state["history"]))
-    if not log.is_file() or log.read_text() != text:
-        with atomic_write(log, "w") as f:
-            f.write(text)
-        notes.append(f"{log}: rewritten from {LAST}'s history ({len(state['history'])} epochs)")
-    return notes
-
-
 def train(data_root: str | Path, out_dir: str | Path, config: TrainConfig | None = None, resume: bool = False,
           progress: bool = True, cache_dir: str | Path | None = None) -> TrainResult:
     """Train DeepIPCv2 on a dataset in the published layout (paper Sec. III-C).
@@ -555,7 +316,8 @@ def train(data_root: str | Path, out_dir: str | Path, config: TrainConfig | None
         ``num_workers``.
     resume : bool
         Continue from ``out_dir/last.pt`` (the epoch in progress when a run was killed is repeated);
-        ``best.pt`` and ``log.csv`` are first brought in line with it ([`sync_run`][ipclab.train.sync_run]).
+        ``best.pt`` and ``log.csv`` are first brought in line with it
+        ([`sync_run`][ipclab.checkpoint.sync_run]).
     progress : bool
         Show tqdm bars.
     cache_dir : str or Path, optional
@@ -590,12 +352,12 @@ def train(data_root: str | Path, out_dir: str | Path, config: TrainConfig | None
         differ = [
             f.name
             for f in dataclasses.fields(TrainConfig)
-            if f.name not in _RESUMABLE_CHANGES and getattr(config, f.name) != getattr(run_config, f.name)
+            if f.name not in RESUMABLE_CHANGES and getattr(config, f.name) != getattr(run_config, f.name)
         ]
         if differ:
             raise ValueError(f"cannot resume {out_dir} with different {differ}: the run was started with "
                              + ", ".join(f"{k}={getattr(run_config, k)!r}" for k in differ))
-        run_config = dataclasses.replace(run_config, **{k: getattr(config, k) for k in _RESUMABLE_CHANGES})
+        run_config = dataclasses.replace(run_config, **{k: getattr(config, k) for k in RESUMABLE_CHANGES})
     trainer = Trainer(data_root, out_dir, run_config, progress, cache_dir)
     trainer.load_state_dict(saved)
     result = trainer.fit()

@@ -46,7 +46,7 @@ class VariantRun:
     sha256 : str
         Its SHA-256 (hex, 64 characters).
     checkpoint : Checkpoint
-        The loaded checkpoint ([load_checkpoint][ipclab.train.load_checkpoint]).
+        The loaded checkpoint ([load_checkpoint][ipclab.checkpoint.load_checkpoint]).
     provenance : dict or None
         The parsed ``command.txt``; None for a folder without one (a user's own run).
     log : Path or None
@@ -146,7 +146,7 @@ def load_variant(checkpoints: str | Path, name: str, device: str = "cpu") -> Var
     """Load ``<checkpoints>/<name>/best.pt`` and check that it holds the variant its folder names.
 
     A run folder that also holds ``last.pt`` is first brought in line with it
-    ([sync_run][ipclab.train.sync_run]), so a run killed between its two checkpoint writes is scored with
+    ([sync_run][ipclab.checkpoint.sync_run]), so a run killed between its two checkpoint writes is scored with
     its best epoch's weights.
 
     Raises

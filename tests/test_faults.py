@@ -24,6 +24,7 @@ import numpy as np
 import pytest
 import torch
 
+from ipclab import checkpoint as checkpoint_mod
 from ipclab import cli, reproduce
 from ipclab import train as train_mod
 from ipclab.dataset import DrivingDataset
@@ -81,7 +82,8 @@ def reference(fake_epochs, synthetic_root, tmp_path) -> Path:
 
 
 def _killed_run(monkeypatch, data: Path, run: Path, n: int, when: str, epochs: int = EPOCHS) -> None:
-    """Train into ``run`` and die in the middle of the n-th atomic write of ipclab.train, or just after it."""
+    """Train into ``run`` and die in the middle of the n-th atomic write of the run (ipclab.train's log and
+    ipclab.checkpoint's checkpoints and repairs), or just after it."""
     real, calls = train_mod.atomic_write, {"n": 0}
 
     @contextlib.contextmanager
@@ -96,12 +98,14 @@ def _killed_run(monkeypatch, data: Path, run: Path, n: int, when: str, epochs: i
         if calls["n"] == n and when == "after":
             raise Killed
 
-    monkeypatch.setattr(train_mod, "atomic_write", dying)
+    for module in (train_mod, checkpoint_mod):
+        monkeypatch.setattr(module, "atomic_write", dying)
     try:
         with pytest.raises(Killed):
             train(data, run, TrainConfig(max_epochs=epochs), progress=False)
     finally:
-        monkeypatch.setattr(train_mod, "atomic_write", real)
+        for module in (train_mod, checkpoint_mod):
+            monkeypatch.setattr(module, "atomic_write", real)
     assert _no_temporary_files(run)  # an interrupted atomic write leaves nothing behind
 
 

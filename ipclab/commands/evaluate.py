@@ -35,7 +35,7 @@ def run(args: argparse.Namespace) -> int:
     """Check every option, then score the checkpoint, print the table and write it; returns 0.
 
     A ``best.pt`` beside its run's ``last.pt`` is first brought in line with it
-    ([`sync_run`][ipclab.train.sync_run]: a training run killed between its two writes).
+    ([`sync_run`][ipclab.checkpoint.sync_run]: a training run killed between its two writes).
     """
     from ipclab.cli import check_at_least, check_gains
     from ipclab.metrics import evaluate_checkpoint  # torch and the model load only when the command runs
