@@ -11,6 +11,10 @@ One sample per recorded frame, built exactly as the paper describes its data:
   the current ego frame; frames with fewer than 12 frames after them are skipped and counted;
 - steering, throttle and wheel speeds as recorded.
 
+What a sample is ([Sample][ipclab.samples.Sample], the waypoint ground truth of
+[waypoint_targets][ipclab.samples.waypoint_targets]) lives in [ipclab.samples][]; a toy data set for tests
+and notebooks is written by [ipclab.synthetic][]. The names of both are also importable from here.
+
 Projections are cached on disk, one compressed ``.npz`` per frame and view, under a folder named by a hash
 of the projection config, the input set and a format version, so a changed config gets its own cache. Each
 file name carries a stamp of its source files' content (SHA-256 of their bytes, taken once when the dataset
@@ -26,7 +30,6 @@ import dataclasses
 import hashlib
 import json
 from collections.abc import Iterable
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -36,92 +39,35 @@ from tqdm.auto import tqdm
 
 import ipclab
 from ipclab._atomic import atomic_write
-from ipclab.geo import REACH_RADIUS, ROUTE_SPACING, RouteTracker, route_command
+from ipclab.geo import REACH_RADIUS, RouteTracker, route_command
 from ipclab.io import load_scan
-from ipclab.layout import (
-    SPLITS,
-    Recording,
-    heading_from_meta,
-    list_recordings,
-    odometry_pose,
-    odometry_to_ego,
-    read_meta,
-    read_route,
-)
+from ipclab.layout import Recording, heading_from_meta, list_recordings, odometry_pose, read_meta, read_route
 from ipclab.model import VIEWS as MODEL_VIEWS
 from ipclab.projection import INPUT_SETS, ProjectionConfig, project_bev, project_front, project_views
+from ipclab.samples import (  # noqa: F401  (re-exported; these now live in ipclab.samples)
+    WAYPOINT_OFFSETS,
+    Sample,
+    _RecordingIndex,
+    resolve_split,
+    waypoint_targets,
+)
+from ipclab.synthetic import (  # noqa: F401  (re-exported; these now live in ipclab.synthetic)
+    LIDAR_HEIGHT,
+    PATH_STEP,
+    POLE_OFFSET,
+    POLE_POINTS,
+    POLE_SPACING,
+    POLE_TOP,
+    ROAD_HALF_WIDTH,
+    SCAN_MIN_RANGE,
+    SCAN_RADIUS,
+    SIDEWALK_EDGE,
+    write_synthetic_dataset,
+    write_synthetic_recording,
+)
 
-WAYPOINT_OFFSETS = (4, 8, 12)  # frames ahead of the current one: 1, 2, 3 s at the 4 Hz record rate
 VIEWS = MODEL_VIEWS  # one home: ipclab.model
 CACHE_VERSION = 1  # bump when the cached file format or the index computation changes (so does a release)
-_SPLIT_ALIASES = {"train": "train_routes", "val": "val_routes", "test": "test_routes"}
-
-
-@dataclass(frozen=True)
-class Sample:
-    """Where one sample comes from: its recording, frame name and position in record order."""
-
-    recording: Recording
-    frame: str
-    position: int  # index of the frame in the recording's record order
-
-
-@dataclass
-class _RecordingIndex:
-    """Per-recording arrays for the frames that have three future poses (n = frames - 12)."""
-
-    frames: list[str]
-    rp1: np.ndarray  # (n, 2) m, ego
-    rp2: np.ndarray  # (n, 2) m, ego
-    command: np.ndarray  # (n,) int64, 0 straight, 1 left, 2 right
-    waypoints: np.ndarray  # (n, 3, 2) m, ego
-    wheels: np.ndarray  # (n, 2) rad/s
-    steering: np.ndarray  # (n,)
-    throttle: np.ndarray  # (n,)
-    skipped: int
-
-
-def resolve_split(split: str) -> str:
-    """Map ``"train"``/``"val"``/``"test"`` (or the folder names) to the layout's split folder name."""
-    name = _SPLIT_ALIASES.get(split, split)
-    if name not in SPLITS:
-        raise ValueError(f"split must be one of {tuple(_SPLIT_ALIASES)} or {SPLITS}, got {split!r}")
-    return name
-
-
-def waypoint_targets(
-    positions: np.ndarray, yaws: np.ndarray, offsets: tuple[int, ...] = WAYPOINT_OFFSETS
-) -> np.ndarray:
-    """Waypoint ground truth of every frame that has all future poses (paper Sec. III-B).
-
-    Parameters
-    ----------
-    positions : ndarray, shape (T, 2)
-        Odometry positions [m] in record order (``whill_local_position_xyz`` x, y).
-    yaws : ndarray, shape (T,)
-        Odometry yaw [rad], counter-clockwise.
-    offsets : tuple of int
-        Frames ahead of the current frame, ascending (default 4, 8, 12: 1, 2, 3 s at 4 Hz).
-
-    Returns
-    -------
-    ndarray, shape (T - max(offsets), K, 2)
-        Future positions in each frame's ego frame (x right, y forward) [m]; the last ``max(offsets)``
-        frames have no complete target and are left out.
-    """
-    positions = np.asarray(positions, dtype=np.float64)
-    yaws = np.asarray(yaws, dtype=np.float64)
-    if positions.ndim != 2 or positions.shape[1] != 2 or yaws.shape != positions.shape[:1]:
-        raise ValueError(
-            f"positions must have shape (T, 2) and yaws (T,), got {positions.shape} and {yaws.shape}"
-        )
-    horizon = max(offsets)
-    n = max(positions.shape[0] - horizon, 0)
-    steps = np.asarray(offsets)
-    out = np.empty((n, len(offsets), 2))
-    for t in range(n):  # a loop over frames, not points: odometry_to_ego is the one home of the maths
-        out[t] = odometry_to_ego(positions[t], yaws[t], positions[t + steps])
-    return out
 
 
 def _stamp(paths: Iterable[Path]) -> str:
@@ -409,118 +355,3 @@ class DrivingDataset(Dataset):
             f"views={self.views!r}: "
             f"{len(self)} samples from {len(self.recordings)} recordings, {self.skipped} skipped)"
         )
-
-
-# ------------------------------------------------------------------------------------ synthetic data
-LIDAR_HEIGHT = 1.0  # [m] toy scene: ground plane below the sensor
-SCAN_RADIUS = 20.0  # [m] toy scene: ground points are drawn within this range
-SCAN_MIN_RANGE = 1.0  # [m] toy scene: no ground returns closer than this (the vehicle's own footprint)
-ROAD_HALF_WIDTH = 2.0  # [m] toy scene: road (class 9) this close to the path, then sidewalk (11)
-SIDEWALK_EDGE = 3.5  # [m] toy scene: sidewalk up to this distance from the path, terrain (17) beyond
-POLE_OFFSET = 4.0  # [m] toy scene: poles (class 18) stand this far beside the path ...
-POLE_SPACING = 6.0  # [m] ... every 6 m on each side, the two sides staggered by half of it
-POLE_TOP = 1.0  # [m] toy scene: pole points run from the ground up to this height above the sensor
-POLE_POINTS = 12  # points per pole
-PATH_STEP = 0.25  # [m] sampling of the path for the class distances
-_SYNTH_ROUTES = (  # split, condition, route, heading0 [rad], yaw rate [rad/s]
-    ("train_routes", "noon", "route_01", 0.0, 0.0),
-    ("train_routes", "night", "route_02", 0.5, 0.1),
-    ("val_routes", "noon", "route_03", -0.3, -0.1),
-    ("test_routes", "noon0", "route_04", 0.0, 0.05),
-    ("test_routes", "noon1", "route_04", 0.02, 0.05),
-    ("test_routes", "evening0", "route_04", -0.02, 0.05),
-)
-
-
-def _arc(heading0: float, speed: float, yaw_rate: float, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """East/north [m] after time ``t`` [s] of a unicycle at constant speed and yaw rate, from the origin."""
-    if abs(yaw_rate) < 1e-12:
-        return -np.sin(heading0) * speed * t, np.cos(heading0) * speed * t
-    h = heading0 + yaw_rate * t
-    radius = speed / yaw_rate
-    return radius * (np.cos(h) - np.cos(heading0)), radius * (np.sin(h) - np.sin(heading0))
-
-
-def write_synthetic_recording(root: str | Path, split: str, condition: str, route: str, n_frames: int = 20,
-                              heading0: float = 0.0, yaw_rate: float = 0.0, speed: float = 1.25,
-                              points: int = 1500, seed: int = 0) -> Recording:
-    """Write a toy recording in the published layout: a constant-speed, constant-yaw-rate drive.
-
-    Every file a real recording has (route YAML, meta YAML, PCD in the sensor frame, lidseg classes) is
-    written through [ipclab.layout][] and [ipclab.io][], with exact GNSS (no noise) so that ground
-    truth can be computed by hand: odometry starts at (0, 0) facing its x axis, ``wit_EKF_rpy`` yaw is the
-    heading in degrees, route points lie on the path every 12 m from 12 m ahead of the start. The scene is
-    road (within 2 m of the path), sidewalk (to 3.5 m), terrain, and poles every 6 m beside the road.
-    The toy expert's controls follow [ipclab.vehicle.WhillC2][]: steering = yaw rate / max_yaw_rate,
-    throttle = speed / max_speed; wheel speeds from [ipclab.vehicle.body_to_wheels][].
-    """
-    from ipclab.geo import CAMPUS_ORIGIN, local_to_gnss
-    from ipclab.io import ego_to_kitti, write_lidseg, write_pcd
-    from ipclab.layout import frame_name, write_meta, write_route
-    from ipclab.vehicle import DT, WHILL_C2, body_to_wheels
-
-    if n_frames < 1 or points < 1:
-        raise ValueError(f"n_frames and points must be >= 1, got {n_frames} and {points}")
-    rec = Recording(Path(root), resolve_split(split), condition, route)
-    rng = np.random.default_rng(seed)
-    t = np.arange(n_frames) * DT
-    heading = heading0 + yaw_rate * t
-    east, north = _arc(heading0, speed, yaw_rate, t)
-    n_route = int(np.ceil(speed * t[-1] / ROUTE_SPACING)) + 3
-    re, rn = _arc(heading0, speed, yaw_rate, ROUTE_SPACING * np.arange(1, n_route + 1) / speed)
-    write_route(rec.route_file, *local_to_gnss(re, rn, *CAMPUS_ORIGIN, 0.0))
-    lat, lon = local_to_gnss(east, north, *CAMPUS_ORIGIN, 0.0)
-    # dense path from 20 m behind the start to 20 m past the route's end, for road classes and poles
-    s = np.arange(-SCAN_RADIUS, ROUTE_SPACING * n_route + SCAN_RADIUS, PATH_STEP)
-    path = np.stack(_arc(heading0, speed, yaw_rate, s / speed), axis=1)
-    tangent = np.gradient(path, axis=0)
-    left = np.stack([-tangent[:, 1], tangent[:, 0]], axis=1) / np.linalg.norm(tangent, axis=1, keepdims=True)
-    every = round(POLE_SPACING / PATH_STEP)
-    poles = np.concatenate([path[::every] + POLE_OFFSET * left[::every],
-                            path[every // 2::every] - POLE_OFFSET * left[every // 2::every]])
-    pole_z = np.linspace(-LIDAR_HEIGHT, POLE_TOP, POLE_POINTS)
-    w_l, w_r = body_to_wheels(speed, yaw_rate, WHILL_C2)
-    for i in range(n_frames):
-        radius = rng.uniform(SCAN_MIN_RANGE, SCAN_RADIUS, points)  # density ~ 1/r, as a spinning LiDAR's
-        angle = rng.uniform(-np.pi, np.pi, points)
-        ground = np.stack([east[i] + radius * np.cos(angle), north[i] + radius * np.sin(angle)], axis=1)
-        lateral = np.min(np.linalg.norm(ground[:, None, :] - path[None, :, :], axis=2), axis=1)
-        classes = np.where(lateral < ROAD_HALF_WIDTH, 9, np.where(lateral < SIDEWALK_EDGE, 11, 17))
-        near = poles[np.linalg.norm(poles - [east[i], north[i]], axis=1) < SCAN_RADIUS]
-        pole_xy = np.repeat(near, pole_z.size, axis=0)
-        world = np.concatenate([ground, pole_xy])
-        z = np.concatenate([np.full(points, -LIDAR_HEIGHT), np.tile(pole_z, len(near))])
-        classes = np.concatenate([classes, np.full(len(pole_xy), 18)])  # 18 = pole
-        de, dn = world[:, 0] - east[i], world[:, 1] - north[i]
-        c, s_ = np.cos(heading[i]), np.sin(heading[i])
-        ego = np.stack([c * de + s_ * dn, -s_ * de + c * dn, z, rng.random(len(z))], axis=1)
-        ego = ego.astype(np.float32)
-        frame = frame_name(i)
-        write_pcd(rec.pcd_path(frame), ego_to_kitti(ego))
-        write_lidseg(rec.lidseg_path(frame), classes)
-        de0, dn0 = east[i] - east[0], north[i] - north[0]
-        c0, s0 = np.cos(heading0), np.sin(heading0)
-        write_meta(
-            rec.meta_path(frame),
-            {"ublox_latitude": float(lat[i]), "ublox_longitude": float(lon[i]),
-             "wit_EKF_rpy": [0.0, 0.0, float(np.degrees(heading[i]))],
-             "whill_local_position_xyz": [float(-s0 * de0 + c0 * dn0), float(-c0 * de0 - s0 * dn0), 0.0],
-             "whill_local_orientation_rpy": [0.0, 0.0, float(heading[i] - heading0)],
-             "whill_steering": float(np.clip(yaw_rate / WHILL_C2.max_yaw_rate, -1, 1)),
-             "whill_throttle": float(np.clip(speed / WHILL_C2.max_speed, 0, 1)),
-             "whill_LR_wheel_angular_velo": [float(w_l), float(w_r)]},
-        )
-    return rec
-
-
-def write_synthetic_dataset(root: str | Path, n_frames: int = 20, points: int = 1500,
-                            seed: int = 0) -> list[Recording]:
-    """Write a tiny toy data set in the published layout: 2 train, 1 val and 3 test recordings.
-
-    Train: straight north (noon) and a left arc (night); val: a right arc; test: the same gentle left arc
-    as ``noon0``, ``noon1`` and ``evening0``. Meant for tests, notebooks and trying the pipeline without
-    the simulator; see [write_synthetic_recording][ipclab.dataset.write_synthetic_recording] for what is in
-    each recording.
-    """
-    return [write_synthetic_recording(root, sp, cond, route, n_frames, h0, w, points=points, seed=seed + k)
-            for k, (sp, cond, route, h0, w) in enumerate(_SYNTH_ROUTES)]

@@ -13,7 +13,7 @@ writing alike.
 Conventions fixed here (the paper does not state them; ipclab's simulator writes them so):
 
 - ``wit_EKF_rpy`` is roll, pitch, yaw in degrees; yaw is the vehicle heading counter-clockwise from north,
-  the theta_ro of Eq. 12, so it feeds [ipclab.geo.gnss_to_local][] directly.
+  the theta_ro of Eq. 12, so it feeds [ipclab.geodesy.gnss_to_local][] directly.
 - ``whill_local_position_xyz`` is the wheel/IMU odometry position in metres in the odometry frame of the
   recording's first frame (x forward, y left, z up, as ROS odometry); ``whill_local_orientation_rpy`` is
   its roll, pitch, yaw in radians, yaw counter-clockwise from the odometry x axis.

@@ -143,7 +143,7 @@ def blend_controls(mlp_st: float, mlp_th: float, pid_st: float, pid_th: float,
 def controllers(gains: str | ControllerGains = "paper"):
     """Fresh (steering, throttle) PIDs: a ``ipclab.pid.GAIN_PRESETS`` name or ControllerGains
     (the reference window PIDs), or a Ziegler-Nichols rule name of ``ipclab.tuning.ZN_RULES``
-    (standard PIDs tuned on the WHILL's loops, [`whill_controllers`][ipclab.drive.whill_controllers])."""
+    (standard PIDs tuned on the WHILL's loops, [whill_controllers][ipclab.drive_gains.whill_controllers])."""
     from ipclab.tuning import ZN_RULES
 
     if isinstance(gains, str) and gains in ZN_RULES:

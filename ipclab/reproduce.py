@@ -72,7 +72,8 @@ SCRATCH_CHECKPOINTS = Path("runs") / "reproduce"
 SCRATCH_OUT = Path("reports") / "reproduce_from_scratch"
 EVAL_CACHE = ".cache"  # cached evaluations, inside the report folder
 # Modules whose code keys the evaluation cache (their code, not docstrings or comments: see code_digest).
-EVAL_CODE = ("metrics", "policy", "pid", "model", "dataset", "projection", "geo", "io", "layout")
+EVAL_CODE = ("metrics", "policy", "pid", "model", "model_config", "checkpoint", "dataset", "samples",
+             "projection", "projection_grid", "geo", "geodesy", "io", "classes", "layout")
 
 
 def check_defaults(checkpoints: Path, data: Path) -> None:

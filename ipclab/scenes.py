@@ -84,7 +84,7 @@ class SyntheticScan:
 
     @property
     def classes(self) -> np.ndarray:
-        """Learning classes 0..19 of the points ([ipclab.io.raw_to_class][])."""
+        """Learning classes 0..19 of the points ([ipclab.classes.raw_to_class][])."""
         return io.raw_to_class(self.raw)
 
     @property

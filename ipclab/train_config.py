@@ -74,7 +74,7 @@ class TrainConfig:
         return PLATEAU_PATIENCE[self.schedule]
 
     def model_config(self) -> DeepIPCv2Config:
-        """The network this run trains ([DeepIPCv2Config.lite][ipclab.model.DeepIPCv2Config.lite] or
+        """The network this run trains ([DeepIPCv2Config.lite][ipclab.model_config.DeepIPCv2Config.lite] or
         ``.paper``)."""
         return getattr(DeepIPCv2Config, self.preset)(inputs=self.inputs, views=self.views)
 

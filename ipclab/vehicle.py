@@ -5,9 +5,10 @@ The paper's controllers "assume the model of the robotic vehicle as a nonholonom
 motorised rear wheels and omnidirectional front wheels". This module is the one source of that model for the
 whole of ipclab (the simulator drives it too):
 
-- [WhillC2][ipclab.vehicle.WhillC2] holds the vehicle's numbers, each with the reason it was chosen;
-- [controls_to_wheel_targets][ipclab.vehicle.controls_to_wheel_targets] maps (steering, throttle) to
-  wheel-speed targets, like the joystick does;
+- [WhillC2][ipclab.whill.WhillC2] holds the vehicle's numbers, each with the reason it was chosen;
+- [controls_to_wheel_targets][ipclab.whill.controls_to_wheel_targets] maps (steering, throttle) to
+  wheel-speed targets, like the joystick does (both in [ipclab.whill][], with the wheel/body speed maps;
+  their names are also importable from here);
 - [step][ipclab.vehicle.step] advances the pose and the wheels over one held control period, *exactly*: each
   wheel follows a first-order lag, solved in closed form, and the pose is integrated along the resulting path
   (a closed-form arc when the wheels are settled, so circles do not drift);
@@ -29,6 +30,15 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ipclab.whill import (  # noqa: F401  (re-exported; these now live in ipclab.whill)
+    WHILL_C2,
+    WhillC2,
+    _finite,
+    body_to_wheels,
+    controls_to_wheel_targets,
+    wheels_to_body,
+)
+
 if TYPE_CHECKING:  # python-control takes seconds to import; only the plant builders need it
     import control as ct
 
@@ -37,61 +47,6 @@ CRUISE_SPEED = 1.25  # speed the data set was driven at [m/s] (paper Sec. III-B)
 AIM_LOOKAHEAD_TIME = 1.5  # aim point = mean of the 1 s and 2 s waypoints (Alg. 1) -> 1.5 s ahead [s]
 
 _GL_NODES, _GL_WEIGHTS = np.polynomial.legendre.leggauss(8)  # quadrature for the transient part of a step
-
-
-@dataclass(frozen=True)
-class WhillC2:
-    """Numbers of the WHILL Model C2 as ipclab models it.
-
-    Only the wheel radius is given by the paper; the rest are chosen, and each field's comment says why.
-
-    Attributes
-    ----------
-    wheel_radius : float
-        Rear drive wheel radius r [m].
-    track_width : float
-        Distance b between the two drive wheels' contact points [m].
-    max_speed : float
-        Forward speed at throttle 1 [m/s].
-    max_yaw_rate : float
-        Yaw rate at steering +-1 [rad/s].
-    max_wheel_speed : float
-        Motor limit on each wheel's angular speed [rad/s].
-    motor_time_constant : float
-        Time constant tau of the first-order lag from wheel-speed target to wheel speed [s]; 0 = no lag.
-    """
-
-    wheel_radius: float = 0.15  # [m] the paper's number (Algorithm 1's r)
-    # [m] The C2 is 0.554 m wide overall (WHILL spec sheet); less one tyre width (~0.07 m) between the
-    # contact-patch centres. Chosen, not measured; the heading loop does not depend on it (see below).
-    track_width: float = 0.48
-    # [m/s] The paper states 1.25 m/s is the speed limit the platform imposed while recording. WHILL's
-    # speed profile sets the top speed (the C2 can do 6 km/h); ipclab reads the recording as "full throttle
-    # = the configured 4.5 km/h = 1.25 m/s". Algorithm 1's desired speed 1.75 * ||wp1 - wp2|| is about
-    # 2.2 m/s on a straight, so the speed PID sits at throttle 1 there, which only works if 1 means 1.25 m/s.
-    max_speed: float = 1.25
-    # [rad/s] The joystick's x axis commands a turn rate, not a curvature (the chair spins on the spot with
-    # throttle 0). 1 rad/s puts full steering at a 1.25 m turn radius at cruise speed: tighter than any
-    # campus path, wider than the chair's 0.76 m minimum, and a 5 m corner at 1.25 m/s needs steering 0.25.
-    max_yaw_rate: float = 1.0
-    # [rad/s] The C2's 6 km/h hardware top speed at the wheel rim; never reached with the limits above.
-    max_wheel_speed: float = 6.0 / 3.6 / 0.15
-    # [s] Chosen, not measured: WHILL's drive controller ramps joystick changes for the passenger's comfort.
-    # A lag of 0.6 s reaches 95% of a step in 3 tau = 1.8 s, much slower than the 0.25 s control period, so
-    # the motors matter to both loops (they are why the PIDs need derivative action). 0.6 s lies inside the
-    # range of tau for which the paper's gains keep both sampled loops stable (notebook 04, section 6).
-    motor_time_constant: float = 0.6
-
-    def __post_init__(self) -> None:
-        for name in ("wheel_radius", "track_width", "max_speed", "max_yaw_rate", "max_wheel_speed"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0):
-                raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
-        if not (math.isfinite(self.motor_time_constant) and self.motor_time_constant >= 0):
-            raise ValueError(f"motor_time_constant must be finite and >= 0, got {self.motor_time_constant!r}")
-
-
-WHILL_C2 = WhillC2()
 
 
 @dataclass(frozen=True)
@@ -152,83 +107,6 @@ def wrap_angle(angle: float | np.ndarray) -> float | np.ndarray:
     return (float(angle) + math.pi) % (2.0 * math.pi) - math.pi
 
 
-def _finite(name: str, value: float) -> float:
-    value = float(value)
-    if not math.isfinite(value):
-        raise ValueError(f"{name} must be finite, got {value}")
-    return value
-
-
-def wheels_to_body(w_l: float, w_r: float, params: WhillC2 = WHILL_C2) -> tuple[float, float]:
-    """Wheel angular speeds to body velocities of the unicycle.
-
-    Parameters
-    ----------
-    w_l, w_r : float
-        Left and right wheel angular speeds [rad/s].
-    params : WhillC2
-
-    Returns
-    -------
-    (v, omega) : tuple of float
-        Forward speed r (w_l + w_r) / 2 [m/s] (Algorithm 1's measured speed nu) and yaw rate
-        r (w_r - w_l) / b [rad/s].
-    """
-    r, b = params.wheel_radius, params.track_width
-    return r * (w_l + w_r) / 2.0, r * (w_r - w_l) / b
-
-
-def body_to_wheels(v: float, omega: float, params: WhillC2 = WHILL_C2) -> tuple[float, float]:
-    """Body velocities to wheel angular speeds, the inverse of
-    [wheels_to_body][ipclab.vehicle.wheels_to_body].
-
-    Parameters
-    ----------
-    v, omega : float
-        Forward speed [m/s] and yaw rate [rad/s], positive counter-clockwise.
-    params : WhillC2
-
-    Returns
-    -------
-    (w_l, w_r) : tuple of float
-        (v - omega b / 2) / r and (v + omega b / 2) / r [rad/s].
-    """
-    r, half_b = params.wheel_radius, params.track_width / 2.0
-    return (v - omega * half_b) / r, (v + omega * half_b) / r
-
-
-def controls_to_wheel_targets(
-    steering: float, throttle: float, params: WhillC2 = WHILL_C2
-) -> tuple[float, float]:
-    """Map (steering, throttle) to the wheel-speed targets the motor controller tracks.
-
-    throttle -> v = throttle * max_speed, steering -> omega = steering * max_yaw_rate (positive = left),
-    then [body_to_wheels][ipclab.vehicle.body_to_wheels]. Inputs outside their ranges saturate (steering to
-    [-1, 1], throttle to [0, 1]), as the joystick does; if a wheel would exceed ``max_wheel_speed`` both are
-    scaled down together, keeping the turn radius.
-
-    Parameters
-    ----------
-    steering : float
-        Steering level, positive = left; clipped to [-1, 1].
-    throttle : float
-        Throttle level; clipped to [0, 1].
-    params : WhillC2
-
-    Returns
-    -------
-    (w_l, w_r) : tuple of float
-        Wheel-speed targets [rad/s].
-    """
-    steering = min(max(_finite("steering", steering), -1.0), 1.0)
-    throttle = min(max(_finite("throttle", throttle), 0.0), 1.0)
-    w_l, w_r = body_to_wheels(throttle * params.max_speed, steering * params.max_yaw_rate, params)
-    peak = max(abs(w_l), abs(w_r))
-    if peak > params.max_wheel_speed:
-        w_l, w_r = w_l * params.max_wheel_speed / peak, w_r * params.max_wheel_speed / peak
-    return w_l, w_r
-
-
 def _arc_displacement(v: float, omega: float, heading: float, dt: float) -> tuple[float, float]:
     """Exact displacement along an arc at constant (v, omega): the chord v dt sinc(phi/2) at h + phi/2."""
     phi = omega * dt
@@ -243,7 +121,7 @@ def step(
     """Advance the vehicle by ``dt`` with (steering, throttle) held, solved exactly.
 
     Each wheel follows the first-order lag tau dw/dt = w* - w towards its target w* (from
-    [controls_to_wheel_targets][ipclab.vehicle.controls_to_wheel_targets]), whose solution is
+    [controls_to_wheel_targets][ipclab.whill.controls_to_wheel_targets]), whose solution is
     w(t) = w* + (w0 - w*) exp(-t / tau). v and omega are linear in the wheel speeds, so they relax the same
     way and the heading integrates in closed form:
     h(t) = h0 + omega* t + (omega0 - omega*) tau (1 - exp(-t / tau)). The position is the integral of
@@ -383,7 +261,7 @@ def speed_plant(params: WhillC2 = WHILL_C2, dt: float = DT, pade_order: int = 3,
     V(s) / U(s) = max_speed / (tau s + 1), with the hold delay dt / 2 as a Pade approximation (or, with
     ``discrete=True``, the exact zero-order-hold discretisation). The mapping is linear, so it is the same at
     every operating point below saturation; at 1.25 m/s the throttle is at its limit of 1 (see
-    [WhillC2][ipclab.vehicle.WhillC2]), and the linear model describes the deviations that bring it off it.
+    [WhillC2][ipclab.whill.WhillC2]), and the linear model describes the deviations that bring it off it.
 
     Parameters
     ----------
@@ -425,7 +303,7 @@ def unicycle_nlsys(params: WhillC2 = WHILL_C2, name: str = "whill") -> ct.Nonlin
     ct.NonlinearIOSystem
         States = outputs (5,): ``x, y`` [m], ``heading`` [rad], ``w_l, w_r`` [rad/s]; inputs (2,):
         ``steering, throttle`` [-], saturated as in
-        [controls_to_wheel_targets][ipclab.vehicle.controls_to_wheel_targets].
+        [controls_to_wheel_targets][ipclab.whill.controls_to_wheel_targets].
     """
     import control as ct
 

@@ -114,7 +114,8 @@ def test_the_samples_preset_cuts_the_campus_test_split():
     samples, campus = PRESETS["samples"], PRESETS["campus"]
     assert samples.windows.source == "campus"
     assert replace(samples, name="campus", description=campus.description, train_routes=campus.train_routes,
-                   val_routes=campus.val_routes, windows=None) == campus
+                   val_routes=campus.val_routes, windows=None, situations=campus.situations) == campus
+    assert samples.situations == ()  # staged situations only go on train/val routes, which samples has none of
     scored, future = samples.window_frames()
     assert scored + future == samples.estimated_frames()["test_routes"]
     assert samples.estimated_bytes() < 40e6  # the bundle's budget

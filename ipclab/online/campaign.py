@@ -48,8 +48,9 @@ QUICK = ((0, "noon", 0), (1, "evening", 0), (2, "night", 0))  # (route, conditio
 # Modules whose source decides a drive's result: a change to any of them makes earlier drives stale.
 ONLINE_CODE = ("online.safety", "online.drive", "online.drivers", "online.routes", "sim.env", "sim.expert",
                "sim.traffic", "sim.situations", "sim.actors", "sim.lidar", "sim.sensors", "sim.world",
-               "sim.roads", "sim.scenery", "sim.geometry", "policy", "pid", "model", "projection", "geo",
-               "vehicle", "imu", "ekf")
+               "sim.roads", "sim.scenery", "sim.geometry", "sim.gnss", "sim.density", "policy", "pid",
+               "model", "model_config", "projection", "projection_grid", "classes", "geo", "geodesy",
+               "vehicle", "whill", "imu", "ekf")
 
 
 @dataclass(frozen=True)

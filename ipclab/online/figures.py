@@ -1,7 +1,7 @@
 """Pictures of the online test: driven trajectories over the campus map, and a drive as an animation.
 
 - [`figure_route`][ipclab.online.figures.figure_route]: one route over the map
-  ([`ipclab.sim.env.top_view`][ipclab.sim.env.top_view]), with the lane centre, the expert's own drive, the
+  ([`top_view`][ipclab.sim.topview.top_view]), with the lane centre, the expert's own drive, the
   tested driver's drives (one line per condition) in which the stretches the safety driver drove are red,
   every intervention marked where it began, and the staged situations.
 - [`animate_drive`][ipclab.online.figures.animate_drive]: a drive frame by frame, the BEV the network saw with

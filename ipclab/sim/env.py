@@ -9,6 +9,9 @@ pose, labels, collision and off-road flags).
 
 The recorder ([ipclab.sim.record][]) drives it with [ipclab.sim.expert.Expert][]; a closed-loop test
 drives it with a trained model ([ipclab.policy.DrivingAgent][]) through the same two calls.
+
+A north-up picture of the campus, [top_view][ipclab.sim.topview.top_view], lives in [ipclab.sim.topview][]
+and is also importable from here.
 """
 
 from __future__ import annotations
@@ -22,10 +25,11 @@ import numpy as np
 from ipclab.layout import condition_group
 from ipclab.sim.actors import footprints
 from ipclab.sim.expert import EGO_FRONT, EGO_HALF_WIDTH, Expert, ExpertAction
-from ipclab.sim.geometry import CYLINDER, MATERIAL_COLOR, Primitives, rectangle_corners
+from ipclab.sim.geometry import rectangle_corners
 from ipclab.sim.lidar import Lidar, LidarConfig
 from ipclab.sim.sensors import DEFAULT_GNSS_MODE, IMU_RATE, SensorReadings, SensorSuite
 from ipclab.sim.situations import Situation, place_situations
+from ipclab.sim.topview import top_view  # noqa: F401  (re-exported; it now lives in ipclab.sim.topview)
 from ipclab.sim.traffic import Traffic
 from ipclab.sim.world import World
 from ipclab.vehicle import DT, WHILL_C2, VehicleState, WhillC2, wrap_angle
@@ -361,46 +365,3 @@ def drive_expert(env: CampusEnv, route, condition: str = "noon", seed: int | np.
         if obs.done:
             return
         obs = env.step(action.steering, action.throttle)
-
-
-def top_view(world: World, resolution: float = 0.5, traffic=None) -> tuple[np.ndarray, tuple]:
-    """A north-up colour map of the campus: ground materials with every object's footprint painted on top.
-
-    Parameters
-    ----------
-    world : World
-    resolution : float
-        Cell size [m].
-    traffic : Traffic, optional
-        Also paint the actors.
-
-    Returns
-    -------
-    image : ndarray, shape (H, W, 3), uint8
-        Row 0 is the south edge (plot with ``origin="lower"``).
-    extent : (xmin, xmax, ymin, ymax)
-        For ``plt.imshow(..., extent=extent)`` [m].
-    """
-    xmin, ymin, xmax, ymax = world.bounds
-    xs = np.arange(xmin + resolution / 2, xmax, resolution)
-    ys = np.arange(ymin + resolution / 2, ymax, resolution)
-    gx, gy = np.meshgrid(xs, ys)
-    image = MATERIAL_COLOR[world.ground_material(gx, gy)].copy()
-    prims = world.static_primitives
-    if traffic is not None:
-        prims = Primitives.concat(prims, traffic.primitives())
-    for k in np.argsort(prims.z1, kind="stable"):  # low objects first, crowns and roofs on top
-        r = float(prims.radius[k])
-        i0, i1 = np.searchsorted(xs, [prims.cx[k] - r, prims.cx[k] + r])
-        j0, j1 = np.searchsorted(ys, [prims.cy[k] - r, prims.cy[k] + r])
-        if i1 <= i0 or j1 <= j0:
-            continue
-        dx, dy = gx[j0:j1, i0:i1] - prims.cx[k], gy[j0:j1, i0:i1] - prims.cy[k]
-        if prims.kind[k] == CYLINDER:
-            inside = np.hypot(dx, dy) <= prims.hl[k]
-        else:
-            u, v = dx * prims.ux[k] + dy * prims.uy[k], dy * prims.ux[k] - dx * prims.uy[k]
-            inside = (np.abs(u) <= max(prims.hl[k], resolution / 2)) & (np.abs(v) <= max(prims.hw[k],
-                                                                                      resolution / 2))
-        image[j0:j1, i0:i1][inside] = MATERIAL_COLOR[prims.material[k]]
-    return image, (xmin, xmax, ymin, ymax)

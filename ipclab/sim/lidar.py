@@ -300,7 +300,7 @@ def _ray_footprint(sa, ca, cx, cy, ux, uy, hl, hw, is_cyl):
 
 
 def _raw_to_class(labels: np.ndarray) -> np.ndarray:
-    """Learning classes via [ipclab.io.raw_to_class][] ([Conventions: classes][conventions-classes])."""
+    """Learning classes via [ipclab.classes.raw_to_class][] ([Conventions: classes][conventions-classes])."""
     from ipclab.io import raw_to_class
 
     return np.asarray(raw_to_class(labels), dtype=np.int64)

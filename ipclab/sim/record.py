@@ -177,7 +177,7 @@ def record_one(plan: RecordingPlan, root: Path, preset: Preset, lidar_config: Li
 def command_distribution(root: str | Path) -> dict[str, dict[str, int]]:
     """Samples per command (straight, left, right) in each split of a recorded data set.
 
-    The commands are the training's ([index_recording][ipclab.dataset_index.index_recording]: Algorithm 1's rule,
+    The commands are the training's ([index_recording][ipclab.dataset.index_recording]: Algorithm 1's rule,
     [route_command][ipclab.geo.route_command] of rp1 and rp2 from a [RouteTracker][ipclab.geo.RouteTracker]
     fed the recorded GNSS and EKF heading); like the training it counts the frames with waypoint ground
     truth (all but the last 12 of a recording).

@@ -6,9 +6,9 @@ speeds, and the WHILL's "built-in IMU-based odometry", whose future poses are th
 (paper Sec. III-B; [Conventions: layout][conventions-layout]). This module models each of them from the true
 vehicle state of [ipclab.vehicle][]:
 
-- [GnssReceiver][ipclab.sim.sensors.GnssReceiver]: fixes with a time-correlated (first-order Gauss-Markov)
-  error plus white jitter, at the accuracy of the ZED-F9P's datasheet for the chosen correction mode
-  (``GNSS_MODES``);
+- [GnssReceiver][ipclab.sim.gnss.GnssReceiver] (in [ipclab.sim.gnss][], whose names are also importable
+  from here): fixes with a time-correlated (first-order Gauss-Markov) error plus white jitter, at the
+  accuracy of the ZED-F9P's datasheet for the chosen correction mode (``GNSS_MODES``);
 - [WheelEncoders][ipclab.sim.sensors.WheelEncoders]: each wheel's speed as the motor controller reports it
   (scale error, ripple noise, quantised to the reported resolution);
 - [WheelImuOdometry][ipclab.sim.sensors.WheelImuOdometry]: speed from the encoders, yaw from the gyroscope
@@ -28,13 +28,17 @@ import numpy as np
 
 from ipclab.ekf import HeadingEKF, heading_to_wit_rpy
 from ipclab.imu import Imu9Axis, ImuConfig, ImuSample, dipole_field, earth_field_enu, fit_ellipsoid
+from ipclab.sim.gnss import (  # noqa: F401  (re-exported; these now live in ipclab.sim.gnss)
+    CEP_TO_SIGMA,
+    DEFAULT_GNSS_MODE,
+    GNSS_DECIMALS,
+    GNSS_MODES,
+    GnssFix,
+    GnssMode,
+    GnssReceiver,
+)
 from ipclab.vehicle import WHILL_C2, VehicleState, WhillC2, wrap_angle
 
-# ZED-F9P horizontal accuracy (u-blox ZED-F9P data sheet, UBX-17051259): 1.5 m CEP standalone, 1.0 m CEP
-# with SBAS (in Japan: MSAS/QZSS), 0.01 m + 1 ppm CEP with RTK. For a circular Gaussian error of
-# standard deviation sigma per axis, CEP = sigma sqrt(2 ln 2) = 1.1774 sigma.
-CEP_TO_SIGMA = 1.0 / math.sqrt(2.0 * math.log(2.0))  # [-]
-GNSS_DECIMALS = 7  # latitude/longitude resolution of UBX-NAV-PVT: 1e-7 deg (about 1.1 cm)
 STANDSTILL_TIME = 2.0  # [s] the vehicle stands still before each recording (gyro zeroing, EKF settling)
 IMU_RATE = 20.0  # [Hz] IMU samples the EKF and the odometry run on (the HWT905 does 0.2-200 Hz)
 IMU_HEIGHT = 0.8  # [m] IMU above the ground, under the seat
@@ -46,109 +50,6 @@ HARD_IRON_DRIFT = 0.5
 STEEL_MOMENT = 400.0  # [A m^2] induced moment of a parked car (ipclab.imu.DipoleAnomaly.steel_structure)
 STEEL_HEIGHT = 0.5  # [m] height of that moment above the ground
 STEEL_RANGE = 12.0  # [m] dipoles farther than this are ignored (under 0.05 uT)
-
-
-@dataclass(frozen=True)
-class GnssMode:
-    """Error model of one GNSS correction mode.
-
-    The horizontal error is the sum of a slowly wandering part (atmosphere, orbits, multipath; first-order
-    Gauss-Markov with correlation time ``tau``) and white jitter between fixes. ``cep`` is the datasheet
-    figure; ``white_fraction`` of its variance is white, the rest correlated.
-
-    Attributes
-    ----------
-    name : str
-        Fix type written to the meta files (``ublox_fix_type``).
-    cep : float
-        Circular error probable of the horizontal position [m].
-    tau : float
-        Correlation time of the wandering error [s].
-    white_fraction : float
-        Share of the error variance that is white from fix to fix [-].
-    """
-
-    name: str
-    cep: float
-    tau: float
-    white_fraction: float
-
-    @property
-    def sigma(self) -> float:
-        """Standard deviation of the total error per axis (east, north) [m]."""
-        return self.cep * CEP_TO_SIGMA
-
-
-GNSS_MODES = {
-    # tau: standalone and SBAS errors wander over minutes (ionosphere, orbit/clock corrections); RTK
-    # residuals are multipath, decorrelating in tens of seconds. Chosen from typical receiver behaviour.
-    "standalone": GnssMode("3d", cep=1.5, tau=120.0, white_fraction=0.05),
-    "sbas": GnssMode("3d_sbas", cep=1.0, tau=120.0, white_fraction=0.05),
-    "rtk": GnssMode("rtk_fixed", cep=0.011, tau=20.0, white_fraction=0.3),  # 0.01 m + 1 ppm at 1 km
-}
-DEFAULT_GNSS_MODE = "sbas"  # the paper mentions no RTK base station, so no RTK corrections are assumed
-
-
-@dataclass(frozen=True)
-class GnssFix:
-    """One GNSS fix.
-
-    Attributes
-    ----------
-    latitude, longitude : float
-        Reported position [deg], rounded to ``GNSS_DECIMALS`` decimals.
-    error : ndarray, shape (2,)
-        The error that was added, east and north [m] (known only in simulation).
-    fix_type : str
-        The mode's name (``"3d_sbas"``, ``"rtk_fixed"``, ...).
-    h_acc : float
-        The receiver's 1-sigma horizontal accuracy estimate [m] (UBX-NAV-PVT ``hAcc``).
-    """
-
-    latitude: float
-    longitude: float
-    error: np.ndarray
-    fix_type: str
-    h_acc: float
-
-
-class GnssReceiver:
-    """A ZED-F9P: true east/north position in, noisy latitude/longitude out.
-
-    The wandering error follows e_{k+1} = phi e_k + sqrt(1 - phi^2) sigma_c w_k with phi = exp(-dt / tau),
-    which keeps its standard deviation at sigma_c for any update rate; it starts from that stationary
-    distribution, so the first fix is as wrong as any other.
-
-    Parameters
-    ----------
-    to_gnss : callable (x, y) -> (lat, lon)
-        The world's east/north [m] to latitude/longitude [deg] conversion
-        ([World.to_gnss][ipclab.sim.world.World.to_gnss]).
-    rng : numpy.random.Generator
-    mode : str
-        A key of ``GNSS_MODES``.
-    """
-
-    def __init__(self, to_gnss, rng: np.random.Generator, mode: str = DEFAULT_GNSS_MODE) -> None:
-        if mode not in GNSS_MODES:
-            raise ValueError(f"GNSS mode must be one of {sorted(GNSS_MODES)}, got {mode!r}")
-        self.mode = GNSS_MODES[mode]
-        self._to_gnss = to_gnss
-        self._rng = rng
-        self._sigma_c = self.mode.sigma * math.sqrt(1.0 - self.mode.white_fraction)
-        self._sigma_w = self.mode.sigma * math.sqrt(self.mode.white_fraction)
-        self.bias = rng.normal(0.0, self._sigma_c, 2)  # [m] east, north: the wandering part now
-
-    def read(self, x: float, y: float, dt: float) -> GnssFix:
-        """Advance the error by ``dt`` [s] and return the fix for the true position (x, y) [m]."""
-        if not (math.isfinite(x) and math.isfinite(y) and math.isfinite(dt) and dt >= 0):
-            raise ValueError(f"GNSS read needs finite x, y and dt >= 0, got {x}, {y}, {dt}")
-        phi = math.exp(-dt / self.mode.tau)
-        self.bias = phi * self.bias + math.sqrt(1.0 - phi * phi) * self._rng.normal(0.0, self._sigma_c, 2)
-        error = self.bias + self._rng.normal(0.0, self._sigma_w, 2)
-        lat, lon = self._to_gnss(x + error[0], y + error[1])
-        lat, lon = round(float(lat), GNSS_DECIMALS), round(float(lon), GNSS_DECIMALS)
-        return GnssFix(lat, lon, error, self.mode.name, self.mode.sigma)
 
 
 @dataclass(frozen=True)

@@ -3,6 +3,8 @@
 LiDAR does not care about light, so the conditions differ by traffic (paper Section III-B; its model did best
 at night, with the fewest road users): ``DENSITY`` sets how many cars, pedestrians and bicyclists move
 and how full the parking lots and bicycle racks are, dense at noon, medium in the evening, sparse at night.
+The numbers live in [ipclab.sim.density][] (``DENSITY`` and ``TrafficDensity`` are also importable from
+here).
 
 Behaviour, kept simple and safe for the ego vehicle (the WHILL):
 
@@ -26,30 +28,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from ipclab.sim.actors import MOVING_SPEED, SHAPES, Actor, footprints, pose_on, shapes
+from ipclab.sim.density import DENSITY, TrafficDensity  # noqa: F401  (re-exported; these now live there)
 from ipclab.sim.geometry import Primitives, polyline_arclength, resample
 from ipclab.sim.roads import ROAD_HALF_WIDTH, SIDEWALK_WIDTH, TRIM, connector, next_lanes, offset_polyline
 
-
-@dataclass(frozen=True)
-class TrafficDensity:
-    """Traffic of one condition. Per kilometre of road: cars, pedestrians, bicyclists; fractions: zebra
-    crossings with a waiting pedestrian, parking stalls taken, rack places with a bicycle, trucks among
-    cars."""
-
-    cars_per_km: float
-    pedestrians_per_km: float
-    bicyclists_per_km: float
-    crossing_fraction: float
-    parking_occupancy: float
-    bicycle_occupancy: float
-    truck_fraction: float = 0.12
-
-
-DENSITY = {
-    "noon": TrafficDensity(6.0, 30.0, 8.0, 1.0, 0.85, 0.8),
-    "evening": TrafficDensity(3.0, 14.0, 4.0, 0.6, 0.55, 0.5),
-    "night": TrafficDensity(1.0, 4.0, 1.0, 0.25, 0.25, 0.2),
-}
 CAR_SPEED = (4.0, 7.0)  # [m/s] campus driving, 15-25 km/h
 WALK_SPEED = (1.0, 1.5)  # [m/s]
 BIKE_SPEED = (2.5, 4.0)  # [m/s]

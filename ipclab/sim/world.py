@@ -198,14 +198,14 @@ class World:
         return bool(np.any(near.overlaps_rectangle(x, y, heading, length, width)))
 
     def to_gnss(self, x: np.ndarray, y: np.ndarray, method: str = "wgs84") -> tuple[np.ndarray, np.ndarray]:
-        """World east/north [m] to (lat, lon) degrees ([ipclab.geo.local_to_gnss][], heading 0)."""
+        """World east/north [m] to (lat, lon) degrees ([ipclab.geodesy.local_to_gnss][], heading 0)."""
         from ipclab.geo import local_to_gnss
 
         return local_to_gnss(x, y, self.origin[0], self.origin[1], 0.0, method=method)
 
     def from_gnss(self, lat: np.ndarray, lon: np.ndarray,
                   method: str = "wgs84") -> tuple[np.ndarray, np.ndarray]:
-        """(lat, lon) degrees to world east/north [m] ([ipclab.geo.gnss_to_local][], heading 0)."""
+        """(lat, lon) degrees to world east/north [m] ([ipclab.geodesy.gnss_to_local][], heading 0)."""
         from ipclab.geo import gnss_to_local
 
         return gnss_to_local(lat, lon, self.origin[0], self.origin[1], 0.0, method=method)
