@@ -3,7 +3,8 @@
 The DeepIPCv2 paper (Section III-A, the text after Eq. 12) takes the vehicle's bearing theta_ro from an EKF on
 the accelerometer, gyroscope and magnetometer of a WitMotion HWT905 (Table 2). This module is the sensor side
 of that: what such an IMU reports while the WHILL drives. [ipclab.ekf][] is the estimator side, and
-[ipclab.heading_drive][] puts both on a simulated campus drive.
+[ipclab.heading_drive][] puts both on a simulated campus drive. The Earth's field, the frames and the
+dipole field live in [ipclab.heading_field][] (re-exported here).
 
 Frames (ROS REP 103): the world is ENU (x east, y north, z up); the IMU body is FLU (x forward, y left, z up).
 Attitude is Z-Y-X Euler: ``R = Rz(heading + pi/2) @ Ry(pitch) @ Rx(roll)`` maps body vectors to ENU.
@@ -38,61 +39,19 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike
 
-# Earth's field at the campus, WMM2025 for late 2026 (docs: Conventions, sensors).
-CAMPUS_DECLINATION_DEG = -7.96  # [deg] east of true north (negative: magnetic north lies west)
-CAMPUS_INCLINATION_DEG = 48.74  # [deg] below the horizontal (positive: field points down)
-CAMPUS_FIELD_NT = 46981.0  # [nT] total intensity
+from ipclab.heading_field import (  # noqa: F401  (re-exported; these now live in ipclab.heading_field)
+    CAMPUS_DECLINATION_DEG,
+    CAMPUS_FIELD_NT,
+    CAMPUS_INCLINATION_DEG,
+    MU0_OVER_4PI,
+    _vectors,
+    dipole_field,
+    earth_field_enu,
+    earth_field_ned,
+    rotation_body_to_enu,
+)
+
 STANDARD_GRAVITY = 9.80665  # [m/s^2]
-MU0_OVER_4PI = 1e-7  # [T m / A] magnetic constant / (4 pi), for dipole fields
-
-
-def earth_field_ned(declination_deg: float = CAMPUS_DECLINATION_DEG,
-                    inclination_deg: float = CAMPUS_INCLINATION_DEG,
-                    intensity_nt: float = CAMPUS_FIELD_NT) -> np.ndarray:
-    """Earth's magnetic field vector in north-east-down coordinates.
-
-    ``B = F [cos I cos D, cos I sin D, sin I]``, the textbook relation between the geomagnetic elements
-    (declination D, inclination I, total intensity F) and the field components (X, Y, Z).
-
-    Returns
-    -------
-    ndarray, shape (3,)
-        [north, east, down] in microtesla.
-    """
-    d, i = math.radians(declination_deg), math.radians(inclination_deg)
-    f = intensity_nt * 1e-3  # nT -> uT
-    return np.array([f * math.cos(i) * math.cos(d), f * math.cos(i) * math.sin(d), f * math.sin(i)])
-
-
-def earth_field_enu(declination_deg: float = CAMPUS_DECLINATION_DEG,
-                    inclination_deg: float = CAMPUS_INCLINATION_DEG,
-                    intensity_nt: float = CAMPUS_FIELD_NT) -> np.ndarray:
-    """Earth's magnetic field vector in east-north-up coordinates, microtesla, shape (3,)."""
-    n, e, d = earth_field_ned(declination_deg, inclination_deg, intensity_nt)
-    return np.array([e, n, -d])
-
-
-def rotation_body_to_enu(heading: ArrayLike, roll: ArrayLike = 0.0, pitch: ArrayLike = 0.0) -> np.ndarray:
-    """Rotation matrices from the FLU body frame to ENU, ``Rz(heading + pi/2) Ry(pitch) Rx(roll)``.
-
-    Parameters
-    ----------
-    heading, roll, pitch : float or ndarray, broadcastable
-        Radians; heading counter-clockwise from north.
-
-    Returns
-    -------
-    ndarray, shape (..., 3, 3)
-        ``R[..., :, j]`` is body axis j in ENU coordinates.
-    """
-    psi, th, ph = np.broadcast_arrays(np.asarray(heading, float) + np.pi / 2, np.asarray(pitch, float),
-                                      np.asarray(roll, float))
-    cy, sy, cp, sp, cr, sr = np.cos(psi), np.sin(psi), np.cos(th), np.sin(th), np.cos(ph), np.sin(ph)
-    r = np.empty(psi.shape + (3, 3))
-    r[..., 0, 0], r[..., 0, 1], r[..., 0, 2] = cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr
-    r[..., 1, 0], r[..., 1, 1], r[..., 1, 2] = sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr
-    r[..., 2, 0], r[..., 2, 1], r[..., 2, 2] = -sp, cp * sr, cp * cr
-    return r
 
 
 @dataclass(frozen=True)
@@ -229,26 +188,6 @@ def fit_ellipsoid(mag: ArrayLike, field_ut: float = CAMPUS_FIELD_NT * 1e-3) -> M
     return MagCalibration(centre, w)
 
 
-def dipole_field(offset: np.ndarray, moment: np.ndarray) -> np.ndarray:
-    """Field of a point magnetic dipole: B = mu0/(4 pi) (3 (m.u) u - m) / r^3 (textbook magnetostatics).
-
-    Parameters
-    ----------
-    offset : ndarray, shape (..., 3)
-        Field points minus the dipole's position [m] (any frame; the result is in the same frame).
-    moment : ndarray, shape (3,) or (..., 3)
-        Dipole moment m [A m^2].
-
-    Returns
-    -------
-    ndarray, shape (..., 3)
-        Flux density [uT].
-    """
-    d = np.linalg.norm(offset, axis=-1, keepdims=True)
-    u = offset / d
-    mu = np.sum(u * moment, axis=-1, keepdims=True)
-    return MU0_OVER_4PI * (3.0 * mu * u - moment) / d**3 * 1e6
-
 
 @dataclass(frozen=True, eq=False)
 class DipoleAnomaly:
@@ -319,8 +258,30 @@ class Imu9Axis:
 
     @property
     def true_calibration(self) -> MagCalibration:
-        """The exact inverse of this IMU's hard- and soft-iron distortion."""
+        """The exact inverse of this IMU's hard- and soft-iron distortion (as it is now)."""
         return MagCalibration.from_distortion(self._hard, self._soft)
+
+    def change_distortion(self, soft_iron: ArrayLike | None = None,
+                          hard_iron: ArrayLike | None = None) -> None:
+        """Change the distortion from now on, as a steel part mounted near the sensor after its calibration.
+
+        The soft iron becomes ``S @ soft_iron`` (the new part distorts the field before the sensor's own
+        distortion) and the hard iron ``h + hard_iron``; noise, biases and time are untouched.
+
+        Parameters
+        ----------
+        soft_iron : ndarray, shape (3, 3), optional
+            Extra soft iron ``I + E`` [-], positive determinant.
+        hard_iron : ndarray, shape (3,), optional
+            Extra offset [uT], body frame.
+        """
+        if soft_iron is not None:
+            e = np.asarray(soft_iron, float)
+            if e.shape != (3, 3) or not np.all(np.isfinite(e)) or np.linalg.det(e) <= 0:
+                raise ValueError(f"soft_iron must be a finite 3x3 matrix with positive determinant, got {e}")
+            self._soft = self._soft @ e
+        if hard_iron is not None:
+            self._hard = self._hard + _vectors(hard_iron, "hard_iron").reshape(3)
 
     def read(self, heading: float, yaw_rate: float, dt: float, roll: float = 0.0, pitch: float = 0.0,
              forward_accel: float = 0.0, disturbance: ArrayLike | None = None,
@@ -406,15 +367,3 @@ class Imu9Axis:
         body = np.einsum("...ji,...j->...i", r, b)
         noise = self._rng.normal(0.0, self.config.mag_noise_std, body.shape)
         return body @ self._soft.T + self._hard + noise
-
-
-def _vectors(value: ArrayLike, name: str) -> np.ndarray:
-    """Check a (..., 3) finite float array and return it."""
-    a = np.asarray(value, dtype=np.float64)
-    if a.ndim == 0 or a.shape[-1] != 3:
-        raise ValueError(f"{name} must have shape (3,) or (..., 3), got {a.shape}")
-    if a.size == 0:
-        raise ValueError(f"{name} must not be empty, got shape {a.shape}")
-    if not np.all(np.isfinite(a)):
-        raise ValueError(f"{name} must be finite (no NaN or inf)")
-    return a

@@ -178,3 +178,29 @@ def test_config_defaults_come_from_the_imu_model():
     assert HeadingEKFConfig().gyro_noise_density == ImuConfig().gyro_noise_density
     assert HeadingEKFConfig().mag_noise_std == ImuConfig().mag_noise_std
     assert replace(HeadingEKFConfig(), gate=math.inf).gate == math.inf
+
+
+def test_residual_and_course_options_of_the_config():
+    assert HeadingEKFConfig().state_names == ("heading", "gyro_bias")
+    cfg = HeadingEKFConfig(residual_harmonics=2, residual_offset=True)
+    assert cfg.state_names == ("heading", "gyro_bias", "offset", "cos1", "sin1", "cos2", "sin2")
+    ekf = HeadingEKF(cfg)
+    # The prior: the residual's heading error has the datasheet's 1 deg std, split over the 4 harmonics'
+    # coefficients (1 deg^2 / 2 each, cos^2 + sin^2 = 1 per harmonic); the offset gets 1 deg.
+    assert np.allclose(np.degrees(np.sqrt(np.diag(ekf.P)[2:])), [1.0] + [math.sqrt(0.5)] * 4)
+    with pytest.raises(ValueError, match="harmonics must be 0, 1 or 2"):
+        HeadingEKFConfig(residual_harmonics=4)
+    with pytest.raises(ValueError, match="course_gate must be > 0"):
+        HeadingEKFConfig(course_gate=0.0)
+    with pytest.raises(ValueError, match="finite course and a variance > 0"):
+        ekf.course_update(0.1, 0.0)
+
+
+def test_old_import_paths_still_work():
+    import ipclab.ekf as ekf_module
+    import ipclab.heading_baselines as baselines
+    import ipclab.heading_math as maths
+
+    assert ekf_module.ComplementaryFilter is baselines.ComplementaryFilter
+    assert ekf_module.magnetometer_heading is maths.magnetometer_heading
+    assert ekf_module.HeadingEKFConfig().mag_period == maths.MAG_PERIOD

@@ -1,6 +1,7 @@
 """The simulated campus drive (ipclab.heading_drive): script, truth, and the four heading methods on it."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -8,11 +9,15 @@ import pytest
 from ipclab.ekf import HeadingEKFConfig
 from ipclab.heading_drive import (
     CAMPUS_DRIVE_SCRIPT,
+    MATCHED_WORLD,
+    MISSPECIFIED_WORLD,
+    HeadingWorld,
+    filter_drive,
     scripted_controls,
     simulate_heading_drive,
     simulate_imu_drive,
 )
-from ipclab.imu import earth_field_enu
+from ipclab.imu import ImuConfig, earth_field_enu
 
 
 def wrapped(a):
@@ -145,3 +150,54 @@ def test_heading_drive_rejects_bad_input():
         scripted_controls(np.zeros(2), ramp=-1.0)
     with pytest.raises(ValueError, match="method must be one of"):
         simulate_heading_drive(duration=1.0).error("kalman")
+
+
+def test_drive_records_its_world_and_gnss():
+    d = simulate_imu_drive(seed=0, duration=10.0, world=MISSPECIFIED_WORLD)
+    assert d.world is MISSPECIFIED_WORLD and d.imu_config.mag_noise_std == pytest.approx(0.6)
+    assert d.rate == pytest.approx(50.0)
+    assert np.allclose(d.gnss.t, np.arange(1, 41) / 4.0)  # 4 Hz, the data set's rate
+    err = d.gnss.position - np.column_stack([np.interp(d.gnss.t, d.t, d.position[:, k]) for k in (0, 1)])
+    assert 0.05 < np.abs(err).max() < 4.0  # the SBAS receiver's error (0.85 m per axis), not exact
+    same = simulate_imu_drive(seed=0, duration=10.0)
+    assert same.world is MATCHED_WORLD and same.imu_config == ImuConfig()
+    assert np.array_equal(same.gyro, simulate_imu_drive(seed=0, duration=10.0,
+                                                        world=replace(MATCHED_WORLD, gnss_mode=None)).gyro)
+    # The soft-iron change applies after the calibration: the fit is the same, the truth is not.
+    changed = simulate_imu_drive(seed=0, duration=10.0, world=replace(MATCHED_WORLD,
+                                 soft_iron_change=MISSPECIFIED_WORLD.soft_iron_change))
+    assert np.array_equal(changed.calibration.matrix, same.calibration.matrix)
+    assert not np.allclose(changed.true_calibration.matrix, same.true_calibration.matrix)
+
+
+def test_misspecified_world_settings():
+    w, nominal = MISSPECIFIED_WORLD, ImuConfig()
+    assert w.imu.gyro_noise_density == 2 * nominal.gyro_noise_density
+    assert w.imu.accel_noise_density == 2 * nominal.accel_noise_density
+    assert w.imu.mag_noise_std == 2 * nominal.mag_noise_std
+    assert w.imu.gyro_bias_random_walk == nominal.gyro_bias_random_walk  # only the white noise doubles
+    assert w.disturbances == ((70.0, 1.0), (180.0, -1.0), (270.0, 1.0))
+    assert w.steel_moment == MATCHED_WORLD.steel_moment == 400.0
+    with pytest.raises(ValueError, match="soft_iron_change must be a 3x3 matrix"):
+        HeadingWorld(soft_iron_change=((1.0, 0.0), (0.0, 1.0)))
+
+
+@pytest.fixture(scope="module")
+def misspecified():
+    return simulate_imu_drive(seed=0, world=MISSPECIFIED_WORLD)
+
+
+def test_misspecified_world_needs_the_residual_and_gnss(misspecified):
+    today = filter_drive(misspecified)
+    full = filter_drive(misspecified, HeadingEKFConfig(residual_harmonics=2), gnss=True)
+    assert today.rmse()["ekf"] > 1.0  # the 1.46 deg soft-iron residual gets through
+    assert full.rmse()["ekf"] < 0.5
+    assert full.track.course_accepted.mean() > 0.95
+    # NIS of the undisturbed updates: the residual inflates it; once it is learned, what is left is the
+    # noise the filter was not told about: (4 s_m^2 / H^2 + floor^2) / (s_m^2 / H^2 + floor^2) = 3.3.
+    cfg, h = HeadingEKFConfig(), 30.983
+    noise_ratio = ((4 * cfg.mag_noise_std**2 / h**2 + cfg.heading_floor**2)
+                   / (cfg.mag_noise_std**2 / h**2 + cfg.heading_floor**2))
+    assert noise_ratio == pytest.approx(3.32, abs=0.01)
+    assert today.nis[~today.disturbed].mean() > 2 * noise_ratio
+    assert full.nis[~full.disturbed].mean() == pytest.approx(noise_ratio, rel=0.2)

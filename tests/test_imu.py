@@ -171,3 +171,26 @@ def test_config_rejects_bad_values():
         ImuConfig(mag_noise_std=-1.0)
     with pytest.raises(ValueError, match="soft_iron"):
         ImuConfig(soft_iron=((1.0, 0.0), (0.0, 1.0)))
+
+
+def test_change_distortion_after_calibration():
+    imu = Imu9Axis(QUIET)
+    before = imu.magnetometer(0.3)
+    extra = ((1.04, 0.02, 0.0), (0.02, 0.98, 0.0), (0.0, 0.0, 1.0))
+    imu.change_distortion(soft_iron=extra, hard_iron=[0.5, -0.5, 0.0])
+    after = imu.magnetometer(0.3)
+    body = rotation_body_to_enu(0.3).T @ earth_field_enu()
+    soft = np.asarray(QUIET.soft_iron) @ np.asarray(extra)
+    assert np.allclose(after, soft @ body + np.asarray(QUIET.hard_iron) + [0.5, -0.5, 0.0])
+    assert not np.allclose(after, before)
+    assert np.allclose(imu.true_calibration.apply(after), body)  # the exact inverse of the new distortion
+    with pytest.raises(ValueError, match="positive determinant"):
+        imu.change_distortion(soft_iron=-np.eye(3))
+
+
+def test_field_names_are_reexported_from_heading_field():
+    import ipclab.heading_field as hf
+    import ipclab.imu as imu_module
+
+    assert imu_module.earth_field_enu is hf.earth_field_enu and imu_module.dipole_field is hf.dipole_field
+    assert hf.CAMPUS_HORIZONTAL_FIELD == pytest.approx(30.9829, abs=1e-4)  # F cos I, worked by hand above

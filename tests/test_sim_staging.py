@@ -1,4 +1,4 @@
-"""Staged situations on the train and val recordings (``Preset.situations``): where they go, what they change."""
+"""Staged situations on the train and val recordings (``Preset.situations``): where they go, what changes."""
 
 from __future__ import annotations
 
@@ -64,7 +64,7 @@ def test_staging_leaves_the_test_split_byte_identical_and_is_written_down(tmp_pa
     assert any(ha[k] != hb[k] for k in hb if k.startswith("train_routes/") and k.endswith(".pcd"))
     done = tmp_path / "staged" / record.STATE_DIR / record.DONE_DIR
     marker = yaml.safe_load((done / "train_routes" / "noon" / "route00.yml").read_text())
-    assert [d["kind"] for d in marker["situations"]] in (["crossing", "parked-car"], ["parked-car", "crossing"])
+    assert sorted(d["kind"] for d in marker["situations"]) == ["crossing", "parked-car"]
     assert "situations" not in yaml.safe_load((done / "test_routes" / "noon0" / "route00.yml").read_text())
     manifest = yaml.safe_load((tmp_path / "staged" / record.STATE_DIR / record.MANIFEST).read_text())
     assert manifest["preset"]["situations"] == ["crossing", "parked-car"]
