@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import json
 import math
+import subprocess
+import sys
 
 import numpy as np
 import pytest
 
-from ipclab.online.campaign import DriverSpec, plan_drives, run_online, sensor_setup
+from ipclab.online.campaign import ONLINE_CODE, DriverSpec, plan_drives, run_online, sensor_setup
 from ipclab.online.drive import DriveResult, drive_route
 from ipclab.online.drivers import DriverAction, ExpertDriver, RouteFollower
 from ipclab.online.routes import drive_seed, online_routes
@@ -279,3 +281,14 @@ def test_online_study_puts_three_drivers_in_one_table(tmp_path):
     for condition in ("noon", "evening", "night"):
         assert f"| {condition} | seg_both |" in text and f"| {condition} | paper: DeepIPCv2 |" in text
     assert (tmp_path / "table5.md").read_text().count("| expert |") == 3
+
+
+def test_every_module_a_drive_imports_keys_the_online_fingerprint():
+    # a module the drive stack imports but ONLINE_CODE omits would let a code change reuse stale drives
+    code = ("import sys, ipclab.online.drive, ipclab.online.drivers, ipclab.online.routes, ipclab.sim.env, "
+            "ipclab.policy; print(' '.join(k[7:] for k in sys.modules if k.startswith('ipclab.')))")
+    loaded = set(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                                check=True).stdout.split())
+    bookkeeping = {"_atomic", "_hash", "online", "sim", "layout", "sim.recovery", "sim.windows",
+                   "sim.topview"}  # files, fingerprints, packages, recording and figures: not a drive
+    assert loaded - bookkeeping <= set(ONLINE_CODE), sorted(loaded - bookkeeping - set(ONLINE_CODE))

@@ -50,7 +50,8 @@ ONLINE_CODE = ("online.safety", "online.drive", "online.drivers", "online.routes
                "sim.traffic", "sim.situations", "sim.actors", "sim.lidar", "sim.sensors", "sim.world",
                "sim.roads", "sim.scenery", "sim.geometry", "sim.gnss", "sim.density", "policy", "pid",
                "model", "model_config", "projection", "projection_grid", "classes", "geo", "geodesy",
-               "vehicle", "whill", "imu", "ekf")
+               "vehicle", "whill", "imu", "ekf", "ekf_config", "ekf_residual", "heading_math",
+               "heading_field", "heading_baselines", "io", "sim.presets")
 
 
 @dataclass(frozen=True)

@@ -10,7 +10,7 @@ preset  train / val test routes frames   LiDAR   recovery use
 ======= =========== =========== ======== ======= ======== ==============================================
 tiny    1 / 1       1 (x1)      144      2.0 deg off      tests: a few seconds
 samples 0 / 0       2 (x3)      582      1.0 deg (on)     ``data_samples/campus_test``: windows of campus
-campus  6 / 2       2 (x3)      ~29,500  1.0 deg on       the default: a laptop-sized set, about 4.6 GB
+campus  6 / 2       2 (x3)      ~30,200  1.0 deg on       the default: a laptop-sized set, about 5.0 GB
 c.-v1   8 / 4       6 (x3)      ~14,700  1.0 deg off      ``campus-v1``: the bundled checkpoints' data
 paper   8 / 4       6 (x3)      ~58,900  0.4 deg on       the paper's 19,781 / 9,695 / 29,123 samples, 23 GB
 ======= =========== =========== ======== ======= ======== ==============================================
