@@ -63,21 +63,48 @@ nav:
       - MGN training: notebooks/07_mgn_training.ipynb
       - Offline metrics: notebooks/08_offline_metrics.ipynb
       - The online test: notebooks/09_online_test.ipynb
+      - PolarNet, the segmenter: notebooks/10_polarnet.ipynb
   - API reference:
       - Perception:
           - ipclab.io: api/io.md
+          - ipclab.classes: api/classes.md
           - ipclab.projection: api/projection.md
+          - ipclab.projection_grid: api/projection_grid.md
           - ipclab.scenes: api/scenes.md
+      - PolarNet segmenter:
+          - ipclab.polarnet: api/polarnet.md
+          - ipclab.polarnet.voxel: api/polarnet.voxel.md
+          - ipclab.polarnet.presets: api/polarnet.presets.md
+          - ipclab.polarnet.network: api/polarnet.network.md
+          - ipclab.polarnet.keymap: api/polarnet.keymap.md
+          - ipclab.polarnet.checkpoint: api/polarnet.checkpoint.md
+          - ipclab.polarnet.segment: api/polarnet.segment.md
+          - ipclab.polarnet.losses: api/polarnet.losses.md
+          - ipclab.polarnet.evaluate: api/polarnet.evaluate.md
+          - ipclab.polarnet.train: api/polarnet.train.md
+          - ipclab.polarnet.figures: api/polarnet.figures.md
       - Route and heading:
           - ipclab.geo: api/geo.md
+          - ipclab.geodesy: api/geodesy.md
           - ipclab.imu: api/imu.md
+          - ipclab.heading_field: api/heading_field.md
           - ipclab.ekf: api/ekf.md
+          - ipclab.ekf_config: api/ekf_config.md
+          - ipclab.ekf_residual: api/ekf_residual.md
+          - ipclab.heading_math: api/heading_math.md
+          - ipclab.heading_baselines: api/heading_baselines.md
+          - ipclab.heading_gnss: api/heading_gnss.md
+          - ipclab.heading_batch: api/heading_batch.md
+          - ipclab.heading_sim: api/heading_sim.md
           - ipclab.heading_drive: api/heading_drive.md
       - Vehicle and control:
           - ipclab.vehicle: api/vehicle.md
+          - ipclab.whill: api/whill.md
           - ipclab.pid: api/pid.md
           - ipclab.tuning: api/tuning.md
+          - ipclab.closed_loop: api/closed_loop.md
           - ipclab.drive: api/drive.md
+          - ipclab.drive_gains: api/drive_gains.md
       - Simulated campus:
           - ipclab.layout: api/layout.md
           - ipclab.check: api/check.md
@@ -87,12 +114,15 @@ nav:
           - ipclab.sim.scenery: api/sim.scenery.md
           - ipclab.sim.actors: api/sim.actors.md
           - ipclab.sim.traffic: api/sim.traffic.md
+          - ipclab.sim.density: api/sim.density.md
           - ipclab.sim.lidar: api/sim.lidar.md
           - ipclab.sim.sensors: api/sim.sensors.md
+          - ipclab.sim.gnss: api/sim.gnss.md
           - ipclab.sim.expert: api/sim.expert.md
           - ipclab.sim.situations: api/sim.situations.md
           - ipclab.sim.recovery: api/sim.recovery.md
           - ipclab.sim.env: api/sim.env.md
+          - ipclab.sim.topview: api/sim.topview.md
           - ipclab.sim.recording: api/sim.recording.md
           - ipclab.sim.record: api/sim.record.md
           - ipclab.sim.windows: api/sim.windows.md
@@ -100,10 +130,15 @@ nav:
           - ipclab.sim.presets: api/sim.presets.md
       - Network, training, evaluation:
           - ipclab.model: api/model.md
+          - ipclab.model_config: api/model_config.md
           - ipclab.mgn: api/mgn.md
           - ipclab.policy: api/policy.md
           - ipclab.dataset: api/dataset.md
+          - ipclab.samples: api/samples.md
+          - ipclab.synthetic: api/synthetic.md
+          - ipclab.train_config: api/train_config.md
           - ipclab.train: api/train.md
+          - ipclab.checkpoint: api/checkpoint.md
           - ipclab.metrics: api/metrics.md
           - ipclab.variants: api/variants.md
           - ipclab.reproduce: api/reproduce.md

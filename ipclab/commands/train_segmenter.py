@@ -1,0 +1,84 @@
+"""``ipclab train-segmenter``: train PolarNet, the paper's LiDAR segmenter, on labelled scans."""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+from pathlib import Path
+
+_PRESETS = ("lite", "paper")  # ipclab.polarnet.presets.PRESETS (not imported here: torch loads when run)
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser(
+        "train-segmenter",
+        help="train PolarNet on labelled scans (velodyne/lidseg), cross-entropy + Lovasz-softmax",
+        description="Train PolarNet on <DATA>/train_routes, validate (point mIoU) on <DATA>/val_routes. "
+        "Writes last.pt after every epoch, best.pt for the highest validation mIoU and log.csv into --out. "
+        "A killed run continues with --resume (only the epoch in progress is repeated).",
+    )
+    p.add_argument("--data", type=Path, required=True,
+                   help="dataset root in the published layout, with labels")
+    p.add_argument("--out", type=Path, required=True, help="run folder (checkpoints and log.csv)")
+    p.add_argument("--preset", choices=_PRESETS,
+                   help="network size (default lite; paper = the released model)")
+    p.add_argument("--epochs", type=int, help="epochs (default 4; the learning rate decays to 0 at the last)")
+    p.add_argument("--every", type=int,
+                   help="an epoch reads every N-th training frame, a new phase each epoch (default 10)")
+    p.add_argument("--val-every", type=int, help="validate on every N-th validation frame (default 50)")
+    p.add_argument("--batch-size", type=int, help="scans per step (default 2)")
+    p.add_argument("--lr", type=float, help="Adam peak learning rate (default 2e-3)")
+    p.add_argument("--no-lovasz", action="store_true", help="cross-entropy only")
+    p.add_argument("--flip", action="store_true", help="mirror scans left-right at random")
+    p.add_argument("--seed", type=int, help="default 0")
+    p.add_argument("--device", help="cpu, cuda, cuda:N or mps (default cpu)")
+    p.add_argument("--num-workers", type=int, help="DataLoader workers (default 0)")
+    p.add_argument("--export", type=Path, help="at the end, write a weights-only copy of best.pt here")
+    p.add_argument("--resume", action="store_true", help="continue the run in --out from its last.pt")
+    p.add_argument("--quiet", action="store_true", help="no progress bars")
+    p.set_defaults(func=run)
+
+
+_FIELDS = {"preset": "preset", "epochs": "max_epochs", "every": "every", "val_every": "val_every",
+           "batch_size": "batch_size", "lr": "lr", "seed": "seed", "device": "device",
+           "num_workers": "num_workers"}
+
+
+def run(args: argparse.Namespace) -> int:
+    """Check every option, then train (or resume), optionally export, and print one summary line."""
+    from ipclab.cli import UserError, check_seed
+    from ipclab.polarnet.checkpoint import export_weights, read_state
+    from ipclab.polarnet.train import BEST, LAST, SegmenterTrainConfig, train_segmenter
+    from ipclab.train_config import resolve_device
+
+    if args.seed is not None:
+        check_seed(args.seed)
+    if not args.data.is_dir():
+        raise FileNotFoundError(f"dataset folder not found: {args.data}")
+    if args.export is not None and args.export.is_dir():
+        raise UserError(f"--export must be a file path, got the folder {args.export}")
+    given = {field: getattr(args, arg) for arg, field in _FIELDS.items() if getattr(args, arg) is not None}
+    if args.no_lovasz:
+        given["lovasz"] = False
+    if args.flip:
+        given["flip"] = True
+    if args.resume:
+        if not (args.out / LAST).is_file():
+            raise UserError(f"nothing to resume: {args.out / LAST} does not exist")
+        saved = SegmenterTrainConfig.from_dict(read_state(args.out / LAST)["train_config"])
+        config = dataclasses.replace(saved, **given)
+    else:
+        if (args.out / LAST).exists():
+            raise UserError(f"{args.out} already holds a run ({LAST}); pass --resume to continue it or "
+                            "choose another --out")
+        config = SegmenterTrainConfig(**given)
+    resolve_device(config.device)
+    history, notes = train_segmenter(args.data, args.out, config, resume=args.resume, progress=not args.quiet)
+    for note in notes:
+        print(f"note: {note}")
+    best = read_state(args.out / BEST)
+    print(f"trained {len(history)} epochs; best validation mIoU {best['best_miou']:.4f} at epoch "
+          f"{best['best_epoch']}; checkpoints and log.csv in {args.out}")
+    if args.export is not None:
+        print(f"wrote {export_weights(args.out / BEST, args.export)} (weights of epoch {best['best_epoch']})")
+    return 0
