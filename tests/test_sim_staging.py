@@ -93,3 +93,10 @@ def test_preset_situations_are_checked():
         replace(TINY, situations=("crossing", "bicycle"))
     with pytest.raises(ValueError, match="Preset.situations must be a tuple of"):
         replace(TINY, situations=["crossing"])
+
+
+def test_campus_v2_is_campus_before_staging():
+    v2, campus = PRESETS["campus-v2"], PRESETS["campus"]
+    assert v2.situations == ()
+    assert replace(v2, name="campus", description=campus.description, situations=TRAIN_SITUATIONS) == campus
+    assert all(p.situations == () for p in record.plan_recordings(v2, seed=0))

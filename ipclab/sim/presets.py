@@ -12,6 +12,7 @@ tiny    1 / 1       1 (x1)      144      2.0 deg off      tests: a few seconds
 samples 0 / 0       2 (x3)      582      1.0 deg (on)     ``data_samples/campus_test``: windows of campus
 campus  6 / 2       2 (x3)      ~30,200  1.0 deg on       the default: a laptop-sized set, about 5.0 GB
 c.-v1   8 / 4       6 (x3)      ~14,700  1.0 deg off      ``campus-v1``: the bundled checkpoints' data
+c.-v2   6 / 2       2 (x3)      ~29,700  1.0 deg on       ``campus-v2``: campus without staged situations
 paper   8 / 4       6 (x3)      ~58,900  0.4 deg on       the paper's 19,781 / 9,695 / 29,123 samples, 23 GB
 ======= =========== =========== ======== ======= ======== ==============================================
 
@@ -262,6 +263,11 @@ PRESETS: dict[str, Preset] = {
     "campus-v1": Preset("campus-v1", "the campus preset before recovery and long routes (ipclab 0.1 as "
                         "first released): the data the bundled checkpoints were trained on", 8, 4, 6,
                         route_length=60.0, test_route_length=40.0, azimuth_step_deg=1.0),
+    # campus as it was between recovery and staged situations: the data of the runs in checkpoints/training
+    # and of checkpoints/polarnet_lite.pt (byte for byte; only the manifest's preset name differs)
+    "campus-v2": replace(CAMPUS, name="campus-v2", situations=(),
+                         description="the campus preset with recovery, before staged situations: the data "
+                         "the recovery runs and the bundled PolarNet were trained on"),
     "paper": Preset("paper", "route lengths giving the paper's 19,781 / 9,695 / 29,123 samples, recovery and "
                     "staged situations on train/val", 8, 4, 6,
                     route_length=_paper_length(PAPER_SAMPLES["train_routes"], 24),
