@@ -261,7 +261,8 @@ def reproduce(checkpoints: str | Path = DEFAULT_CHECKPOINTS, data: str | Path = 
               device: str = "cpu", batch_size: int = 1, gains: str = "paper",
               cache_dir: str | Path | None = None, recompute: bool = False, frames: int = 3,
               command: str | None = None, online: str | None = None, online_seed: int = 0,
-              write_reference: bool = False, jobs: int = 1, progress: bool = True) -> Reproduction:
+              online_modes: tuple[str, ...] = ("blend", "mlp"), write_reference: bool = False, jobs: int = 1,
+              progress: bool = True) -> Reproduction:
     """Evaluate the variants' checkpoints and write the report (paper Tables 1, 3 and 4).
 
     On data cut from a simulated split whose reference lies in ``checkpoints``
@@ -292,6 +293,9 @@ def reproduce(checkpoints: str | Path = DEFAULT_CHECKPOINTS, data: str | Path = 
         ``<out>/online``.
     online_seed : int
         Seed of the online test's routes and traffic.
+    online_modes : tuple of str
+        The checkpoint's controllers in the online test, one row each (``modes`` of
+        [`online_study`][ipclab.online.study.online_study]).
     jobs : int
         Processes that evaluate variants side by side (see [evaluate_runs][ipclab.reproduce.evaluate_runs]).
     write_reference : bool
@@ -342,7 +346,8 @@ def reproduce(checkpoints: str | Path = DEFAULT_CHECKPOINTS, data: str | Path = 
 
         best = next((r for r in runs if r.name == "seg_both"), runs[0])
         repro.online = online_study(best.path, best.name, out_dir / "online", quick=online == "quick",
-                                    seed=online_seed, device=device, progress=progress)
+                                    seed=online_seed, device=device, progress=progress,
+                                    modes=tuple(online_modes))
     repro.files = report.write_report(repro, frames=frames, cache_dir=cache_dir, progress=progress)
     return repro
 

@@ -276,10 +276,14 @@ def test_online_study_puts_three_drivers_in_one_table(tmp_path):
 
     study = online_study("checkpoints/seg_both/best.pt", "seg_both", tmp_path, quick=True, route_length=25.0,
                          progress=False)
-    assert list(study.reports) == ["seg_both", "route-follower", "expert"]
+    assert list(study.reports) == ["seg_both", "seg_both (mlp only)", "route-follower", "expert"]
+    assert [r.settings["driver"]["mode"] for r in study.reports.values()][:2] == ["blend", "mlp"]
     text = study.markdown()
     for condition in ("noon", "evening", "night"):
         assert f"| {condition} | seg_both |" in text and f"| {condition} | paper: DeepIPCv2 |" in text
+        assert f"| {condition} | seg_both (mlp only) |" in text
+    with pytest.raises(ValueError, match="modes must be distinct names of"):
+        online_study("checkpoints/seg_both/best.pt", "seg_both", tmp_path, modes=("mlp", "steer"))
     assert (tmp_path / "table5.md").read_text().count("| expert |") == 3
 
 

@@ -32,6 +32,7 @@ EVAL_JOBS = min(2, os.cpu_count() or 1)  # processes evaluating variants side by
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``reproduce`` subcommand to the ``ipclab`` parser."""
     from ipclab import reproduce as r
+    from ipclab.policy import MODES
     from ipclab.sim.presets import PRESETS
 
     p = subparsers.add_parser(
@@ -84,6 +85,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="one drive per condition and driver, no figures")
     o.add_argument("--online-seed", type=int, default=0,
                    help="routes and traffic of the online test (default 0)")
+    o.add_argument("--online-modes", nargs="+", choices=MODES, default=["blend", "mlp"], metavar="MODE",
+                   help="the checkpoint's controllers, one row each: blend (Algorithm 1, as the paper "
+                   "drives), mlp or pid alone (default blend mlp)")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.set_defaults(func=run)
 
@@ -107,6 +111,8 @@ def run(args: argparse.Namespace) -> int:
     resolve_device(args.device)
     for name in args.variants or ():
         r.variant_spec(name)
+    if len(set(args.online_modes)) != len(args.online_modes):
+        raise ValueError(f"--online-modes names a mode twice: {' '.join(args.online_modes)}")
     if args.online and args.online_quick:
         raise ValueError("--online and --online-quick exclude each other: choose one")
     if args.write_reference and args.from_scratch:
@@ -122,7 +128,7 @@ def run(args: argparse.Namespace) -> int:
                   gains=args.gains, cache_dir=args.cache_dir, recompute=args.recompute, frames=args.frames,
                   command=command, progress=not args.quiet,
                   online="full" if args.online else "quick" if args.online_quick else None,
-                  online_seed=args.online_seed, jobs=args.jobs)
+                  online_seed=args.online_seed, online_modes=tuple(args.online_modes), jobs=args.jobs)
     if args.from_scratch:
         repro = r.from_scratch(args.data or r.SCRATCH_DATA, args.checkpoints or r.SCRATCH_CHECKPOINTS,
                                args.out or r.SCRATCH_OUT, preset=args.preset, seed=args.seed,

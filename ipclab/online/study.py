@@ -1,8 +1,10 @@
 """The online part of ``ipclab reproduce --online``: Table 5's drivers side by side in one report.
 
 The paper's online test puts its best variant beside TransFuser (Table 5). ipclab drives the best offline
-variant it has (``seg_both`` when present), the GNSS-only route follower (what perception adds) and the expert
-(the sanity check: no intervention), each through
+variant it has (``seg_both`` when present) twice, with Algorithm 1's blend of MLP and PIDs as the paper drives
+and with its MLP alone (``MODES``: on the simulated WHILL the blend hands the steering to the PIDs on every
+straight, where they weave), the GNSS-only route follower (what perception adds) and the expert (the sanity
+check: no intervention), each through
 [`ipclab.online.campaign.run_online`][ipclab.online.campaign.run_online] into its own folder under
 ``<report>/online/``, and writes the combined Table 5 analogue and its markdown section.
 """
@@ -16,8 +18,10 @@ from ipclab._atomic import atomic_write
 from ipclab.online.campaign import DriverSpec, OnlineReport, run_online
 from ipclab.online.routes import ROUTE_LENGTH
 from ipclab.online.tables import table5_csv, table5_markdown
+from ipclab.policy import MODES as POLICY_MODES
 
 BASELINES = ("route-follower", "expert")  # drivers the study adds beside the checkpoint
+MODES = ("blend", "mlp")  # the checkpoint's controllers: Algorithm 1 as the paper drives, and its MLP alone
 
 
 @dataclass
@@ -55,9 +59,13 @@ class OnlineStudy:
         return "\n".join(lines) + "\n"
 
 
+def _row_name(name: str, mode: str) -> str:
+    return name if mode == "blend" else f"{name} ({mode} only)"
+
+
 def online_study(checkpoint: str | Path, name: str, out: str | Path, quick: bool = False, seed: int = 0,
                  baselines: tuple[str, ...] = BASELINES, route_length: float = ROUTE_LENGTH,
-                 device: str = "cpu", progress: bool = True) -> OnlineStudy:
+                 device: str = "cpu", progress: bool = True, modes: tuple[str, ...] = MODES) -> OnlineStudy:
     """Run the online test of a checkpoint and of ``baselines`` into ``out/<driver>`` (module docstring).
 
     Parameters
@@ -77,13 +85,20 @@ def online_study(checkpoint: str | Path, name: str, out: str | Path, quick: bool
         Route length [m] (the paper's by default; shorter for a demonstration).
     device : str
     progress : bool
+    modes : tuple of str
+        Controllers the checkpoint drives with, one row each (``ipclab.policy.MODES``): by default Algorithm
+        1's blend, as the paper drives, and its MLP alone (named ``<name> (mlp only)``).
 
     Returns
     -------
     OnlineStudy
     """
+    bad = [m for m in modes if m not in POLICY_MODES]
+    if not modes or bad or len(set(modes)) != len(modes):
+        raise ValueError(f"modes must be distinct names of {POLICY_MODES}, got {modes!r}")
     out = Path(out)
-    specs = [DriverSpec("checkpoint", str(checkpoint), name=name)] + [DriverSpec(b) for b in baselines]
+    specs = [DriverSpec("checkpoint", str(checkpoint), mode=m, name=_row_name(name, m)) for m in modes]
+    specs += [DriverSpec(b) for b in baselines]
     reports = {}
     for spec in specs:
         reports[spec.label] = run_online(spec, out / spec.label, seed=seed, quick=quick, device=device,
