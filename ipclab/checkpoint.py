@@ -130,10 +130,14 @@ def read_log(run_dir: str | Path) -> dict[str, np.ndarray]:
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
 
 
-def log_text(history: list[dict]) -> str:
-    """The ``log.csv`` text of a run's history (one row per epoch, floats to 8 significant digits)."""
+def log_text(history: list[dict], columns: tuple[str, ...] = LOG_COLUMNS) -> str:
+    """The ``log.csv`` text of a run's history (one row per epoch, floats to 8 significant digits).
+
+    ``columns`` are the CSV's columns (the driving trainer's ``LOG_COLUMNS`` by default; PolarNet's trainer
+    passes its own).
+    """
     buf = io.StringIO()
-    writer = csv.DictWriter(buf, fieldnames=LOG_COLUMNS, lineterminator="\n")
+    writer = csv.DictWriter(buf, fieldnames=columns, lineterminator="\n")
     writer.writeheader()
     for row in history:
         writer.writerow({k: (f"{v:.8g}" if isinstance(v, float) else v) for k, v in row.items()})

@@ -20,8 +20,8 @@ from collections.abc import Sequence
 import ipclab
 
 # Order here is the order in ``ipclab --help``.
-COMMANDS = ("project", "simulate", "check-dataset", "train", "evaluate", "online", "reproduce", "train-segmenter",
-            "segment")
+COMMANDS = ("project", "simulate", "check-dataset", "train", "evaluate", "online", "reproduce",
+            "train-segmenter", "segment")
 
 
 SEED_LIMIT = 2**63  # seeds of every subcommand are integers 0 .. 2**63 - 1 (numpy and torch take them)

@@ -93,7 +93,9 @@ def seed_everything(seed: int) -> None:
     torch.backends.cudnn.benchmark = False
 
 
-def _rng_state() -> dict:
+def rng_state() -> dict:
+    """Python's, numpy's and torch's (CPU and CUDA) random states, as plain values a ``weights_only``
+    checkpoint can hold; [set_rng_state][ipclab.train.set_rng_state] restores them."""
     name, keys, pos, has_gauss, gauss = np.random.get_state()  # noqa: NPY002
     numpy_state = {"name": name, "keys": torch.from_numpy(keys.astype(np.int64)), "pos": int(pos),
                    "has_gauss": int(has_gauss), "gauss": float(gauss)}  # plain: weights_only
@@ -103,7 +105,9 @@ def _rng_state() -> dict:
     return state
 
 
-def _set_rng_state(state: dict) -> None:
+def set_rng_state(state: dict) -> None:
+    """Restore the random states saved by [rng_state][ipclab.train.rng_state] (what makes a resumed run equal
+    an uninterrupted one)."""
     random.setstate(_tuples(state["python"]))
     torch.set_rng_state(state["torch"])
     n = state["numpy"]
@@ -197,7 +201,7 @@ class Trainer:
                 "scheduler_state": self.scheduler.state_dict(), "mgn_state": self.mgn.state_dict(),
                 "loss_weights": self.loss_weights.tolist(), "epoch": self.epoch,
                 "train_config": self.config.to_dict(),
-                "projection_config": dataclasses.asdict(self.projection), "rng": _rng_state(),
+                "projection_config": dataclasses.asdict(self.projection), "rng": rng_state(),
                 "history": self.history, "best_val": self.best_val, "best_epoch": self.best_epoch,
                 "bad_epochs": self.bad_epochs, "stopped_early": self.stopped_early, "sensor": self.sensor,
                 "init_from": self.init_from}
@@ -211,7 +215,7 @@ class Trainer:
         self.best_val, self.best_epoch = float(state["best_val"]), int(state["best_epoch"])
         self.bad_epochs, self.stopped_early = int(state["bad_epochs"]), bool(state["stopped_early"])
         self.init_from = state.get("init_from")
-        _set_rng_state(state["rng"])
+        set_rng_state(state["rng"])
 
     @property
     def loss_weights(self) -> np.ndarray:

@@ -115,7 +115,7 @@ def test_the_samples_preset_cuts_the_campus_test_split():
     assert samples.windows.source == "campus"
     assert replace(samples, name="campus", description=campus.description, train_routes=campus.train_routes,
                    val_routes=campus.val_routes, windows=None, situations=campus.situations) == campus
-    assert samples.situations == ()  # staged situations only go on train/val routes, which samples has none of
+    assert samples.situations == ()  # staged situations go on train/val routes only; samples has none
     scored, future = samples.window_frames()
     assert scored + future == samples.estimated_frames()["test_routes"]
     assert samples.estimated_bytes() < 40e6  # the bundle's budget

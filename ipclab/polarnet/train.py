@@ -18,9 +18,7 @@ uninterrupted one. Validation scores the point mIoU ([ipclab.polarnet.evaluate][
 
 from __future__ import annotations
 
-import csv
 import dataclasses
-import io
 import math
 import time
 from dataclasses import dataclass
@@ -32,6 +30,7 @@ from tqdm.auto import tqdm
 
 import ipclab
 from ipclab._atomic import atomic_write
+from ipclab.checkpoint import log_text as checkpoint_log_text
 from ipclab.classes import CLASS_NAMES, NUM_CLASSES
 from ipclab.io import read_lidseg, read_pcd
 from ipclab.layout import Recording, list_recordings, sensor_settings
@@ -43,7 +42,7 @@ from ipclab.polarnet.network import PolarNet, collate
 from ipclab.polarnet.presets import PRESETS, PolarNetConfig
 from ipclab.polarnet.segment import predict_voxels, scan_frames
 from ipclab.polarnet.voxel import polar_voxelize, voxel_labels
-from ipclab.train import _rng_state, _set_rng_state, seed_everything
+from ipclab.train import rng_state, seed_everything, set_rng_state
 from ipclab.train_config import resolve_device
 
 LAST, BEST, LOG = "last.pt", "best.pt", "log.csv"
@@ -178,13 +177,13 @@ class SegmenterTrainer:
                 "train_config": self.config.to_dict(), "epoch": self.epoch, "history": list(self.history),
                 "best_miou": self.best_miou, "best_epoch": self.best_epoch, "classes": list(CLASS_NAMES),
                 "sensor": sensor_settings(self.data_root), "optimizer": self.optimizer.state_dict(),
-                "scheduler": self.scheduler.state_dict(), "rng": _rng_state()}
+                "scheduler": self.scheduler.state_dict(), "rng": rng_state()}
 
     def load_state_dict(self, state: dict) -> None:
         self.model.load_state_dict(state["model_state"])
         self.optimizer.load_state_dict(state["optimizer"])
         self.scheduler.load_state_dict(state["scheduler"])
-        _set_rng_state(state["rng"])
+        set_rng_state(state["rng"])
         self.epoch, self.history = int(state["epoch"]), list(state["history"])
         self.best_miou, self.best_epoch = float(state["best_miou"]), int(state["best_epoch"])
 
@@ -259,13 +258,8 @@ def _warmup_cosine(warmup: int, total: int):
 
 
 def log_text(history: list[dict]) -> str:
-    """The ``log.csv`` text of a run's history (one row per epoch, floats to 8 significant digits)."""
-    buf = io.StringIO()
-    writer = csv.DictWriter(buf, fieldnames=LOG_COLUMNS, lineterminator="\n")
-    writer.writeheader()
-    for row in history:
-        writer.writerow({k: (f"{v:.8g}" if isinstance(v, float) else v) for k, v in row.items()})
-    return buf.getvalue()
+    """The ``log.csv`` text of a run's history (``LOG_COLUMNS``; [ipclab.checkpoint.log_text][])."""
+    return checkpoint_log_text(history, LOG_COLUMNS)
 
 
 def sync_run(run_dir) -> list[str]:
