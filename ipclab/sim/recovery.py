@@ -40,7 +40,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -51,6 +51,7 @@ from ipclab.vehicle import DT
 if TYPE_CHECKING:  # the simulator is imported when a drive starts: presets and the CLI stay light
     from ipclab.sim.env import CampusEnv, Observation
     from ipclab.sim.expert import ExpertAction
+    from ipclab.sim.situations import Situation
 
 RECOVERY_STREAM = 7_001  # spawn-key word of the perturbation's stream (SeedSequence.spawn uses 0, 1, ...)
 KINDS = ("drift", "lag", "kick")  # perturbation episodes, in the order their rates are listed
@@ -340,7 +341,8 @@ class DrivenFrame:
 
 def drive_recovering(env: CampusEnv, route, condition: str = "noon", seed: int | np.random.SeedSequence = 0,
                      perturbation: Perturbation | None = None,
-                     max_frames: int | None = None, situations=()) -> Iterator[DrivenFrame]:
+                     max_frames: int | None = None,
+                     situations: Sequence[Situation] = ()) -> Iterator[DrivenFrame]:
     """Drive ``route`` with the expert, executing ``perturbation``'s command; yield what to record.
 
     ``situations`` (of [Situation][ipclab.sim.situations.Situation]) are staged on the route
