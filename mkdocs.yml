@@ -154,6 +154,7 @@ nav:
           - ipclab.online.drivers: api/online.drivers.md
           - ipclab.online.routes: api/online.routes.md
           - ipclab.online.drive: api/online.drive.md
+          - ipclab.online.spec: api/online.spec.md
           - ipclab.online.campaign: api/online.campaign.md
           - ipclab.online.tables: api/online.tables.md
           - ipclab.online.figures: api/online.figures.md

@@ -190,9 +190,16 @@ def sync_run(run_dir: str | Path, state: dict | None = None) -> list[str]:
             warnings.warn(f"{best} holds epoch {held or 'none'}, but {LAST} names epoch {best_epoch} the "
                           f"best, and {LAST} has moved on to epoch {epoch}: those weights are not kept "
                           "anywhere; best.pt is left as it is", RuntimeWarning, stacklevel=2)
-    text = log_text(list(state["history"]))
-    if not log.is_file() or log.read_text() != text:
-        with atomic_write(log, "w") as f:
-            f.write(text)
-        notes.append(f"{log}: rewritten from {LAST}'s history ({len(state['history'])} epochs)")
+    notes += sync_log(log, list(state["history"]))
     return notes
+
+
+def sync_log(log: Path, history: list[dict], columns: tuple[str, ...] = LOG_COLUMNS) -> list[str]:
+    """Rewrite the CSV ``log`` from a checkpoint's ``history`` when its text differs (atomically); one note
+    when it did, none otherwise. Both trainers' ``sync_run`` use it."""
+    text = log_text(history, columns)
+    if log.is_file() and log.read_text() == text:
+        return []
+    with atomic_write(log, "w") as f:
+        f.write(text)
+    return [f"{log}: rewritten from {LAST}'s history ({len(history)} epochs)"]

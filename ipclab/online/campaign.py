@@ -36,62 +36,27 @@ import ipclab
 from ipclab._atomic import atomic_write
 from ipclab._hash import sha256_file, source_fingerprint
 from ipclab.online.drive import DriveLog, DriveResult, drive_route
-from ipclab.online.drivers import ExpertDriver, ModelDriver, RouteFollower
+from ipclab.online.drivers import ExpertDriver
 from ipclab.online.routes import CONDITIONS, ROUTE_LENGTH, ROUTES, RUNS, drive_seed, online_routes
 from ipclab.online.safety import SafetyRule
+from ipclab.online.spec import (  # noqa: F401  (re-exported: ipclab.online.campaign was their first home)
+    DRIVER_KINDS,
+    DriverSpec,
+    load_driver,
+    sensor_setup,
+)
 from ipclab.online.tables import condition_table, table5_csv, table5_markdown
-from ipclab.sim.lidar import LidarConfig
 
 MANIFEST, SUMMARY, TIMING, DRIVES = "online.yml", "summary.json", "timing.json", "drives"
-DRIVER_KINDS = ("checkpoint", "expert", "route-follower")
 QUICK = ((0, "noon", 0), (1, "evening", 0), (2, "night", 0))  # (route, condition, run): one drive each
 # Modules whose source decides a drive's result: a change to any of them makes earlier drives stale.
-ONLINE_CODE = ("online.safety", "online.drive", "online.drivers", "online.routes", "sim.env", "sim.expert",
-               "sim.traffic", "sim.situations", "sim.actors", "sim.lidar", "sim.sensors", "sim.world",
+ONLINE_CODE = ("online.safety", "online.drive", "online.drivers", "online.routes", "online.spec", "sim.env",
+               "sim.expert", "sim.traffic", "sim.situations", "sim.actors", "sim.lidar", "sim.sensors",
+               "sim.world",
                "sim.roads", "sim.scenery", "sim.geometry", "sim.gnss", "sim.density", "policy", "pid",
                "model", "model_config", "projection", "projection_grid", "classes", "geo", "geodesy",
                "vehicle", "whill", "imu", "ekf", "ekf_config", "ekf_residual", "heading_math",
                "heading_field", "heading_baselines", "io", "sim.presets")
-
-
-@dataclass(frozen=True)
-class DriverSpec:
-    """Which driver, in words a manifest can hold.
-
-    Attributes
-    ----------
-    kind : str
-        ``checkpoint`` (a DeepIPCv2 run's ``best.pt``), ``expert`` or ``route-follower``.
-    checkpoint : str
-        Path of the checkpoint (``kind="checkpoint"``).
-    mode : str
-        ``blend``, ``mlp`` or ``pid`` (``ipclab.policy.MODES``).
-    gains : str
-        PID gain preset of the policy or the route follower.
-    name : str
-        How the report calls it (default: the checkpoint's folder name, or the kind).
-    """
-
-    kind: str = "checkpoint"
-    checkpoint: str = ""
-    mode: str = "blend"
-    gains: str = "paper"
-    name: str = ""
-
-    def __post_init__(self) -> None:
-        if self.kind not in DRIVER_KINDS:
-            raise ValueError(f"driver kind must be one of {DRIVER_KINDS}, got {self.kind!r}")
-        if self.kind == "checkpoint" and not self.checkpoint:
-            raise ValueError("a checkpoint driver needs the checkpoint's path")
-
-    @property
-    def label(self) -> str:
-        if self.name:
-            return self.name
-        if self.kind == "checkpoint":
-            stem = Path(self.checkpoint).parent.name or Path(self.checkpoint).stem
-            return stem if self.mode == "blend" else f"{stem} ({self.mode} only)"
-        return self.kind
 
 
 @dataclass
@@ -106,45 +71,6 @@ class OnlineReport:
     notes: list[str] = field(default_factory=list)
     frames_per_second: float = float("nan")
     files: list[Path] = field(default_factory=list)
-
-
-def load_driver(spec: DriverSpec, device: str = "cpu", keep_bev: bool = False):
-    """Build the driver of ``spec`` ([`ipclab.online.drivers`][ipclab.online.drivers]) and its checkpoint's
-    sensor settings (None for drivers without a checkpoint)."""
-    if spec.kind == "expert":
-        return ExpertDriver(), None
-    if spec.kind == "route-follower":
-        return RouteFollower(spec.gains), None
-    from ipclab.policy import DrivingAgent
-    from ipclab.train import load_checkpoint
-
-    ckpt = load_checkpoint(spec.checkpoint, device=device)
-    agent = DrivingAgent(ckpt.model, ckpt.loss_weights, ckpt.projection, gains=spec.gains, device=device,
-                         mode=spec.mode)
-    return ModelDriver(agent, spec.label, keep_bev=keep_bev), ckpt.sensor
-
-
-def sensor_setup(sensor: dict | None, azimuth_step_deg: float | None) -> tuple[LidarConfig, list[str]]:
-    """The LiDAR the test drives with: the checkpoint's unless overridden, and notes saying which."""
-    notes = []
-    trained = None if not sensor else sensor.get("azimuth_step_deg")
-    if azimuth_step_deg is not None:
-        step = float(azimuth_step_deg)
-        if trained is not None and abs(step - float(trained)) > 1e-9:
-            notes.append(f"the checkpoint was trained on scans with a {trained:g} deg azimuth step; this "
-                         f"test drives with {step:g} deg as asked, so its scans differ from the training "
-                         "data")
-    elif trained is not None:
-        step = float(trained)
-        notes.append(f"LiDAR azimuth step {step:g} deg, as in the checkpoint's training data")
-    else:
-        step = LidarConfig().azimuth_step_deg
-        if sensor is not None or azimuth_step_deg is None:
-            notes.append(f"the driver records no LiDAR settings; driving with the simulator's default "
-                         f"{step:g} deg azimuth step")
-    if not (np.isfinite(step) and step > 0):
-        raise ValueError(f"azimuth step must be a finite number of degrees > 0, got {step}")
-    return LidarConfig(azimuth_step_deg=step), notes
 
 
 def plan_drives(routes: tuple[int, ...] = tuple(range(ROUTES)), conditions: tuple[str, ...] = CONDITIONS,

@@ -31,6 +31,7 @@ from tqdm.auto import tqdm
 import ipclab
 from ipclab._atomic import atomic_write
 from ipclab.checkpoint import log_text as checkpoint_log_text
+from ipclab.checkpoint import sync_log
 from ipclab.classes import CLASS_NAMES, NUM_CLASSES
 from ipclab.io import read_lidseg, read_pcd
 from ipclab.layout import Recording, list_recordings, sensor_settings
@@ -276,11 +277,7 @@ def sync_run(run_dir) -> list[str]:
             with atomic_write(best) as f:
                 f.write(last.read_bytes())
             notes.append(f"{best}: restored epoch {state['epoch']} (the best) from {LAST}")
-    text = log_text(list(state["history"]))
-    if not log.is_file() or log.read_text() != text:
-        with atomic_write(log, "w") as f:
-            f.write(text)
-        notes.append(f"{log}: rewritten from {LAST}'s history ({len(state['history'])} epochs)")
+    notes += sync_log(log, list(state["history"]), LOG_COLUMNS)
     return notes
 
 

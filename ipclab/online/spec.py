@@ -1,0 +1,98 @@
+"""Which driver the online test drives, built from words a manifest can hold, and the LiDAR it drives with.
+
+[`DriverSpec`][ipclab.online.spec.DriverSpec] names a driver (a checkpoint with its controller and gains, the
+expert, or the GNSS route follower); [`load_driver`][ipclab.online.spec.load_driver] builds it
+([`ipclab.online.drivers`][ipclab.online.drivers]) and [`sensor_setup`][ipclab.online.spec.sensor_setup]
+chooses the LiDAR a checkpoint was trained with. [`ipclab.online.campaign`][ipclab.online.campaign] runs them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ipclab.online.drivers import ExpertDriver, ModelDriver, RouteFollower
+from ipclab.sim.lidar import LidarConfig
+
+DRIVER_KINDS = ("checkpoint", "expert", "route-follower")
+
+
+@dataclass(frozen=True)
+class DriverSpec:
+    """Which driver, in words a manifest can hold.
+
+    Attributes
+    ----------
+    kind : str
+        ``checkpoint`` (a DeepIPCv2 run's ``best.pt``), ``expert`` or ``route-follower``.
+    checkpoint : str
+        Path of the checkpoint (``kind="checkpoint"``).
+    mode : str
+        ``blend``, ``mlp`` or ``pid`` (``ipclab.policy.MODES``).
+    gains : str
+        PID gain preset of the policy or the route follower.
+    name : str
+        How the report calls it (default: the checkpoint's folder name, or the kind).
+    """
+
+    kind: str = "checkpoint"
+    checkpoint: str = ""
+    mode: str = "blend"
+    gains: str = "paper"
+    name: str = ""
+
+    def __post_init__(self) -> None:
+        if self.kind not in DRIVER_KINDS:
+            raise ValueError(f"driver kind must be one of {DRIVER_KINDS}, got {self.kind!r}")
+        if self.kind == "checkpoint" and not self.checkpoint:
+            raise ValueError("a checkpoint driver needs the checkpoint's path")
+
+    @property
+    def label(self) -> str:
+        if self.name:
+            return self.name
+        if self.kind == "checkpoint":
+            stem = Path(self.checkpoint).parent.name or Path(self.checkpoint).stem
+            return stem if self.mode == "blend" else f"{stem} ({self.mode} only)"
+        return self.kind
+
+
+def load_driver(spec: DriverSpec, device: str = "cpu", keep_bev: bool = False):
+    """Build the driver of ``spec`` ([`ipclab.online.drivers`][ipclab.online.drivers]) and its checkpoint's
+    sensor settings (None for drivers without a checkpoint)."""
+    if spec.kind == "expert":
+        return ExpertDriver(), None
+    if spec.kind == "route-follower":
+        return RouteFollower(spec.gains), None
+    from ipclab.checkpoint import load_checkpoint
+    from ipclab.policy import DrivingAgent
+
+    ckpt = load_checkpoint(spec.checkpoint, device=device)
+    agent = DrivingAgent(ckpt.model, ckpt.loss_weights, ckpt.projection, gains=spec.gains, device=device,
+                         mode=spec.mode)
+    return ModelDriver(agent, spec.label, keep_bev=keep_bev), ckpt.sensor
+
+
+def sensor_setup(sensor: dict | None, azimuth_step_deg: float | None) -> tuple[LidarConfig, list[str]]:
+    """The LiDAR the test drives with: the checkpoint's unless overridden, and notes saying which."""
+    notes = []
+    trained = None if not sensor else sensor.get("azimuth_step_deg")
+    if azimuth_step_deg is not None:
+        step = float(azimuth_step_deg)
+        if trained is not None and abs(step - float(trained)) > 1e-9:
+            notes.append(f"the checkpoint was trained on scans with a {trained:g} deg azimuth step; this "
+                         f"test drives with {step:g} deg as asked, so its scans differ from the training "
+                         "data")
+    elif trained is not None:
+        step = float(trained)
+        notes.append(f"LiDAR azimuth step {step:g} deg, as in the checkpoint's training data")
+    else:
+        step = LidarConfig().azimuth_step_deg
+        if sensor is not None or azimuth_step_deg is None:
+            notes.append(f"the driver records no LiDAR settings; driving with the simulator's default "
+                         f"{step:g} deg azimuth step")
+    if not (np.isfinite(step) and step > 0):
+        raise ValueError(f"azimuth step must be a finite number of degrees > 0, got {step}")
+    return LidarConfig(azimuth_step_deg=step), notes
