@@ -68,6 +68,11 @@ def write_reference(repro, path: str | Path | None = None) -> Path:
     path : str or Path, optional
         Where to write (default ``<checkpoints>/full_test_reference.json``, beside the checkpoints).
 
+    A reference already at ``path`` for the same data and evaluation settings keeps the entries of the
+    variants this run did not score (``ipclab reproduce --variants seg_both --write-reference`` after
+    retraining one variant); every entry records the command and time that scored it. A reference for other
+    data or settings is replaced whole.
+
     Raises
     ------
     ValueError
@@ -77,16 +82,29 @@ def write_reference(repro, path: str | Path | None = None) -> Path:
     sim = data.get("simulation") or {}
     check_full(data)
     path = Path(path) if path is not None else repro.runs[0].path.parent.parent / REFERENCE_FILE
+    command = repro.settings.get("command") or WRITE_COMMAND
+    now = datetime.now(timezone.utc).isoformat(timespec="seconds")
+    described = {"preset": (sim.get("preset") or {}).get("name"), "seed": sim.get("seed"),
+                 "split": data["split"], "recordings": data["recordings"], "frames": data["frames"],
+                 "sha256": data["sha256"]}
+    evaluation = {k: repro.settings[k] for k in ("batch_size", "gains")}
+    variants = {}
+    if path.is_file():
+        try:
+            old = read_reference(path)
+        except ValueError:
+            old = None
+        if old is not None and old["data"] == described and old.get("evaluation") == evaluation:
+            variants = {name: {"command": old.get("command"), "generated_utc": old.get("generated_utc"),
+                               **entry} for name, entry in old["variants"].items()}
+    for r in repro.runs:
+        variants[r.name] = {"command": command, "generated_utc": now,
+                            **reference_entry(r.sha256, repro.results[r.name])}
     doc = {"ipclab_reference": REFERENCE_FORMAT,
            "description": "TM of each variant on a full test split, the reference the bundled split is "
                           "compared with (ipclab.agreement)",
-           "command": repro.settings.get("command") or WRITE_COMMAND, "ipclab_version": ipclab.__version__,
-           "generated_utc": datetime.now(timezone.utc).isoformat(timespec="seconds"),
-           "data": {"preset": (sim.get("preset") or {}).get("name"), "seed": sim.get("seed"),
-                    "split": data["split"], "recordings": data["recordings"], "frames": data["frames"],
-                    "sha256": data["sha256"]},
-           "evaluation": {k: repro.settings[k] for k in ("batch_size", "gains")},
-           "variants": {r.name: reference_entry(r.sha256, repro.results[r.name]) for r in repro.runs}}
+           "command": command, "ipclab_version": ipclab.__version__, "generated_utc": now,
+           "data": described, "evaluation": evaluation, "variants": dict(sorted(variants.items()))}
     with atomic_write(path, "w") as f:
         json.dump(doc, f, indent=1)
         f.write("\n")

@@ -106,6 +106,31 @@ def test_write_and_read_a_reference(tmp_path):
         agreement.read_reference(path)
 
 
+def test_a_reference_written_again_keeps_the_variants_it_did_not_score(tmp_path):
+    (tmp_path / "seg_both").mkdir()
+    data = {"root": "/data/campus", "split": "test_routes", "recordings": 2, "frames": 20, "sha256": "f00",
+            "simulation": {"seed": 0, "preset": {"name": "campus"}}}
+
+    def repro(name, tms, command, sha="f00"):
+        run = SimpleNamespace(name=name, sha256=f"sha-{name}", path=tmp_path / name / "best.pt")
+        return SimpleNamespace(runs=[run], results={name: _result(tms)}, settings={
+            "data": {**data, "sha256": sha}, "command": command, "batch_size": 1, "gains": "paper"})
+
+    path = agreement.write_reference(repro("seg_both", {"noon0": 0.2, "noon1": 0.4}, "first"))
+    agreement.write_reference(repro("dep_both", {"noon0": 0.1, "noon1": 0.3}, "second"))
+    ref = agreement.read_reference(path)
+    assert sorted(ref["variants"]) == ["dep_both", "seg_both"]
+    assert ref["variants"]["seg_both"]["tm"] == pytest.approx(0.3)  # (0.2 + 0.4) / 2, kept
+    assert ref["variants"]["seg_both"]["command"] == "first"
+    assert ref["variants"]["dep_both"]["command"] == ref["command"] == "second"
+    agreement.write_reference(repro("seg_both", {"noon0": 0.1, "noon1": 0.1}, "third"))  # rescored
+    ref = agreement.read_reference(path)
+    assert ref["variants"]["seg_both"]["tm"] == pytest.approx(0.1) and "dep_both" in ref["variants"]
+    agreement.write_reference(repro("seg_both", {"noon0": 0.2, "noon1": 0.2}, "other data", sha="bad"))
+    ref = agreement.read_reference(path)  # other data: the old entries describe something else
+    assert sorted(ref["variants"]) == ["seg_both"] and ref["data"]["sha256"] == "bad"
+
+
 # ------------------------------------------------------------------------------ the committed reference
 needs_reference = pytest.mark.skipif(not (CHECKPOINTS / agreement.REFERENCE_FILE).is_file(),
                                      reason="no committed reference")
