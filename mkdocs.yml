@@ -125,6 +125,7 @@ nav:
           - ipclab.sim.topview: api/sim.topview.md
           - ipclab.sim.recording: api/sim.recording.md
           - ipclab.sim.record: api/sim.record.md
+          - ipclab.sim.parallel: api/sim.parallel.md
           - ipclab.sim.windows: api/sim.windows.md
           - ipclab.sim.cut: api/sim.cut.md
           - ipclab.sim.presets: api/sim.presets.md

@@ -4,6 +4,7 @@
 ipclab simulate --out data/campus                      # the default `campus` preset, seed 0
 ipclab simulate --preset tiny --out /tmp/tiny --seed 3
 ipclab simulate --preset paper --out data/paper --labels --azimuth-step 0.166
+ipclab simulate --out data/campus --workers 2           # two processes, the same bytes
 ```
 
 Drives the presets' routes with the expert ([ipclab.sim.record][]), writes the published layout's folders
@@ -38,6 +39,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--labels", action="store_true", help="also write SemanticKITTI .label files")
     parser.add_argument("--azimuth-step", type=float, metavar="DEG",
                         help="LiDAR azimuth step in degrees instead of the preset's (real HDL-32E: 0.166)")
+    parser.add_argument("--workers", type=int, default=1, metavar="N",
+                        help="record in N processes side by side (default 1; the output is the same bytes)")
     parser.add_argument("--quiet", action="store_true", help="no progress bars")
     parser.set_defaults(func=run)
 
@@ -45,12 +48,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     """Record the data set; returns 0, or 1 if the expert collided or left the road somewhere."""
     from ipclab.cli import check_seed
+    from ipclab.sim.parallel import check_workers
     from ipclab.sim.record import command_distribution, command_summary, simulate
 
     check_seed(args.seed)
+    check_workers(args.workers)
     report = simulate(args.preset, args.out, seed=args.seed, overwrite=args.overwrite,
                       labels=True if args.labels else None, azimuth_step_deg=args.azimuth_step,
-                      progress=not args.quiet)
+                      progress=not args.quiet, workers=args.workers)
     for line in report.problems:
         print(f"ipclab simulate: warning: {line}", file=sys.stderr)
     print(report.summary())

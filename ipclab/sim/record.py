@@ -53,6 +53,7 @@ from ipclab._atomic import atomic_write
 from ipclab.layout import SPLITS, TEST_CONDITIONS, TRAIN_CONDITIONS, condition_group, write_route
 from ipclab.sim.cut import record_condition
 from ipclab.sim.lidar import LidarConfig
+from ipclab.sim.parallel import check_workers, map_unordered
 from ipclab.sim.presets import FRAMES_PER_METRE, SLOWDOWN, START_FRAMES, Preset, get_preset
 from ipclab.sim.recording import (  # noqa: F401  (re-exported: ipclab.sim.record is the public home)
     DONE_DIR,
@@ -245,7 +246,7 @@ def prepare_output(root: Path, manifest: dict, overwrite: bool) -> None:
 
 def simulate(preset: str | Preset = "campus", out: str | Path = "data/campus", seed: int = 0,
              overwrite: bool = False, labels: bool | None = None, azimuth_step_deg: float | None = None,
-             progress: bool = True, check_space: bool = True) -> SimulationReport:
+             progress: bool = True, check_space: bool = True, workers: int = 1) -> SimulationReport:
     """Record a whole data set (see the module docstring); resumes an interrupted run.
 
     Parameters
@@ -266,6 +267,9 @@ def simulate(preset: str | Preset = "campus", out: str | Path = "data/campus", s
         Show tqdm progress bars.
     check_space : bool
         Refuse to start when the disk has less room than the preset is expected to need.
+    workers : int
+        Processes recording side by side ([ipclab.sim.parallel][]); the files are the same bytes for any
+        number.
 
     Returns
     -------
@@ -280,6 +284,7 @@ def simulate(preset: str | Preset = "campus", out: str | Path = "data/campus", s
         Not enough free disk space.
     """
     preset = get_preset(preset) if isinstance(preset, str) else preset
+    workers = check_workers(workers)
     if azimuth_step_deg is not None:
         preset = replace(preset, azimuth_step_deg=float(azimuth_step_deg))
     if labels is not None:
@@ -300,22 +305,41 @@ def simulate(preset: str | Preset = "campus", out: str | Path = "data/campus", s
         report.skipped = sum(done_path(root, p.recording(root)).is_file() for p in plans)
         groups = {condition_group(p.condition): [q for q in plans if condition_group(q.condition)
                                                  == condition_group(p.condition)] for p in plans}
-        for group in tqdm(groups.values(), desc=f"simulate {preset.name}", unit="condition",
-                          disable=not progress):
-            report.results += record_condition(group, root, preset, lidar_config, progress)
+        groups = list(groups.values())
+        found: dict[int, list[RecordingResult]] = {}
+        jobs = [(group, root, preset, lidar_config, progress and workers == 1) for group in groups]
+        with tqdm(total=len(jobs), desc=f"simulate {preset.name}", unit="condition",
+                  disable=not progress) as bar:
+            for i, results in map_unordered(record_condition, jobs, workers):
+                found[i] = results
+                bar.update()
+        report.results = [r for i in range(len(jobs)) for r in found[i]]
         return report
-    with tqdm(plans, desc=f"simulate {preset.name}", unit="rec", disable=not progress) as bar:
-        for plan in bar:
-            rec = plan.recording(root)
-            done = done_path(root, rec)
-            if done.is_file():
-                with open(done) as f:
-                    report.results.append(RecordingResult(**yaml.safe_load(f)))
-                report.skipped += 1
-                continue
-            result = record_one(plan, root, preset, lidar_config, preset.labels, progress)
-            with atomic_write(done, "w") as f:
-                yaml.safe_dump(result.to_dict(), f, sort_keys=False)
-            report.results.append(result)
-            bar.set_postfix(frames=sum(r.frames for r in report.results))
+    found_one: dict[int, RecordingResult] = {}
+    todo = []
+    for i, plan in enumerate(plans):
+        done = done_path(root, plan.recording(root))
+        if done.is_file():
+            with open(done) as f:
+                found_one[i] = RecordingResult(**yaml.safe_load(f))
+            report.skipped += 1
+        else:
+            todo.append(i)
+    jobs = [(plans[i], root, preset, lidar_config, progress and workers == 1) for i in todo]
+    with tqdm(total=len(plans), initial=report.skipped, desc=f"simulate {preset.name}", unit="rec",
+              disable=not progress) as bar:
+        for k, result in map_unordered(record_and_mark, jobs, workers):
+            found_one[todo[k]] = result
+            bar.update()
+            bar.set_postfix(frames=sum(r.frames for r in found_one.values()))
+    report.results = [found_one[i] for i in range(len(plans))]
     return report
+
+
+def record_and_mark(plan: RecordingPlan, root: Path, preset: Preset, lidar_config: LidarConfig,
+                    progress: bool = False) -> RecordingResult:
+    """[record_one][ipclab.sim.record.record_one], then its done marker (written last, atomically)."""
+    result = record_one(plan, root, preset, lidar_config, preset.labels, progress)
+    with atomic_write(done_path(root, plan.recording(root)), "w") as f:
+        yaml.safe_dump(result.to_dict(), f, sort_keys=False)
+    return result
