@@ -61,17 +61,17 @@ def reference_entry(sha256: str, result: EvaluationResult) -> dict:
 def write_reference(repro, path: str | Path | None = None) -> Path:
     """Write the full-split reference of a [Reproduction][ipclab.variants.Reproduction] (atomically).
 
+    A reference already at ``path`` for the same data and evaluation settings keeps the entries of the
+    variants this run did not score (``ipclab reproduce --variants seg_both --write-reference`` after
+    retraining one variant); every entry records the command and time that scored it. A reference for other
+    data or settings is replaced whole.
+
     Parameters
     ----------
     repro : Reproduction
         What [reproduce][ipclab.reproduce.reproduce] evaluated on the full test split.
     path : str or Path, optional
         Where to write (default ``<checkpoints>/full_test_reference.json``, beside the checkpoints).
-
-    A reference already at ``path`` for the same data and evaluation settings keeps the entries of the
-    variants this run did not score (``ipclab reproduce --variants seg_both --write-reference`` after
-    retraining one variant); every entry records the command and time that scored it. A reference for other
-    data or settings is replaced whole.
 
     Raises
     ------
