@@ -83,6 +83,7 @@ nav:
           - ipclab.polarnet.evaluate: api/polarnet.evaluate.md
           - ipclab.polarnet.train: api/polarnet.train.md
           - ipclab.polarnet.figures: api/polarnet.figures.md
+          - ipclab.labels: api/labels.md
       - Route and heading:
           - ipclab.geo: api/geo.md
           - ipclab.geodesy: api/geodesy.md

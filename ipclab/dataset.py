@@ -4,7 +4,9 @@
 One sample per recorded frame, built exactly as the paper describes its data:
 
 - the two views, front (C, 64, 512) and BEV (C, 128, 256), projected from the PCD scan (sensor frame,
-  converted to ego) and its per-point classes by [ipclab.projection][] (Eq. 1-6);
+  converted to ego) and its per-point classes by [ipclab.projection][] (Eq. 1-6); the classes are the
+  recorded lidseg file's (``segmenter="oracle"``) or, as the paper's system draws them, PolarNet's
+  prediction for the scan (``segmenter=`` a checkpoint; [ipclab.labels][]);
 - rp1 and rp2, the next two route points in the ego frame, from [ipclab.geo.RouteTracker][] driven in
   record order with the recorded GNSS fix and IMU heading (Eq. 10-12), and the command of Algorithm 1;
 - waypoint ground truth: the odometry position 4, 8 and 12 frames later (1, 2 and 3 s at 4 Hz) expressed in
@@ -16,7 +18,8 @@ What a sample is ([Sample][ipclab.samples.Sample], the waypoint ground truth of
 and notebooks is written by [ipclab.synthetic][]. The names of both are also importable from here.
 
 Projections are cached on disk, one compressed ``.npz`` per frame and view, under a folder named by a hash
-of the projection config, the input set and a format version, so a changed config gets its own cache. Each
+of the projection config, the input set and a format version (and, with PolarNet labels, the SHA-256 of the
+segmenter's checkpoint), so a changed config or segmenter gets its own cache. Each
 file name carries a stamp of its source files' content (SHA-256 of their bytes, taken once when the dataset
 is built), so a changed scan or label file is projected again, whatever its size and modification time.
 Files are written atomically; an interrupted build keeps the finished frames and resumes. The
@@ -41,6 +44,7 @@ import ipclab
 from ipclab._atomic import atomic_write
 from ipclab.geo import REACH_RADIUS, RouteTracker, route_command
 from ipclab.io import load_scan
+from ipclab.labels import resolve_labels
 from ipclab.layout import Recording, heading_from_meta, list_recordings, odometry_pose, read_meta, read_route
 from ipclab.model import VIEWS as MODEL_VIEWS
 from ipclab.projection import INPUT_SETS, ProjectionConfig, project_bev, project_front, project_views
@@ -156,7 +160,11 @@ class DrivingDataset(Dataset):
     conditions : iterable of str, optional
         Keep only these condition folders (e.g. ``("noon0", "noon1")``).
     progress : bool
-        Show tqdm bars while indexing and projecting.
+        Show tqdm bars while indexing, labelling and projecting.
+    segmenter : str, Path, Segmenter or Labels
+        Where the per-point classes come from ([resolve_labels][ipclab.labels.resolve_labels]): ``"oracle"``
+        (default) reads ``velodyne/lidseg``; a PolarNet checkpoint labels every ``.pcd`` itself (on the CPU),
+        so the lidseg files are not needed.
 
     Attributes
     ----------
@@ -166,6 +174,8 @@ class DrivingDataset(Dataset):
         Frames left out because fewer than 12 frames follow them in their recording.
     built : int
         View files projected while constructing this object (0 when the cache was complete).
+    labels : Labels
+        The resolved ``segmenter`` ([Labels][ipclab.labels.Labels]).
 
     Items are dicts of tensors: ``front`` (C, 64, 512) and/or ``bev`` (C, 128, 256) float32; ``rp1``, ``rp2``
     (2,) m; ``wheels`` (2,) rad/s; ``command`` int64 (0 straight, 1 left, 2 right); ``waypoints`` (3, 2) m;
@@ -174,7 +184,8 @@ class DrivingDataset(Dataset):
 
     def __init__(self, root: str | Path, split: str = "train", inputs: str = "seg", views: str = "both",
                  projection: ProjectionConfig | None = None, cache_dir: str | Path | None = None,
-                 cache: bool = True, conditions: Iterable[str] | None = None, progress: bool = True) -> None:
+                 cache: bool = True, conditions: Iterable[str] | None = None, progress: bool = True,
+                 segmenter=None) -> None:
         if inputs not in INPUT_SETS:
             raise ValueError(f"inputs must be one of {INPUT_SETS}, got {inputs!r}")
         if views not in VIEWS:
@@ -183,6 +194,7 @@ class DrivingDataset(Dataset):
         self.split = resolve_split(split)
         self.inputs, self.views = inputs, views
         self.projection = projection if projection is not None else ProjectionConfig()
+        self.labels = resolve_labels(segmenter)
         self.view_names = ("front", "bev") if views == "both" else (views,)
         self.cache = cache
         self.cache_dir = Path(cache_dir) if cache_dir is not None else self.root / ".ipclab_cache"
@@ -234,15 +246,23 @@ class DrivingDataset(Dataset):
     # ---------------------------------------------------------------------------------------- views
     @property
     def cache_key(self) -> str:
-        """Hash of everything a cached projection depends on except its source files."""
-        return _config_hash({"projection": dataclasses.asdict(self.projection), "inputs": self.inputs,
-                             "version": CACHE_VERSION, "ipclab": ipclab.__version__})
+        """Hash of everything a cached projection depends on except its source files (and the segmenter's
+        checkpoint when it is not the oracle: the oracle's key is the one it always was)."""
+        payload = {"projection": dataclasses.asdict(self.projection), "inputs": self.inputs,
+                   "version": CACHE_VERSION, "ipclab": ipclab.__version__}
+        return _config_hash(payload if self.labels.oracle else {**payload, "labels": self.labels.key})
+
+    def _sources(self, sample: Sample) -> list[Path]:
+        """A sample's projection sources: its scan, and its lidseg file unless PolarNet labels the scan."""
+        rec = sample.recording
+        pcd = rec.pcd_path(sample.frame)
+        return [pcd, rec.lidseg_path(sample.frame)] if self.labels.oracle else [pcd]
 
     def _source_stamp(self, sample: Sample) -> str:
-        """Content stamp of a sample's scan and lidseg file (the projection's only sources)."""
+        """Content stamp of a sample's projection sources (scan, and lidseg for oracle labels)."""
         rec = sample.recording
         try:
-            return _stamp([rec.pcd_path(sample.frame), rec.lidseg_path(sample.frame)])
+            return _stamp(self._sources(sample))
         except FileNotFoundError as exc:
             missing = Path(exc.filename).relative_to(rec.path) if exc.filename else "scan or lidseg"
             raise FileNotFoundError(f"{rec}: frame {sample.frame} has meta but no {missing}") from None
@@ -254,7 +274,8 @@ class DrivingDataset(Dataset):
                 / f"{sample.frame}-{self._stamps[index]}.npz")
 
     def project(self, sample: Sample) -> dict[str, np.ndarray]:
-        """Read one sample's scan and classes and project them (Eq. 1-6), bypassing the cache.
+        """Read one sample's scan and classes (or label the scan with PolarNet) and project them (Eq. 1-6),
+        bypassing the cache.
 
         Returns
         -------
@@ -262,18 +283,22 @@ class DrivingDataset(Dataset):
             ``front`` (C, 64, 512) and/or ``bev`` (C, 128, 256) float32, for the dataset's views.
         """
         rec = sample.recording
-        pcd, seg = rec.pcd_path(sample.frame), rec.lidseg_path(sample.frame)
-        for p in (pcd, seg):
+        sources = self._sources(sample)
+        for p in sources:
             if not p.is_file():
                 raise FileNotFoundError(
                     f"{rec}: frame {sample.frame} has meta but no {p.relative_to(rec.path)}"
                 )
-        scan = load_scan(pcd, seg)
+        scan = load_scan(*sources)
+        if self.labels.oracle or self.inputs == "dep":  # depth alone needs no classes
+            classes = scan.classes
+        else:
+            classes = self.labels.classify_ego(scan.points)
         if self.views == "both":
-            views = project_views(scan.points, scan.classes, self.inputs, self.projection)
+            views = project_views(scan.points, classes, self.inputs, self.projection)
             return {"front": views.front, "bev": views.bev}
         fn = project_front if self.views == "front" else project_bev
-        return {self.views: fn(scan.points, scan.classes, self.inputs, self.projection)}
+        return {self.views: fn(scan.points, classes, self.inputs, self.projection)}
 
     def build_cache(self) -> int:
         """Project every frame whose cached views are missing or stale; returns how many files were written.
@@ -287,7 +312,8 @@ class DrivingDataset(Dataset):
             if not all(p.is_file() for p in paths.values()):
                 todo.append((i, paths))
         built = 0
-        for i, paths in tqdm(todo, desc=f"projecting {self.split}", disable=not self.progress or not todo):
+        desc = f"{'' if self.labels.oracle else 'labelling (PolarNet), '}projecting {self.split}"
+        for i, paths in tqdm(todo, desc=desc, disable=not self.progress or not todo):
             views = self.project(self.samples[i])
             for v, path in paths.items():
                 if path.is_file():

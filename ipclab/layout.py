@@ -248,6 +248,7 @@ def odometry_to_ego(position: np.ndarray, yaw: float, future: np.ndarray) -> np.
 
 SIMULATION_MANIFEST = Path(".ipclab") / "simulation.yml"  # written by ipclab simulate in the data set root
 LABELS_ORACLE = "oracle"  # the lidseg files hold the simulator's exact classes (no segmenter in between)
+SEGMENTER_MANIFEST = Path(".ipclab") / "segmenter.yml"  # written by ipclab segment beside its labels
 
 
 def sensor_settings(root: str | Path) -> dict:
@@ -256,23 +257,35 @@ def sensor_settings(root: str | Path) -> dict:
     For an ``ipclab simulate`` output (it has ``.ipclab/simulation.yml``): ``source`` ``"ipclab simulate"``,
     the ``preset`` name, its ``azimuth_step_deg`` (the LiDAR's azimuth step [deg]), the simulation ``seed``
     and ``labels`` ``"oracle"`` (the recorded lidseg are the simulator's exact classes). For any other data
-    (the paper's own recordings, for example): ``{"source": "external"}``, nothing assumed.
+    (the paper's own recordings, for example): ``{"source": "external"}``, nothing assumed. When ``ipclab
+    segment`` relabelled the data set (it wrote ``.ipclab/segmenter.yml``), ``labels`` is what that file
+    says (``"polarnet"``) and ``segmenter`` names the checkpoint and its SHA-256.
 
     Raises
     ------
     ValueError
-        If the manifest exists but is not readable YAML with a preset mapping.
+        If a manifest exists but is not readable YAML of the expected form.
     """
     path = Path(root) / SIMULATION_MANIFEST
-    if not path.is_file():
-        return {"source": "external"}
-    data = _read_yaml(path)
-    preset = data.get("preset") if isinstance(data, dict) else None
-    if not isinstance(preset, dict) or "azimuth_step_deg" not in preset:
-        raise ValueError(f"{path}: expected a simulation manifest with a preset mapping, got {data!r:.80}")
-    return {"source": "ipclab simulate", "preset": str(preset.get("name")),
-            "azimuth_step_deg": float(preset["azimuth_step_deg"]), "seed": int(data.get("seed", 0)),
-            "labels": LABELS_ORACLE}
+    settings: dict = {"source": "external"}
+    if path.is_file():
+        data = _read_yaml(path)
+        preset = data.get("preset") if isinstance(data, dict) else None
+        if not isinstance(preset, dict) or "azimuth_step_deg" not in preset:
+            raise ValueError(f"{path}: expected a simulation manifest with a preset mapping, got "
+                             f"{data!r:.80}")
+        settings = {"source": "ipclab simulate", "preset": str(preset.get("name")),
+                    "azimuth_step_deg": float(preset["azimuth_step_deg"]), "seed": int(data.get("seed", 0)),
+                    "labels": LABELS_ORACLE}
+    segmented = Path(root) / SEGMENTER_MANIFEST
+    if segmented.is_file():
+        doc = _read_yaml(segmented)
+        if not isinstance(doc, dict) or not isinstance(doc.get("labels"), str):
+            raise ValueError(f"{segmented}: expected a segmenter manifest with a 'labels' name, got "
+                             f"{doc!r:.80}")
+        settings["labels"] = doc["labels"]
+        settings["segmenter"] = {"checkpoint": doc.get("checkpoint"), "sha256": doc.get("checkpoint_sha256")}
+    return settings
 
 
 def _read_yaml(path: str | Path):

@@ -20,7 +20,8 @@ from __future__ import annotations
 
 import csv
 import io
-from dataclasses import dataclass, field
+import json
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -30,6 +31,7 @@ from tqdm.auto import tqdm
 
 from ipclab._atomic import atomic_write
 from ipclab.dataset import DrivingDataset
+from ipclab.labels import ORACLE
 from ipclab.layout import TRAIN_CONDITIONS, condition_group
 from ipclab.model import DeepIPCv2
 from ipclab.policy import ControlPolicy
@@ -194,6 +196,7 @@ class EvaluationResult:
     steering: np.ndarray = field(repr=False)  # (N,) blended steering
     throttle: np.ndarray = field(repr=False)  # (N,) blended throttle
     waypoints: np.ndarray = field(repr=False)  # (N, 3, 2) predicted waypoints [m]
+    labels: dict = field(default_factory=lambda: {"labels": ORACLE})  # which classes: Labels.to_dict()
 
     def rows(self) -> list[dict]:
         """Table rows: ours and, where the paper has the same variant, the paper's, per condition."""
@@ -219,7 +222,8 @@ class EvaluationResult:
         return out
 
     def to_markdown(self) -> str:
-        """A table shaped like the paper's Table 3 (conditions, TM mean +- std over runs, three MAEs)."""
+        """A table shaped like the paper's Table 3 (conditions, TM mean +- std over runs, three MAEs), and
+        under it which per-point classes the views were drawn from."""
         lines = ["| Condition | Model | Variant | Total Metric ↓ | MAE_WP ↓ | MAE_ST ↓ | MAE_TH ↓ |",
                  "|---|---|---|---|---|---|---|"]
         for r in self.rows():
@@ -228,6 +232,10 @@ class EvaluationResult:
                     f"| {r['name'].capitalize()} | {r['model']} | {r['variant']} | {r['tm']:.3f} ± "
                     f"{r['tm_std']:.3f} | {r['mae_wp']:.3f} | {r['mae_st']:.3f} | {r['mae_th']:.3f} |"
                 )
+        lab = self.labels
+        source = ("oracle (the recorded lidseg, exact)" if lab.get("labels") == ORACLE else
+                  f"PolarNet `{lab.get('checkpoint')}` (SHA-256 `{lab.get('sha256')}`)")
+        lines += ["", f"Per-point classes: {source}."]
         return "\n".join(lines) + "\n"
 
     def to_csv(self) -> str:
@@ -239,6 +247,35 @@ class EvaluationResult:
         for r in rows:
             writer.writerow({k: (f"{v:.6f}" if isinstance(v, float) else v) for k, v in r.items()})
         return buf.getvalue()
+
+    def dump(self, path: str | Path) -> None:
+        """Write the whole result (scores, labels, per-frame arrays) as ``<path>.npz`` and ``<path>.json``,
+        atomically; the JSON comes last and marks the pair complete.
+        [load][ipclab.metrics.EvaluationResult.load] reads it back (``ipclab reproduce``'s cache)."""
+        path = Path(path)
+        doc = {"model_name": self.model_name, "inputs": self.inputs, "views": self.views,
+               "labels": self.labels,
+               **{k: [asdict(s) for s in getattr(self, k)] for k in ("conditions", "runs", "recordings")}}
+        with atomic_write(path.with_suffix(".npz")) as f:
+            np.savez(f, errors=self.errors, steering=self.steering, throttle=self.throttle,
+                     waypoints=self.waypoints)
+        with atomic_write(path.with_suffix(".json"), "w") as f:
+            json.dump(doc, f)
+
+    @classmethod
+    def load(cls, path: str | Path) -> EvaluationResult | None:
+        """A result written by [dump][ipclab.metrics.EvaluationResult.dump], or None when it is absent or
+        unreadable (evaluate again). Results written before labels were recorded are the oracle's."""
+        path = Path(path)
+        try:
+            doc = json.loads(path.with_suffix(".json").read_text())
+            with np.load(path.with_suffix(".npz")) as z:
+                arrays = {k: z[k] for k in ("errors", "steering", "throttle", "waypoints")}
+            scores = {k: [Score(**s) for s in doc[k]] for k in ("conditions", "runs", "recordings")}
+            return cls(doc["model_name"], doc["inputs"], doc["views"], **scores, **arrays,
+                       labels=doc.get("labels", {"labels": ORACLE}))
+        except (OSError, ValueError, KeyError, TypeError):
+            return None
 
     def save(self, directory: str | Path, stem: str = "eval") -> tuple[Path, Path]:
         """Write ``<stem>.csv`` and ``<stem>.md`` into ``directory`` atomically; returns both paths."""
@@ -308,14 +345,15 @@ def evaluate_model(model: DeepIPCv2, loss_weights, dataset: DrivingDataset, gain
                         dict(zip(METRICS, errors[sl].mean(axis=0))), dict.fromkeys(METRICS, 0.0))
                   for rec, sl in dataset.recording_slices()]
     cfg = model.config
-    return EvaluationResult(
-        model_name, cfg.inputs, cfg.views, conditions, runs, recordings, errors, steering, throttle, waypoints
-    )
+    labels = dataset.labels.to_dict() if hasattr(dataset, "labels") else {"labels": ORACLE}
+    return EvaluationResult(model_name, cfg.inputs, cfg.views, conditions, runs, recordings, errors, steering,
+                            throttle, waypoints, labels)
 
 
 def evaluate_checkpoint(checkpoint: str | Path | Checkpoint, data_root: str | Path, split: str = "test",
                         device: str = "cpu", batch_size: int = 1, gains: str = "paper",
-                        cache_dir: str | Path | None = None, progress: bool = True) -> EvaluationResult:
+                        cache_dir: str | Path | None = None, progress: bool = True,
+                        segmenter=None) -> EvaluationResult:
     """Offline test of a training checkpoint on a dataset in the published layout (paper Table 3).
 
     The checkpoint alone sets the network, its input set and views, the projection config and the loss
@@ -333,6 +371,9 @@ def evaluate_checkpoint(checkpoint: str | Path | Checkpoint, data_root: str | Pa
         As for [evaluate_model][ipclab.metrics.evaluate_model].
     cache_dir : str or Path, optional
         Projection cache folder; ``<data_root>/.ipclab_cache`` when None.
+    segmenter : str, Path, Segmenter or Labels, optional
+        Per-point classes of the views: ``"oracle"`` (default, the recorded lidseg) or a PolarNet checkpoint
+        ([DrivingDataset][ipclab.dataset.DrivingDataset]); recorded in ``EvaluationResult.labels``.
 
     Returns
     -------
@@ -340,7 +381,8 @@ def evaluate_checkpoint(checkpoint: str | Path | Checkpoint, data_root: str | Pa
     """
     ck = checkpoint if isinstance(checkpoint, Checkpoint) else load_checkpoint(checkpoint, device)
     dataset = DrivingDataset(data_root, split, inputs=ck.config.inputs, views=ck.config.views,
-                             projection=ck.projection, cache_dir=cache_dir, progress=progress)
+                             projection=ck.projection, cache_dir=cache_dir, progress=progress,
+                             segmenter=segmenter)
     name = f"DeepIPCv2 (ipclab, {ck.train_config.preset}, epoch {ck.epoch})"
     return evaluate_model(ck.model, ck.loss_weights, dataset, gains=gains, device=device,
                           batch_size=batch_size, model_name=name, progress=progress)

@@ -30,6 +30,7 @@ import numpy as np
 import torch
 
 from ipclab.geo import RouteTracker, route_command
+from ipclab.labels import resolve_labels
 from ipclab.model import DeepIPCv2, fuse_for_inference
 from ipclab.pid import WHEEL_RADIUS, ControllerGains, PIDControl, make_controllers, waypoints_to_control
 from ipclab.projection import ProjectionConfig, project_bev, project_front, project_views
@@ -305,11 +306,14 @@ class DrivingAgent:
     mode : str
         Which controller drives: ``"blend"`` (Algorithm 1), ``"mlp"`` or ``"pid"``
         ([`ControlPolicy`][ipclab.policy.ControlPolicy]).
+    segmenter : str, Path, Segmenter or Labels
+        ``"oracle"`` (default) projects the classes given to ``step``; a PolarNet checkpoint (run on
+        ``device``) replaces them by its prediction ([resolve_labels][ipclab.labels.resolve_labels]).
     """
 
     def __init__(self, model: DeepIPCv2, loss_weights: Any, projection: ProjectionConfig | None = None,
                  gains: str | ControllerGains = "paper", device: str = "cpu", fuse: bool = True,
-                 mode: str = "blend") -> None:
+                 mode: str = "blend", segmenter=None) -> None:
         if not isinstance(model, DeepIPCv2):
             raise TypeError(f"model must be a DeepIPCv2, got {type(model).__name__}")
         self.config = model.config
@@ -320,20 +324,21 @@ class DrivingAgent:
             raise ValueError(f"projection grids (front, bev) {grids} do not match the model's inputs "
                              f"{(self.config.front_size, self.config.bev_size)}")
         self.device = torch.device(device)
-        network = fuse_for_inference(model) if fuse else model.eval()
-        self.model = network.to(self.device)
+        self.model = (fuse_for_inference(model) if fuse else model.eval()).to(self.device)
         self.policy = ControlPolicy(loss_weights, gains, mode=mode)
+        self.labels = resolve_labels(segmenter, device)
         self.tracker: RouteTracker | None = None
 
     @classmethod
     def from_checkpoint(cls, path: str | Path, gains: str | ControllerGains = "paper", device: str = "cpu",
-                        projection: ProjectionConfig | None = None, mode: str = "blend") -> DrivingAgent:
+                        projection: ProjectionConfig | None = None, mode: str = "blend",
+                        segmenter=None) -> DrivingAgent:
         """Build an agent from an ``ipclab train`` checkpoint (model, loss weights and projection config)."""
         from ipclab.train import load_checkpoint  # deferred: train imports the data pipeline
 
         ckpt = load_checkpoint(path, device=device)
         return cls(ckpt.model, ckpt.loss_weights, projection if projection is not None else ckpt.projection,
-                   gains=gains, device=device, mode=mode)
+                   gains=gains, device=device, mode=mode, segmenter=segmenter)
 
     def set_route(self, lat: Any, lon: Any, reach_radius: float | None = None) -> None:
         """Give the route to follow, (M,) latitudes and longitudes [deg]; restarts the PIDs too."""
@@ -348,8 +353,11 @@ class DrivingAgent:
         self.policy.reset()
 
     def project(self, points: np.ndarray, classes: np.ndarray | None) -> tuple[np.ndarray | None, ...]:
-        """The (front, bev) projections the network needs for a scan (None for an unused view)."""
+        """The (front, bev) projections the network needs for a scan (None for an unused view); with a
+        segmenter, ``classes`` are replaced by its prediction for ``points`` (ego frame) first."""
         inputs, views = self.config.inputs, self.config.view_names
+        if not self.labels.oracle and inputs != "dep":
+            classes = self.labels.classify_ego(points)
         if classes is None and inputs != "dep":
             raise ValueError(f"classes (per-point labels 0..19) are required for inputs={inputs!r}")
         if views == ("front", "bev"):
@@ -367,7 +375,8 @@ class DrivingAgent:
         points : ndarray, shape (N, 3) or (N, 4)
             The LiDAR scan in the ego frame (x right, y forward, z up) [m] ([ipclab.io.load_scan][]).
         classes : ndarray, shape (N,), or None
-            Per-point learning classes 0..19 (PolarNet's or recorded lidseg); None only for ``dep`` models.
+            Per-point learning classes 0..19 (recorded lidseg, or the simulator's); None only for ``dep``
+            models or an agent with a segmenter, which labels the scan itself.
         lat, lon : float
             GNSS fix [deg].
         heading : float

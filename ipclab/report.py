@@ -107,7 +107,8 @@ def versions(repro) -> dict:
     data = s["data"]
     sim = data.get("simulation") or {}
     return {**s["environment"], "command": s["command"],
-            "evaluation": {k: s[k] for k in ("device", "batch_size", "gains", "split", "cache_dir")},
+            "evaluation": {**{k: s[k] for k in ("device", "batch_size", "gains", "split", "cache_dir")},
+                           "labels": s.get("labels", {"labels": "oracle"})},
             "data": data, "seeds": {"simulation": sim.get("seed"),
                                     "training": {r.name: r.checkpoint.train_config.seed for r in repro.runs}},
             "checkpoints": {r.name: r.info() for r in repro.runs}}
@@ -227,6 +228,12 @@ def _write_files(repro, out: Path, frames: int, cache_dir, progress: bool) -> li
     return files + figures
 
 
+def _labels_text(labels: dict) -> str:
+    if labels.get("labels", "oracle") == "oracle":
+        return "oracle (the recorded lidseg)"
+    return f"PolarNet `{labels.get('checkpoint')}` (SHA-256 `{str(labels.get('sha256'))[:16]}`)"
+
+
 def _readme(repro, figures: list[Path], drawn: list[dict]) -> str:
     s, data = repro.settings, repro.settings["data"]
     sim = data.get("simulation")
@@ -236,7 +243,8 @@ def _readme(repro, figures: list[Path], drawn: list[dict]) -> str:
              f"Data: `{data['root']}`, {origin}; {s['split']}: {data['recordings']} recordings, "
              f"{data['frames']} frames, SHA-256 `{data['sha256'][:16]}`. Scored by "
              f"`ipclab.metrics.evaluate_checkpoint` (as `ipclab evaluate`): record order, PID state kept "
-             f"within a recording, network batch {s['batch_size']}, PID gains `{s['gains']}`.", "",
+             f"within a recording, network batch {s['batch_size']}, PID gains `{s['gains']}`; per-point "
+             f"classes: {_labels_text(s.get('labels') or {})}.", "",
              "| Variant | checkpoint | preset | epoch | seed | SHA-256 |", "|---|---|---|---|---|---|"]
     lines += [f"| {r.name} | `{r.path}` | {r.checkpoint.train_config.preset} | {r.checkpoint.epoch} | "
               f"{r.checkpoint.train_config.seed} | `{r.sha256[:16]}` |" for r in repro.runs]

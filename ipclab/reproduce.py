@@ -23,24 +23,22 @@ from here.
 
 from __future__ import annotations
 
-import ast
 import hashlib
 import importlib
 import json
 import os
 import shutil
-from dataclasses import asdict
 from pathlib import Path
 
-import numpy as np
 import yaml
 from tqdm.auto import tqdm
 
 import ipclab
-from ipclab._atomic import atomic_write
+from ipclab._hash import _code_only
 from ipclab.dataset import resolve_split
+from ipclab.labels import resolve_labels
 from ipclab.layout import list_recordings
-from ipclab.metrics import EvaluationResult, Score, evaluate_checkpoint
+from ipclab.metrics import EvaluationResult, evaluate_checkpoint
 from ipclab.replay import evaluate_agent, replay_agent, scanned_frames  # noqa: F401  (re-exported)
 from ipclab.scratch import (  # noqa: F401  (re-exported)
     SCRATCH_EPOCHS,
@@ -73,7 +71,9 @@ SCRATCH_OUT = Path("reports") / "reproduce_from_scratch"
 EVAL_CACHE = ".cache"  # cached evaluations, inside the report folder
 # Modules whose code keys the evaluation cache (their code, not docstrings or comments: see code_digest).
 EVAL_CODE = ("metrics", "policy", "pid", "model", "model_config", "checkpoint", "dataset", "samples",
-             "projection", "projection_grid", "geo", "geodesy", "io", "classes", "layout")
+             "projection", "projection_grid", "geo", "geodesy", "io", "classes", "layout", "labels",
+             "polarnet.segment", "polarnet.checkpoint", "polarnet.keymap", "polarnet.network",
+             "polarnet.presets", "polarnet.voxel")
 
 
 def check_defaults(checkpoints: Path, data: Path) -> None:
@@ -163,13 +163,8 @@ def code_digest(module: str) -> str:
 
     Rewording a docstring leaves it alone; any change to what the code does changes it.
     """
-    tree = ast.parse(Path(importlib.import_module(module).__file__).read_text())
-    for node in ast.walk(tree):
-        body = getattr(node, "body", None)
-        if isinstance(body, list) and body and isinstance(body[0], ast.Expr) and isinstance(
-                getattr(body[0], "value", None), ast.Constant) and isinstance(body[0].value.value, str):
-            node.body = body[1:] or [ast.Pass()]
-    return hashlib.sha256(ast.dump(tree).encode()).hexdigest()
+    source = Path(importlib.import_module(module).__file__).read_text(encoding="utf-8")
+    return hashlib.sha256(_code_only(source).encode()).hexdigest()
 
 
 def _eval_key(run: VariantRun, data: dict, settings: dict, code: list[str]) -> str:
@@ -178,31 +173,11 @@ def _eval_key(run: VariantRun, data: dict, settings: dict, code: list[str]) -> s
     return f"{run.name}-{hashlib.sha256(json.dumps(payload, sort_keys=True).encode()).hexdigest()[:20]}"
 
 
-def _save_result(path: Path, result: EvaluationResult) -> None:
-    doc = {"model_name": result.model_name, "inputs": result.inputs, "views": result.views,
-           **{k: [asdict(s) for s in getattr(result, k)] for k in ("conditions", "runs", "recordings")}}
-    with atomic_write(path.with_suffix(".npz")) as f:
-        np.savez(f, errors=result.errors, steering=result.steering, throttle=result.throttle,
-                 waypoints=result.waypoints)
-    with atomic_write(path.with_suffix(".json"), "w") as f:  # last: marks the entry complete
-        json.dump(doc, f)
-
-
-def _load_result(path: Path) -> EvaluationResult | None:
-    try:
-        doc = json.loads(path.with_suffix(".json").read_text())
-        with np.load(path.with_suffix(".npz")) as z:
-            arrays = {k: z[k] for k in ("errors", "steering", "throttle", "waypoints")}
-        scores = {k: [Score(**s) for s in doc[k]] for k in ("conditions", "runs", "recordings")}
-        return EvaluationResult(doc["model_name"], doc["inputs"], doc["views"], **scores, **arrays)
-    except (OSError, ValueError, KeyError, TypeError):
-        return None  # absent or unreadable: evaluate again
-
-
 def evaluate_runs(runs: list[VariantRun], data_root: str | Path, split: str = "test", device: str = "cpu",
                   batch_size: int = 1, gains: str = "paper", cache_dir: str | Path | None = None,
                   eval_cache: str | Path | None = None, progress: bool = True,
-                  fingerprint: dict | None = None, jobs: int = 1) -> dict[str, EvaluationResult]:
+                  fingerprint: dict | None = None, jobs: int = 1,
+                  segmenter=None) -> dict[str, EvaluationResult]:
     """Offline test (Eq. 13-15) of each variant, by [evaluate_checkpoint][ipclab.metrics.evaluate_checkpoint].
 
     Parameters
@@ -224,31 +199,35 @@ def evaluate_runs(runs: list[VariantRun], data_root: str | Path, split: str = "t
         Evaluate the variants that are not cached in up to this many processes on the CPU
         ([evaluate_parallel][ipclab.workers.evaluate_parallel]; the same results); 1 evaluates them here,
         one after another.
+    segmenter : str, Path or Labels, optional
+        Per-point classes ([resolve_labels][ipclab.labels.resolve_labels]; the oracle's by default); they
+        key the cache.
 
     Returns
     -------
     dict
         Variant name -> EvaluationResult, in the order of ``runs``.
     """
-    data = None
+    labels, data = resolve_labels(segmenter, device), None
     if eval_cache is not None:
         data = fingerprint if fingerprint is not None else data_fingerprint(data_root, split)
-    settings = {"batch_size": batch_size, "gains": gains, "device": device}
+    settings = {"batch_size": batch_size, "gains": gains, "device": device,
+                **({} if labels.oracle else {"labels": labels.key})}  # the oracle's keys stay as they were
     code = [code_digest(f"ipclab.{m}") for m in EVAL_CODE] if data is not None else []
     cached = {run.name: None if data is None else Path(eval_cache) / _eval_key(run, data, settings, code)
               for run in runs}
-    results = {run.name: _load_result(cached[run.name]) if cached[run.name] else None for run in runs}
+    results = {run.name: cached[run.name] and EvaluationResult.load(cached[run.name]) for run in runs}
     todo = [run for run in runs if results[run.name] is None]
     if jobs > 1 and device == "cpu" and len(input_groups(todo)) > 1:
-        done = evaluate_parallel(todo, data_root, split, device, batch_size, gains, cache_dir, jobs)
+        done = evaluate_parallel(todo, data_root, split, device, batch_size, gains, cache_dir, jobs, labels)
     else:
         done = {run.name: evaluate_checkpoint(run.checkpoint, data_root, split=split, device=device,
                                               batch_size=batch_size, gains=gains, cache_dir=cache_dir,
-                                              progress=progress)
+                                              progress=progress, segmenter=labels)
                 for run in tqdm(todo, desc="variants", unit="model", disable=not progress)}
     for name, result in done.items():
         if cached[name]:
-            _save_result(cached[name], result)
+            result.dump(cached[name])
         results[name] = result
     sizes = {name: len(r.errors) for name, r in results.items()}
     if len(set(sizes.values())) > 1:
@@ -262,7 +241,7 @@ def reproduce(checkpoints: str | Path = DEFAULT_CHECKPOINTS, data: str | Path = 
               cache_dir: str | Path | None = None, recompute: bool = False, frames: int = 3,
               command: str | None = None, online: str | None = None, online_seed: int = 0,
               online_modes: tuple[str, ...] = ("blend", "mlp"), write_reference: bool = False, jobs: int = 1,
-              progress: bool = True) -> Reproduction:
+              progress: bool = True, segmenter=None) -> Reproduction:
     """Evaluate the variants' checkpoints and write the report (paper Tables 1, 3 and 4).
 
     On data cut from a simulated split whose reference lies in ``checkpoints``
@@ -304,11 +283,14 @@ def reproduce(checkpoints: str | Path = DEFAULT_CHECKPOINTS, data: str | Path = 
         ``data`` must then be a full test split, not a cut of one.
     progress : bool
         tqdm bars.
+    segmenter : str, Path or Labels, optional
+        Per-point classes of every view, offline and online: ``"oracle"`` (default) or a PolarNet checkpoint
+        ([resolve_labels][ipclab.labels.resolve_labels]); recorded as ``settings["labels"]``.
 
     Raises
     ------
     FileNotFoundError
-        A missing data folder, split or checkpoint.
+        A missing data folder, split or checkpoint, or segmenter checkpoint.
     ValueError
         A corrupt checkpoint, one whose network is not the variant its folder names, or
         ``write_reference`` on a cut of windows.
@@ -319,6 +301,7 @@ def reproduce(checkpoints: str | Path = DEFAULT_CHECKPOINTS, data: str | Path = 
     if len(set(names)) != len(names):
         raise ValueError(f"variants must be distinct names, got {names}")
     split_name = check_split(data, split)
+    labels = resolve_labels(segmenter, device)
     if not Path(checkpoints).is_dir():
         raise FileNotFoundError(f"checkpoint folder not found: {checkpoints} (expected <folder>/<variant>/"
                                 f"{BEST}; run from the repository root or pass --checkpoints)")
@@ -328,17 +311,20 @@ def reproduce(checkpoints: str | Path = DEFAULT_CHECKPOINTS, data: str | Path = 
         shutil.rmtree(out_dir / EVAL_CACHE)
     fingerprint = data_fingerprint(data, split)
     if write_reference:
+        if not labels.oracle:  # the reference holds the oracle's scores, which the bundled split is held to
+            raise ValueError("write_reference needs the oracle labels: leave out the segmenter")
         agreement.check_full(fingerprint)  # before anything is evaluated
     results = evaluate_runs(runs, data, split, device, batch_size, gains, cache_dir, out_dir / EVAL_CACHE,
-                            progress, fingerprint, jobs)
+                            progress, fingerprint, jobs, labels)
     settings = {"command": command, "device": device, "batch_size": batch_size, "gains": gains,
                 "split": split_name, "frames_drawn": frames, "data": fingerprint,
-                "cache_dir": cache_dir and str(cache_dir), "environment": report.environment()}
+                "cache_dir": cache_dir and str(cache_dir), "environment": report.environment(),
+                "labels": labels.to_dict()}
     repro = Reproduction(runs, results, Path(data), split_name, out_dir, settings)
     if write_reference:
         agreement.write_reference(repro)
     repro.agreement = agreement.agreement_for(checkpoints, results, {r.name: r.sha256 for r in runs},
-                                              fingerprint)
+                                              fingerprint) if labels.oracle else None  # oracle's reference
     if online is not None:
         if online not in ("full", "quick"):
             raise ValueError(f"online must be None, 'full' or 'quick', got {online!r}")
@@ -347,7 +333,7 @@ def reproduce(checkpoints: str | Path = DEFAULT_CHECKPOINTS, data: str | Path = 
         best = next((r for r in runs if r.name == "seg_both"), runs[0])
         repro.online = online_study(best.path, best.name, out_dir / "online", quick=online == "quick",
                                     seed=online_seed, device=device, progress=progress,
-                                    modes=tuple(online_modes))
+                                    modes=tuple(online_modes), segmenter=labels)
     repro.files = report.write_report(repro, frames=frames, cache_dir=cache_dir, progress=progress)
     return repro
 

@@ -35,19 +35,20 @@ def input_groups(runs: list[VariantRun]) -> list[list[VariantRun]]:
 
 
 def _evaluate_group(checkpoints: list[tuple[str, str]], data_root: str, split: str, device: str,
-                    batch_size: int, gains: str, cache_dir: str | None) -> dict[str, EvaluationResult]:
+                    batch_size: int, gains: str, cache_dir: str | None,
+                    segmenter=None) -> dict[str, EvaluationResult]:
     """In a worker: evaluate each (name, ``best.pt`` path) of one group in turn."""
     import torch
 
     torch.set_num_threads(WORKER_THREADS)
     return {name: evaluate_checkpoint(path, data_root, split=split, device=device, batch_size=batch_size,
-                                      gains=gains, cache_dir=cache_dir, progress=False)
+                                      gains=gains, cache_dir=cache_dir, progress=False, segmenter=segmenter)
             for name, path in checkpoints}
 
 
 def evaluate_parallel(runs: list[VariantRun], data_root: str | Path, split: str = "test", device: str = "cpu",
                       batch_size: int = 1, gains: str = "paper", cache_dir: str | Path | None = None,
-                      jobs: int = 2) -> dict[str, EvaluationResult]:
+                      jobs: int = 2, segmenter=None) -> dict[str, EvaluationResult]:
     """Evaluate ``runs`` in up to ``jobs`` processes (one [input group][ipclab.workers.input_groups] each).
 
     Parameters
@@ -57,6 +58,8 @@ def evaluate_parallel(runs: list[VariantRun], data_root: str | Path, split: str 
         As for [evaluate_checkpoint][ipclab.metrics.evaluate_checkpoint].
     jobs : int
         Most processes at once.
+    segmenter : str, Path or Labels, optional
+        Per-point classes ([resolve_labels][ipclab.labels.resolve_labels]); the oracle's by default.
 
     Returns
     -------
@@ -68,7 +71,8 @@ def evaluate_parallel(runs: list[VariantRun], data_root: str | Path, split: str 
     results: dict[str, EvaluationResult] = {}
     with ProcessPoolExecutor(max_workers=max(1, min(jobs, len(groups))), mp_context=context) as pool:
         futures = [pool.submit(_evaluate_group, [(r.name, str(r.path)) for r in group], str(data_root), split,
-                               device, batch_size, gains, None if cache_dir is None else str(cache_dir))
+                               device, batch_size, gains, None if cache_dir is None else str(cache_dir),
+                               segmenter)
                    for group in groups]
         for future in futures:
             results.update(future.result())

@@ -13,7 +13,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="offline test: MAE_WP, MAE_ST, MAE_TH and TM per condition (paper Table 3)",
         description="Replay the test recordings in record order at batch 1 through the checkpoint's network "
         "and Algorithm 1's MLP/PID blending; print a table shaped like the paper's Table 3 and "
-        "write it as <checkpoint stem>_eval.csv and .md beside the checkpoint.",
+        "write it as <checkpoint stem>_eval.csv and .md beside the checkpoint. --segmenter draws the views "
+        "from a PolarNet's labels instead of the recorded ones, as the paper's system does.",
     )
     p.add_argument("--checkpoint", type=Path, required=True, help="a best.pt or last.pt from ipclab train")
     p.add_argument("--data", type=Path, required=True, help="dataset root in the published layout")
@@ -27,6 +28,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="frames per network call (default 1, the paper's; the PID always steps in record order)",
     )
     p.add_argument("--cache-dir", type=Path, help="projection cache folder (default <DATA>/.ipclab_cache)")
+    p.add_argument("--segmenter", default="oracle", metavar="CKPT",
+                   help="per-point classes of the views: oracle (the recorded lidseg, default) or a PolarNet "
+                   "checkpoint that labels every scan (results then go to <stem>_eval_<CKPT stem>.csv/.md)")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.set_defaults(func=run)
 
@@ -38,6 +42,7 @@ def run(args: argparse.Namespace) -> int:
     ([`sync_run`][ipclab.checkpoint.sync_run]: a training run killed between its two writes).
     """
     from ipclab.cli import check_at_least, check_gains
+    from ipclab.labels import resolve_labels
     from ipclab.metrics import evaluate_checkpoint  # torch and the model load only when the command runs
     from ipclab.train import BEST, LAST, resolve_device, sync_run
 
@@ -48,13 +53,15 @@ def run(args: argparse.Namespace) -> int:
         raise FileNotFoundError(f"dataset folder not found: {args.data}")
     if not args.checkpoint.is_file():
         raise FileNotFoundError(f"checkpoint not found: {args.checkpoint}")
+    labels = resolve_labels(args.segmenter, args.device)  # a missing or foreign file: one line, exit 2
     if args.checkpoint.name == BEST and (args.checkpoint.parent / LAST).is_file():
         for note in sync_run(args.checkpoint.parent):
             print(f"note: {note}", file=sys.stderr)
     result = evaluate_checkpoint(args.checkpoint, args.data, split=args.split, device=args.device,
                                  batch_size=args.batch_size, gains=args.gains, cache_dir=args.cache_dir,
-                                 progress=not args.quiet)
-    csv_path, md_path = result.save(args.checkpoint.parent, f"{args.checkpoint.stem}_eval")
+                                 progress=not args.quiet, segmenter=labels)
+    suffix = "" if labels.oracle else f"_{labels.checkpoint.stem}"
+    csv_path, md_path = result.save(args.checkpoint.parent, f"{args.checkpoint.stem}_eval{suffix}")
     print(result.to_markdown(), end="")
     print(f"wrote {csv_path} and {md_path}")
     return 0

@@ -3,6 +3,7 @@
 ```text
 ipclab online --checkpoint checkpoints/seg_both/best.pt          # 6 routes x 3 conditions x 3 runs
 ipclab online --checkpoint checkpoints/seg_both/best.pt --quick  # one drive per condition
+ipclab online --checkpoint checkpoints/seg_both/best.pt --segmenter checkpoints/polarnet_lite.pt
 ipclab online --driver expert --out reports/online/expert        # the sanity check
 ipclab online --driver route-follower                            # GNSS route points only, no LiDAR
 ```
@@ -60,6 +61,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--lateral-limit", type=float, default=rule.lateral_limit,
                    help=f"safety driver's largest offset from the lane centre [m] "
                    f"(default {rule.lateral_limit})")
+    p.add_argument("--segmenter", default="oracle", metavar="CKPT",
+                   help="a checkpoint driver's per-point classes: oracle (the simulator's exact ones, "
+                   "default) or a PolarNet checkpoint that labels every scan in closed loop, as in the paper")
     p.add_argument("--no-figures", action="store_true", help="no route figures and no animation")
     p.add_argument("--overwrite", action="store_true", help="replace an online test with other settings")
     p.add_argument("--device", default="cpu", help="cpu, cuda, cuda:N or mps (default cpu)")
@@ -86,6 +90,7 @@ def parse_routes(values: list[str] | None) -> tuple[int, ...]:
 
 def run(args: argparse.Namespace) -> int:
     """Validate every argument, then run (or resume) the online test and print its Table 5 analogue."""
+    from ipclab.labels import ORACLE, resolve_labels
     from ipclab.online.campaign import DriverSpec, load_driver, plan_drives, run_online
     from ipclab.online.routes import CONDITIONS, RUNS
     from ipclab.online.safety import SafetyRule
@@ -105,9 +110,13 @@ def run(args: argparse.Namespace) -> int:
     if args.checkpoint is not None:
         if not args.checkpoint.is_file():
             raise UserError(f"checkpoint not found: {args.checkpoint}")
-        spec = DriverSpec("checkpoint", str(args.checkpoint), mode=args.mode, gains=args.gains)
+        resolve_labels(args.segmenter)  # a missing or foreign segmenter: one line, before the network loads
+        spec = DriverSpec("checkpoint", str(args.checkpoint), mode=args.mode, gains=args.gains,
+                          segmenter=args.segmenter)
         load_driver(spec, args.device)  # a foreign or broken file fails here, before anything is written
     else:
+        if args.segmenter != ORACLE:
+            raise UserError(f"--segmenter applies to a --checkpoint driver; the {args.driver} sees no scan")
         spec = DriverSpec(args.driver, gains=args.gains)
     out = args.out or DEFAULT_OUT / spec.label.replace(" ", "_").replace("(", "").replace(")", "")
     if out.exists() and not out.is_dir():

@@ -57,6 +57,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="frames per condition drawn over the BEV (default 3)")
     p.add_argument("--cache-dir", type=Path, help="projection cache folder (default <DATA>/.ipclab_cache)")
     p.add_argument("--recompute", action="store_true", help="ignore the cached evaluations in <OUT>/.cache")
+    p.add_argument("--segmenter", default="oracle", metavar="CKPT",
+                   help="per-point classes of every view, offline and online: oracle (the recorded or "
+                   "simulated exact classes, default) or a PolarNet checkpoint that labels every scan")
     p.add_argument("--threads", type=int, metavar="N",
                    help=f"torch CPU threads (default {EVAL_THREADS} when only evaluating: a lite network at "
                    "batch 1 gains nothing from more, and a busy machine loses much; torch's own default with "
@@ -96,6 +99,7 @@ def run(args: argparse.Namespace) -> int:
     """Evaluate (and with --from-scratch first make) the checkpoints; print the summary; write the report."""
     from ipclab import reproduce as r
     from ipclab.cli import check_at_least, check_gains, check_seed
+    from ipclab.labels import resolve_labels
     from ipclab.report import summary_text
     from ipclab.train import resolve_device
 
@@ -111,6 +115,7 @@ def run(args: argparse.Namespace) -> int:
     resolve_device(args.device)
     for name in args.variants or ():
         r.variant_spec(name)
+    labels = resolve_labels(args.segmenter, args.device)  # a missing or foreign file: one line, exit 2
     if len(set(args.online_modes)) != len(args.online_modes):
         raise ValueError(f"--online-modes names a mode twice: {' '.join(args.online_modes)}")
     if args.online and args.online_quick:
@@ -128,7 +133,8 @@ def run(args: argparse.Namespace) -> int:
                   gains=args.gains, cache_dir=args.cache_dir, recompute=args.recompute, frames=args.frames,
                   command=command, progress=not args.quiet,
                   online="full" if args.online else "quick" if args.online_quick else None,
-                  online_seed=args.online_seed, online_modes=tuple(args.online_modes), jobs=args.jobs)
+                  online_seed=args.online_seed, online_modes=tuple(args.online_modes), jobs=args.jobs,
+                  segmenter=labels)
     if args.from_scratch:
         repro = r.from_scratch(args.data or r.SCRATCH_DATA, args.checkpoints or r.SCRATCH_CHECKPOINTS,
                                args.out or r.SCRATCH_OUT, preset=args.preset, seed=args.seed,

@@ -6,7 +6,8 @@
 into its output folder:
 
 ```text
-online.yml          what was asked for: driver (checkpoint hash), seed, sensor settings, safety rule
+online.yml          what was asked for: driver (checkpoint hash), labels (oracle, or the PolarNet
+                    checkpoint and its hash), seed, sensor settings, safety rule
 drives/<route>_<condition><run>.json / .npz     each finished drive's numbers and frame log
 summary.json        every drive and the per-condition table, byte-identical for the same settings
 table5.md, .csv     the Table 5 analogue beside the paper's numbers
@@ -36,7 +37,7 @@ import ipclab
 from ipclab._atomic import atomic_write
 from ipclab._hash import sha256_file, source_fingerprint
 from ipclab.online.drive import DriveLog, DriveResult, drive_route
-from ipclab.online.drivers import ExpertDriver
+from ipclab.online.drivers import ExpertDriver, ModelDriver
 from ipclab.online.routes import CONDITIONS, ROUTE_LENGTH, ROUTES, RUNS, drive_seed, online_routes
 from ipclab.online.safety import SafetyRule
 from ipclab.online.spec import (  # noqa: F401  (re-exported: ipclab.online.campaign was their first home)
@@ -56,7 +57,9 @@ ONLINE_CODE = ("online.safety", "online.drive", "online.drivers", "online.routes
                "sim.roads", "sim.scenery", "sim.geometry", "sim.gnss", "sim.density", "policy", "pid",
                "model", "model_config", "projection", "projection_grid", "classes", "geo", "geodesy",
                "vehicle", "whill", "imu", "ekf", "ekf_config", "ekf_residual", "heading_math",
-               "heading_field", "heading_baselines", "io", "sim.presets")
+               "heading_field", "heading_baselines", "io", "sim.presets", "labels", "polarnet",
+               "polarnet.segment", "polarnet.checkpoint", "polarnet.keymap", "polarnet.network",
+               "polarnet.presets", "polarnet.voxel")
 
 
 @dataclass
@@ -175,8 +178,12 @@ def run_online(spec: DriverSpec, out: str | Path, seed: int = 0,
     driver_info = asdict(spec)
     if spec.kind == "checkpoint":
         driver_info["sha256"] = sha256_file(spec.checkpoint)
+    labels = driver.agent.labels if isinstance(driver, ModelDriver) else None
+    if labels is not None and not labels.oracle:
+        notes.append(f"per-point classes predicted by {labels.describe()}, not the simulator's exact ones")
     manifest = {"ipclab_online": 1, "ipclab_version": ipclab.__version__, "driver": driver_info,
-                "seed": int(seed), "route_length_m": float(route_length),
+                "labels": None if labels is None else labels.to_dict(), "seed": int(seed),
+                "route_length_m": float(route_length),
                 "azimuth_step_deg": float(lidar.azimuth_step_deg), "sensor": sensor, "rule": rule.to_dict(),
                 "code": source_fingerprint(ONLINE_CODE)}
     prepare_folder(out, manifest, overwrite)

@@ -8,7 +8,8 @@ test: it drives from the true pose, like the person who recorded the data.)
 
 - [`ModelDriver`][ipclab.online.drivers.ModelDriver]: a trained DeepIPCv2 through
   [`ipclab.policy.DrivingAgent`][ipclab.policy.DrivingAgent], with Algorithm 1's MLP/PID blend or one half of
-  it alone (``mode``).
+  it alone (``mode``); an agent with a segmenter ([ipclab.labels][]) projects PolarNet's labels of each scan
+  instead of the simulator's exact ones.
 - [`ExpertDriver`][ipclab.online.drivers.ExpertDriver]: the recorder's expert
   ([`ipclab.sim.expert.Expert`][ipclab.sim.expert.Expert]): the sanity check, it should need no intervention
   at all.

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ipclab.labels import ORACLE
 from ipclab.online.drivers import ExpertDriver, ModelDriver, RouteFollower
 from ipclab.sim.lidar import LidarConfig
 
@@ -35,6 +36,9 @@ class DriverSpec:
         PID gain preset of the policy or the route follower.
     name : str
         How the report calls it (default: the checkpoint's folder name, or the kind).
+    segmenter : str
+        Where a checkpoint driver's per-point classes come from: ``"oracle"`` (the simulator's, exact) or a
+        PolarNet checkpoint that labels every scan ([resolve_labels][ipclab.labels.resolve_labels]).
     """
 
     kind: str = "checkpoint"
@@ -42,12 +46,15 @@ class DriverSpec:
     mode: str = "blend"
     gains: str = "paper"
     name: str = ""
+    segmenter: str = ORACLE
 
     def __post_init__(self) -> None:
         if self.kind not in DRIVER_KINDS:
             raise ValueError(f"driver kind must be one of {DRIVER_KINDS}, got {self.kind!r}")
         if self.kind == "checkpoint" and not self.checkpoint:
             raise ValueError("a checkpoint driver needs the checkpoint's path")
+        if self.kind != "checkpoint" and self.segmenter != ORACLE:
+            raise ValueError(f"the {self.kind} driver sees no scan: a segmenter applies to a checkpoint only")
 
     @property
     def label(self) -> str:
@@ -55,13 +62,21 @@ class DriverSpec:
             return self.name
         if self.kind == "checkpoint":
             stem = Path(self.checkpoint).parent.name or Path(self.checkpoint).stem
-            return stem if self.mode == "blend" else f"{stem} ({self.mode} only)"
+            notes = ([] if self.mode == "blend" else [f"{self.mode} only"]) + (
+                [] if self.segmenter == ORACLE else ["PolarNet labels"])
+            return f"{stem} ({', '.join(notes)})" if notes else stem
         return self.kind
 
 
 def load_driver(spec: DriverSpec, device: str = "cpu", keep_bev: bool = False):
     """Build the driver of ``spec`` ([`ipclab.online.drivers`][ipclab.online.drivers]) and its checkpoint's
-    sensor settings (None for drivers without a checkpoint)."""
+    sensor settings (None for drivers without a checkpoint).
+
+    Raises
+    ------
+    FileNotFoundError, ValueError
+        A missing or foreign checkpoint, or segmenter checkpoint.
+    """
     if spec.kind == "expert":
         return ExpertDriver(), None
     if spec.kind == "route-follower":
@@ -71,7 +86,7 @@ def load_driver(spec: DriverSpec, device: str = "cpu", keep_bev: bool = False):
 
     ckpt = load_checkpoint(spec.checkpoint, device=device)
     agent = DrivingAgent(ckpt.model, ckpt.loss_weights, ckpt.projection, gains=spec.gains, device=device,
-                         mode=spec.mode)
+                         mode=spec.mode, segmenter=spec.segmenter)
     return ModelDriver(agent, spec.label, keep_bev=keep_bev), ckpt.sensor
 
 

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ipclab._atomic import atomic_write
+from ipclab.labels import ORACLE, resolve_labels
 from ipclab.online.campaign import DriverSpec, OnlineReport, run_online
 from ipclab.online.routes import ROUTE_LENGTH
 from ipclab.online.tables import table5_csv, table5_markdown
@@ -65,7 +66,8 @@ def _row_name(name: str, mode: str) -> str:
 
 def online_study(checkpoint: str | Path, name: str, out: str | Path, quick: bool = False, seed: int = 0,
                  baselines: tuple[str, ...] = BASELINES, route_length: float = ROUTE_LENGTH,
-                 device: str = "cpu", progress: bool = True, modes: tuple[str, ...] = MODES) -> OnlineStudy:
+                 device: str = "cpu", progress: bool = True, modes: tuple[str, ...] = MODES,
+                 segmenter=ORACLE) -> OnlineStudy:
     """Run the online test of a checkpoint and of ``baselines`` into ``out/<driver>`` (module docstring).
 
     Parameters
@@ -88,6 +90,9 @@ def online_study(checkpoint: str | Path, name: str, out: str | Path, quick: bool
     modes : tuple of str
         Controllers the checkpoint drives with, one row each (``ipclab.policy.MODES``): by default Algorithm
         1's blend, as the paper drives, and its MLP alone (named ``<name> (mlp only)``).
+    segmenter : str, Path or Labels
+        The checkpoint drivers' per-point classes: ``"oracle"`` or a PolarNet checkpoint file
+        ([`DriverSpec`][ipclab.online.spec.DriverSpec]; recorded in each driver's ``online.yml``).
 
     Returns
     -------
@@ -96,8 +101,12 @@ def online_study(checkpoint: str | Path, name: str, out: str | Path, quick: bool
     bad = [m for m in modes if m not in POLICY_MODES]
     if not modes or bad or len(set(modes)) != len(modes):
         raise ValueError(f"modes must be distinct names of {POLICY_MODES}, got {modes!r}")
+    labels = resolve_labels(segmenter, device)
+    if not labels.oracle and labels.checkpoint is None:
+        raise ValueError("the online test names its segmenter by checkpoint file, got a network in memory")
     out = Path(out)
-    specs = [DriverSpec("checkpoint", str(checkpoint), mode=m, name=_row_name(name, m)) for m in modes]
+    specs = [DriverSpec("checkpoint", str(checkpoint), mode=m, name=_row_name(name, m),
+                        segmenter=ORACLE if labels.oracle else str(labels.checkpoint)) for m in modes]
     specs += [DriverSpec(b) for b in baselines]
     reports = {}
     for spec in specs:

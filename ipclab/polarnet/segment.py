@@ -22,14 +22,13 @@ from tqdm.auto import tqdm
 from ipclab._atomic import atomic_write
 from ipclab._hash import sha256_file
 from ipclab.io import read_pcd, write_lidseg
-from ipclab.layout import Recording, list_recordings
+from ipclab.layout import SEGMENTER_MANIFEST, Recording, list_recordings
 from ipclab.polarnet.checkpoint import load_polarnet
 from ipclab.polarnet.keymap import network_to_learning
 from ipclab.polarnet.network import PolarNet, collate
 from ipclab.polarnet.voxel import PolarVoxels, polar_voxelize
 
 SELECTION_SEED = 0  # seeds the random choice of points in cells over the cap, so inference is repeatable
-SEGMENTER_MANIFEST = Path(".ipclab") / "segmenter.yml"  # written by segment_dataset beside the labels
 
 
 @torch.no_grad()
