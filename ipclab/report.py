@@ -63,6 +63,7 @@ from ipclab.report_tables import (  # noqa: F401  (re-exported, as above)
     rows_to_csv,
     table_markdown,
     table_runs,
+    training_note,
 )
 from ipclab.variants import evaluation_dataset
 
@@ -132,6 +133,8 @@ def summary_text(repro) -> str:
     text = orderings_markdown(repro)
     if not all(o.agree for o in orderings(repro)):
         text += f"\n{caveat(repro, short=bool(parts))}\n"
+    if training_note(repro):
+        text += f"\n{training_note(repro)}\n"
     parts.append("## Orderings (lowest TM first)\n\n" + text)
     parts.append("## Table 1 analogue: trainable parameters\n\n" + parameters_markdown(parameter_rows(repro)))
     if getattr(repro, "online", None) is not None:

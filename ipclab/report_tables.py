@@ -217,6 +217,29 @@ def orderings_markdown(repro) -> str:
 
 
 # ----------------------------------------------------------------------------------------------- caveats
+def training_note(repro) -> str:
+    """One line when the variants were not trained alike (another data set, a warm start, another number of
+    epochs), read from each checkpoint folder's ``command.txt`` and the checkpoint; empty when they were.
+
+    An ordering of variants trained differently compares their training as much as their inputs.
+    """
+    def recipe(run) -> tuple:
+        p = run.provenance or {}
+        return (p.get("data"), p.get("init"), run.checkpoint.epoch)
+
+    groups: dict[tuple, list[str]] = {}
+    for run in repro.runs:
+        groups.setdefault(recipe(run), []).append(run.name)
+    if len(groups) < 2:
+        return ""
+    described = []
+    for (data, init, epochs), names in groups.items():
+        how = f"{epochs} epochs on `{data}`" if data else f"{epochs} epochs (data not recorded)"
+        described.append(f"{', '.join(names)}: {how}" + (f", warm-started from `{init}`" if init else ""))
+    return ("Note: the variants were not trained alike (" + "; ".join(described) + "), so an ordering "
+            "compares their training as well as their inputs.")
+
+
 def disagrees(rows: list[dict]) -> bool:
     """Whether a table's ipclab TM differs from the paper's by more than the larger std over runs anywhere."""
     keyed = {(r["condition"], r["variant"], r["source"]): r for r in rows}

@@ -13,7 +13,7 @@ import pytest
 from ipclab import cli, reproduce
 from ipclab.metrics import METRICS, Score
 from ipclab.report_figures import ZOOM_AHEAD, ZOOM_HALF_WIDTH, ZOOM_MARGIN, edge_point, zoom_box
-from ipclab.report_tables import caveat, disagrees
+from ipclab.report_tables import caveat, disagrees, training_note
 
 
 def _cli(*argv: str) -> tuple[int, str, str]:
@@ -48,6 +48,21 @@ def test_the_caveat_names_data_networks_and_frames():
     assert disagrees(rows)
     rows[0]["tm"] = 0.17
     assert not disagrees(rows)
+
+
+def test_variants_trained_differently_are_named_under_the_orderings():
+    def run(name, data, epoch, init=None):
+        provenance = {"data": data, **({"init": init} if init else {})}
+        return SimpleNamespace(name=name, provenance=provenance, checkpoint=SimpleNamespace(epoch=epoch))
+
+    alike = SimpleNamespace(runs=[run("seg_both", "sim campus-v1", 6), run("dep_both", "sim campus-v1", 6)])
+    assert training_note(alike) == ""
+    mixed = SimpleNamespace(runs=[run("seg_both", "sim campus", 7, init="train recovery"),
+                                  run("dep_both", "sim campus-v1", 6), run("seg_bev", "sim campus-v1", 6)])
+    note = training_note(mixed)
+    assert note.startswith("Note: the variants were not trained alike")
+    assert "seg_both: 7 epochs on `sim campus`, warm-started from `train recovery`" in note
+    assert "dep_both, seg_bev: 6 epochs on `sim campus-v1`" in note and "\n" not in note
 
 
 def test_the_zoom_keeps_every_waypoint_in_view_with_the_vehicle_centred():
