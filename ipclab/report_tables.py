@@ -255,7 +255,8 @@ def caveat(repro, short: bool = False) -> str:
     """The one line that says what ipclab's numbers are, printed under results that differ from the paper's.
 
     It names the data (ipclab's simulated campus and its preset, or a data set ipclab did not simulate),
-    the networks (preset, trainable parameters against the paper's Table 1, epoch cap) and how many frames
+    the networks (preset, trainable parameters against the paper's Table 1, epochs each checkpoint completed;
+    a warm start is named by [training_note][ipclab.report_tables.training_note]) and how many frames
     were scored per condition (against the paper's 29,123 test samples, Table 2). ``short`` gives the same
     facts in a few words, for a second mention.
     """
@@ -265,15 +266,16 @@ def caveat(repro, short: bool = False) -> str:
               else "a data set ipclab did not simulate")
     presets = "/".join(sorted({r.checkpoint.train_config.preset for r in repro.runs}))
     params = sorted(r.parameters for r in repro.runs)
-    epochs = max(r.checkpoint.train_config.max_epochs for r in repro.runs)
+    trained = sorted(r.checkpoint.epoch for r in repro.runs)  # completed epochs of each checkpoint
+    epochs = f"{trained[0]}" if trained[0] == trained[-1] else f"{trained[0]} to {trained[-1]}"
     first = next(iter(repro.results.values()))
     per_condition = ", ".join(f"{c.name} {c.frames:,}" for c in first.conditions)
     frames = sum(c.frames for c in first.conditions)
     if short:
         kind = "simulated" if sim else "other"
-        return (f"Caveat: {kind} data, {presets} networks trained at most {epochs} epochs, {frames:,} scored "
+        return (f"Caveat: {kind} data, {presets} networks trained {epochs} epochs, {frames:,} scored "
                 "frames (see the tables' caveat).")
     return (f"Caveat: ipclab's numbers, not the paper's experiment: {source}; {presets} networks "
             f"({params[0]:,} to {params[-1]:,} trainable parameters, the paper's 5.91M to 5.96M in Table 1) "
-            f"trained for at most {epochs} epochs; {frames:,} scored frames ({per_condition}; the paper "
+            f"trained for {epochs} epochs; {frames:,} scored frames ({per_condition}; the paper "
             f"scores {PAPER_TEST_SAMPLES:,} test samples, Table 2).")

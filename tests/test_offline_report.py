@@ -35,12 +35,12 @@ def test_the_caveat_names_data_networks_and_frames():
     zero = dict.fromkeys(METRICS, 0.0)
     result = SimpleNamespace(conditions=[Score("noon", 80, 3, zero, zero), Score("night", 79, 3, zero, zero)])
     run = SimpleNamespace(parameters=181_896, checkpoint=SimpleNamespace(
-        train_config=SimpleNamespace(preset="lite", max_epochs=6)))
+        epoch=6, train_config=SimpleNamespace(preset="lite", max_epochs=30)))
     repro = SimpleNamespace(runs=[run], results={"seg_both": result}, settings={"data": {"simulation": {
         "seed": 0, "preset": {"name": "samples"}}}})
     text = caveat(repro)
     for part in ("simulated data", "preset `samples`, seed 0", "lite networks", "181,896", "5.91M",
-                 "at most 6 epochs", "159 scored frames", "noon 80", "night 79", "29,123"):
+                 "trained for 6 epochs", "159 scored frames", "noon 80", "night 79", "29,123"):
         assert part in text, part
     assert "\n" not in text and "159 scored frames" in caveat(repro, short=True)
     rows = [{"condition": "noon", "variant": "seg_both", "source": "ipclab", "tm": 0.30, "tm_std": 0.01},
