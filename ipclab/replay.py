@@ -19,24 +19,26 @@ from ipclab.layout import Recording, heading_from_meta, read_meta, read_route
 from ipclab.metrics import METRICS, EvaluationResult, Score, frame_errors, summarize
 
 
-def scanned_frames(recording: Recording) -> list[str]:
-    """The frames of a recording that have a scan and its classes, in record order.
+def scanned_frames(recording: Recording, labels: bool = True) -> list[str]:
+    """The frames of a recording that have a scan (and its classes, with ``labels``), in record order.
 
     Only a recording's last frames may lack both (a future-pose frame of the bundled split, which supplies
     the waypoint ground truth of earlier frames and is never scored itself: ``data_samples/README.md``).
+    ``labels=False`` asks for the scans alone, for an agent whose segmenter labels them.
 
     Raises
     ------
     FileNotFoundError
-        If a frame without a scan or lidseg is followed by one with them.
+        If a frame without a scan (or lidseg) is followed by one with them.
     """
     frames = recording.frames()
-    have = [recording.pcd_path(f).is_file() and recording.lidseg_path(f).is_file() for f in frames]
+    have = [recording.pcd_path(f).is_file() and (not labels or recording.lidseg_path(f).is_file())
+            for f in frames]
     n = len(have) - next((i for i, h in enumerate(reversed(have)) if h), len(have))
     if not all(have[:n]):
         frame = frames[have.index(False)]
-        raise FileNotFoundError(f"{recording}: frame {frame} has meta but no scan or lidseg, and later "
-                                "frames do")
+        what = "scan or lidseg" if labels else "scan"
+        raise FileNotFoundError(f"{recording}: frame {frame} has meta but no {what}, and later frames do")
     return frames[:n]
 
 
@@ -56,14 +58,18 @@ def replay_agent(agent, recording: Recording, progress: bool = False) -> list:
     """
     agent.set_route(*read_route(recording.route_file))
     outputs = []
-    for frame in tqdm(scanned_frames(recording), desc=str(recording), disable=not progress, leave=False):
+    labels = getattr(agent, "labels", None)
+    recorded = labels is None or labels.oracle  # a segmenter labels the scans itself: no lidseg needed
+    for frame in tqdm(scanned_frames(recording, recorded), desc=str(recording), disable=not progress,
+                      leave=False):
         meta = read_meta(recording.meta_path(frame))
-        scan = load_scan(recording.pcd_path(frame), recording.lidseg_path(frame))
+        scan = load_scan(recording.pcd_path(frame), recording.lidseg_path(frame) if recorded else None)
         outputs.append(agent.step(scan.points, scan.classes, float(meta["ublox_latitude"]),
                                   float(meta["ublox_longitude"]), heading_from_meta(meta),
                                   meta["whill_LR_wheel_angular_velo"]))
     if not outputs:
-        raise ValueError(f"{recording.path}: no frames with a scan in meta/ and velodyne/")
+        what = "a scan and its lidseg" if recorded else "a scan"
+        raise ValueError(f"{recording.path}: no frames with {what} in meta/ and velodyne/")
     return outputs
 
 

@@ -216,7 +216,9 @@ def _write_files(repro, out: Path, frames: int, cache_dir, progress: bool) -> li
     for name, result in repro.results.items():  # ipclab evaluate's own CSV and markdown, per variant
         files += list(result.save(out / "evaluations", name))
     if frames > 0:
-        dataset = evaluation_dataset(repro.runs[0], repro.data_root, repro.split, cache_dir)
+        labels = repro.settings.get("labels") or {}  # the figures draw the views the variants were scored on
+        dataset = evaluation_dataset(repro.runs[0], repro.data_root, repro.split, cache_dir,
+                                     segmenter=labels.get("checkpoint") or "oracle")
     for cond in tqdm(conditions(repro), desc="figures", disable=not progress, leave=False):
         figures.append(figure_metrics(repro, cond, out / "figures" / f"metrics_{cond}.png"))
         if frames > 0:

@@ -173,8 +173,10 @@ def load_variant(checkpoints: str | Path, name: str, device: str = "cpu") -> Var
 
 
 def evaluation_dataset(run: VariantRun, data_root: str | Path, split: str = "test",
-                       cache_dir: str | Path | None = None) -> DrivingDataset:
-    """The dataset a variant is evaluated on (ground truth, route points, frames; projections cached)."""
+                       cache_dir: str | Path | None = None, segmenter=None) -> DrivingDataset:
+    """The dataset a variant is evaluated on (ground truth, route points, frames; projections cached), its
+    views drawn from ``segmenter``'s classes ([resolve_labels][ipclab.labels.resolve_labels]; the oracle's
+    by default)."""
     ck = run.checkpoint
     return DrivingDataset(data_root, split, inputs=ck.config.inputs, views=ck.config.views,
-                          projection=ck.projection, cache_dir=cache_dir, progress=False)
+                          projection=ck.projection, cache_dir=cache_dir, progress=False, segmenter=segmenter)

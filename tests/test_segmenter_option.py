@@ -136,6 +136,23 @@ def test_cache_is_keyed_by_the_checkpoint_bytes(synthetic_copy, tiny_ckpts, tmp_
         DrivingDataset(synthetic_copy, "test", cache_dir=tmp_path / "c2", progress=False)
 
 
+def test_replay_with_a_segmenter_needs_no_lidseg(synthetic_copy, tiny_ckpts):
+    from ipclab.layout import list_recordings
+    from ipclab.policy import DrivingAgent
+    from ipclab.replay import replay_agent, scanned_frames
+
+    rec = list_recordings(synthetic_copy, ["test_routes"])[0]
+    labelled = replay_agent(DrivingAgent.from_checkpoint(SEG_BOTH, segmenter=tiny_ckpts[0]), rec)
+    for f in rec.path.glob("velodyne/lidseg/*.npy"):
+        f.unlink()
+    assert scanned_frames(rec, labels=False) == rec.frames()[: len(labelled)]
+    assert scanned_frames(rec) == []  # no frame has its classes
+    bare = replay_agent(DrivingAgent.from_checkpoint(SEG_BOTH, segmenter=tiny_ckpts[0]), rec)
+    assert [o.steering for o in bare] == [o.steering for o in labelled]  # PolarNet never read them
+    with pytest.raises(ValueError, match="no frames with a scan and its lidseg"):
+        replay_agent(DrivingAgent.from_checkpoint(SEG_BOTH), rec)  # the oracle needs its labels
+
+
 # ------------------------------------------------------------------------------------------- the agent
 def test_agent_in_closed_loop_projects_predicted_labels(tiny_ckpts):
     from ipclab.online.drivers import ModelDriver
@@ -232,6 +249,12 @@ def test_reproduce_keys_its_cache_and_records_the_labels(trained_run, synthetic_
     assert "per-point classes: PolarNet" in (out / "README.md").read_text()
     with pytest.raises(ValueError, match="oracle labels"):
         reproduce(folder.parent, synthetic_root, out, segmenter=tiny_ckpts[0], write_reference=True, **kw)
+    from ipclab.variants import evaluation_dataset, load_variant
+
+    run = load_variant(folder.parent, "seg_both")  # the report's figures draw the views that were scored
+    drawn = evaluation_dataset(run, synthetic_root, cache_dir=tmp_path / "proj", segmenter=tiny_ckpts[0])
+    assert drawn.labels.key == resolve_labels(tiny_ckpts[0]).key
+    assert evaluation_dataset(run, synthetic_root, cache_dir=tmp_path / "proj").labels.oracle
 
 
 def _one_line_error(capsys, argv) -> str:
