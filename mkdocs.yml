@@ -135,6 +135,7 @@ nav:
           - ipclab.model_config: api/model_config.md
           - ipclab.mgn: api/mgn.md
           - ipclab.policy: api/policy.md
+          - ipclab.blend: api/blend.md
           - ipclab.dataset: api/dataset.md
           - ipclab.samples: api/samples.md
           - ipclab.synthetic: api/synthetic.md

@@ -70,7 +70,7 @@ SCRATCH_CHECKPOINTS = Path("runs") / "reproduce"
 SCRATCH_OUT = Path("reports") / "reproduce_from_scratch"
 EVAL_CACHE = ".cache"  # cached evaluations, inside the report folder
 # Modules whose code keys the evaluation cache (their code, not docstrings or comments: see code_digest).
-EVAL_CODE = ("metrics", "policy", "pid", "model", "model_config", "checkpoint", "dataset", "samples",
+EVAL_CODE = ("metrics", "policy", "blend", "pid", "model", "model_config", "checkpoint", "dataset", "samples",
              "projection", "projection_grid", "geo", "geodesy", "io", "classes", "layout", "labels",
              "polarnet.segment", "polarnet.checkpoint", "polarnet.keymap", "polarnet.network",
              "polarnet.presets", "polarnet.voxel")

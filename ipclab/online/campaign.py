@@ -53,7 +53,7 @@ QUICK = ((0, "noon", 0), (1, "evening", 0), (2, "night", 0))  # (route, conditio
 # Modules whose source decides a drive's result: a change to any of them makes earlier drives stale.
 ONLINE_CODE = ("online.safety", "online.drive", "online.drivers", "online.routes", "online.spec", "sim.env",
                "sim.expert", "sim.traffic", "sim.situations", "sim.actors", "sim.lidar", "sim.sensors",
-               "sim.world",
+               "sim.world", "blend",
                "sim.roads", "sim.scenery", "sim.geometry", "sim.gnss", "sim.density", "policy", "pid",
                "model", "model_config", "projection", "projection_grid", "classes", "geo", "geodesy",
                "vehicle", "whill", "imu", "ekf", "ekf_config", "ekf_residual", "heading_math",

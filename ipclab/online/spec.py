@@ -31,7 +31,7 @@ class DriverSpec:
     checkpoint : str
         Path of the checkpoint (``kind="checkpoint"``).
     mode : str
-        ``blend``, ``mlp`` or ``pid`` (``ipclab.policy.MODES``).
+        ``blend``, ``mlp`` or ``pid`` (``ipclab.blend.MODES``).
     gains : str
         PID gain preset of the policy or the route follower.
     name : str

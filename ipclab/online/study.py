@@ -88,7 +88,7 @@ def online_study(checkpoint: str | Path, name: str, out: str | Path, quick: bool
     device : str
     progress : bool
     modes : tuple of str
-        Controllers the checkpoint drives with, one row each (``ipclab.policy.MODES``): by default Algorithm
+        Controllers the checkpoint drives with, one row each (``ipclab.blend.MODES``): by default Algorithm
         1's blend, as the paper drives, and its MLP alone (named ``<name> (mlp only)``).
     segmenter : str, Path or Labels
         The checkpoint drivers' per-point classes: ``"oracle"`` or a PolarNet checkpoint file
