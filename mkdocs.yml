@@ -141,6 +141,8 @@ nav:
           - ipclab.synthetic: api/synthetic.md
           - ipclab.train_config: api/train_config.md
           - ipclab.train: api/train.md
+          - ipclab.train_rng: api/train_rng.md
+          - ipclab.distributed: api/distributed.md
           - ipclab.checkpoint: api/checkpoint.md
           - ipclab.metrics: api/metrics.md
           - ipclab.variants: api/variants.md

@@ -29,6 +29,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 import torch
+import torch.distributed as dist
 
 TASKS = ("waypoints", "steering", "throttle")  # order of the losses and of the weights a0, a1, a2
 WEIGHT_FLOOR = 1e-3  # smallest loss weight kept before renormalising; keeps every task in the loss
@@ -114,6 +115,9 @@ class MGN:
         self.steps = 0  # backward calls so far
         self.last_grad_norms: torch.Tensor | None = None  # G_i of the last weight update, (num_tasks,)
         self.last_targets: torch.Tensor | None = None  # C_i of the last weight update, (num_tasks,)
+        # Set by the trainer in a multi-process run (ipclab.distributed): losses and the per-task gradients
+        # at W are averaged over the processes, rank 0 updates the a_i and broadcasts them.
+        self.distributed = False
 
     @property
     def weights(self) -> torch.Tensor:
@@ -151,7 +155,11 @@ class MGN:
                 raise ValueError(f"loss {i} must be a scalar tensor, got {got}")
             if not bool(torch.isfinite(loss)):
                 raise ValueError(f"loss {i} ({TASKS[i] if self.num_tasks == 3 else i}) is {loss.item()}")
-        detached = torch.stack([loss.detach().float().cpu() for loss in losses])
+        detached = torch.stack([loss.detach().float() for loss in losses])
+        if self.distributed:  # the whole batch's L_i, the mean of the processes' shares
+            dist.all_reduce(detached, op=dist.ReduceOp.SUM)
+            detached = detached / dist.get_world_size()
+        detached = detached.cpu()
         if self.initial_losses is None:
             self.initial_losses = detached.clamp_min(1e-12)
         update = self.steps % self.update_every == 0
@@ -166,8 +174,23 @@ class MGN:
         total = sum(a[i].to(loss.device, loss.dtype) * loss for i, loss in enumerate(losses))
         total.backward()
         if update:
-            self._update_weights(detached, torch.stack([g.detach().float().norm() for g in grads]).cpu())
+            norms = self._grad_norms(grads)
+            if not self.distributed or dist.get_rank() == 0:
+                self._update_weights(detached, norms)
+            if self.distributed:  # every process takes rank 0's weights
+                weights = self._a.detach().to(grads[0].device)
+                dist.broadcast(weights, src=0)
+                with torch.no_grad():
+                    self._a.copy_(weights.cpu())
         return float(total.detach())
+
+    def _grad_norms(self, grads: Sequence[torch.Tensor]) -> torch.Tensor:
+        """||dL_i/dW|| per task, (num_tasks,); in a multi-process run of the gradient averaged over them."""
+        if not self.distributed:
+            return torch.stack([g.detach().float().norm() for g in grads]).cpu()
+        flat = torch.stack([g.detach().float().reshape(-1) for g in grads])
+        dist.all_reduce(flat, op=dist.ReduceOp.SUM)
+        return (flat / dist.get_world_size()).norm(dim=1).cpu()
 
     def _update_weights(self, losses: torch.Tensor, norms: torch.Tensor) -> None:
         """One MGN step on the a_i. ``losses`` are the L_i, ``norms`` the ||dL_i/dW||, both (num_tasks,)."""
@@ -206,8 +229,10 @@ class MGN:
         weights = torch.as_tensor(state["weights"], dtype=torch.float32)
         if weights.ndim != 1 or weights.numel() < 2 or not bool(torch.isfinite(weights).all()):
             raise ValueError(f"MGN weights must be a finite vector of >= 2 tasks, got {weights.tolist()}")
+        distributed = self.distributed  # how this run is launched, not part of the state
         self.__init__(weights.numel(), state.get("alpha", self.alpha), state.get("lr", self.lr),
                       state.get("update_every", self.update_every), state.get("unweighted", self.unweighted))
+        self.distributed = distributed
         with torch.no_grad():
             self._a.copy_(weights)
         self._optimizer.load_state_dict(state["optimizer"])

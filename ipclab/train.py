@@ -29,17 +29,18 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import random
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import torch
+from torch.nn.parallel import DistributedDataParallel
 from torch.utils.data import DataLoader
 from tqdm.auto import tqdm
 
 import ipclab
+from ipclab import distributed
 from ipclab._atomic import atomic_write
 from ipclab.checkpoint import (  # noqa: F401  (re-exported: ipclab.train was their first home)
     BEST,
@@ -56,9 +57,10 @@ from ipclab.checkpoint import (  # noqa: F401  (re-exported: ipclab.train was th
     sync_run,
 )
 from ipclab.dataset import DrivingDataset
+from ipclab.distributed import DistContext
 from ipclab.layout import sensor_settings
 from ipclab.mgn import MGN, multitask_losses
-from ipclab.model import DeepIPCv2, DeepIPCv2Config
+from ipclab.model import DeepIPCv2, DeepIPCv2Config, DeepIPCv2Output
 from ipclab.train_config import (  # noqa: F401  (re-exported, as above)
     PLATEAU_PATIENCE,
     PRESETS,
@@ -68,6 +70,12 @@ from ipclab.train_config import (  # noqa: F401  (re-exported, as above)
     TASKS,
     TrainConfig,
     resolve_device,
+)
+from ipclab.train_rng import (  # noqa: F401  (re-exported: ipclab.train was their first home)
+    _seed_worker,
+    rng_state,
+    seed_everything,
+    set_rng_state,
 )
 
 
@@ -82,49 +90,6 @@ class TrainResult:
     stopped_early: bool
     history: list[dict]
     notes: list[str] = field(default_factory=list)  # files brought in line on resume (sync_run)
-
-
-def seed_everything(seed: int) -> None:
-    """Seed Python, numpy and torch (all devices) and ask cuDNN for deterministic kernels."""
-    random.seed(seed)
-    np.random.seed(seed % 2**32)  # noqa: NPY002 (the legacy global RNG, for code that still uses it)
-    torch.manual_seed(seed)
-    torch.backends.cudnn.deterministic = True
-    torch.backends.cudnn.benchmark = False
-
-
-def rng_state() -> dict:
-    """Python's, numpy's and torch's (CPU and CUDA) random states, as plain values a ``weights_only``
-    checkpoint can hold; [set_rng_state][ipclab.train.set_rng_state] restores them."""
-    name, keys, pos, has_gauss, gauss = np.random.get_state()  # noqa: NPY002
-    numpy_state = {"name": name, "keys": torch.from_numpy(keys.astype(np.int64)), "pos": int(pos),
-                   "has_gauss": int(has_gauss), "gauss": float(gauss)}  # plain: weights_only
-    state = {"python": random.getstate(), "torch": torch.get_rng_state(), "numpy": numpy_state}
-    if torch.cuda.is_available():
-        state["cuda"] = torch.cuda.get_rng_state_all()
-    return state
-
-
-def set_rng_state(state: dict) -> None:
-    """Restore the random states saved by [rng_state][ipclab.train.rng_state] (what makes a resumed run equal
-    an uninterrupted one)."""
-    random.setstate(_tuples(state["python"]))
-    torch.set_rng_state(state["torch"])
-    n = state["numpy"]
-    keys = n["keys"].numpy().astype(np.uint32)
-    np.random.set_state((n["name"], keys, n["pos"], n["has_gauss"], n["gauss"]))  # noqa: NPY002
-    if "cuda" in state and torch.cuda.is_available():
-        torch.cuda.set_rng_state_all(state["cuda"])
-
-
-def _tuples(x):
-    return tuple(_tuples(v) for v in x) if isinstance(x, (list, tuple)) else x
-
-
-def _seed_worker(worker_id: int) -> None:
-    seed = torch.initial_seed() % 2**32
-    np.random.seed(seed)  # noqa: NPY002
-    random.seed(seed)
 
 
 def _check_warm_start(source: Checkpoint, config: DeepIPCv2Config) -> None:
@@ -148,21 +113,35 @@ class Trainer:
     cache_dir : str or Path, optional
         Projection cache folder ([ipclab.dataset.DrivingDataset][]); ``<data_root>/.ipclab_cache``
         when None.
+    ctx : DistContext, optional
+        This process's place in a multi-process run (``torchrun``; [ipclab.distributed][]); one process
+        when None. The trainer joins the process group; [close][ipclab.train.Trainer.close] leaves it.
     """
 
     def __init__(self, data_root: str | Path, out_dir: str | Path, config: TrainConfig, progress: bool = True,
-                 cache_dir: str | Path | None = None) -> None:
-        self.config, self.out_dir, self.progress = config, Path(out_dir), progress
-        self.device = resolve_device(config.device)
+                 cache_dir: str | Path | None = None, ctx: DistContext | None = None) -> None:
+        self.ctx = ctx or DistContext()
+        self.config, self.out_dir, self.progress = config, Path(out_dir), progress and self.ctx.is_main
+        self.device = distributed.process_device(self.ctx, resolve_device(config.device))
+        self.local_batch = distributed.per_process_batch(config.batch_size, self.ctx)
+        self._group = distributed.start(self.ctx, self.device)
         seed_everything(config.seed)
         projection = config.projection_config()
         kw = dict(inputs=config.inputs, views=config.views, projection=projection, cache_dir=cache_dir,
-                  progress=progress)
+                  progress=self.progress)
+        if not self.ctx.is_main:
+            distributed.barrier(self.ctx)  # rank 0 builds the projection caches first, the others read them
         self.train_data = DrivingDataset(data_root, "train", **kw)
         self.val_data = DrivingDataset(data_root, "val", **kw)
+        if self.ctx.is_main:
+            distributed.barrier(self.ctx)
         self.projection = projection
         self.sensor = sensor_settings(data_root)
         self.model = DeepIPCv2(config.model_config(), seed=config.seed).to(self.device)
+        self.net = self.model  # what the batches go through: the model, or its DDP wrapper
+        if self.ctx.enabled:
+            ids = [self.device.index] if self.device.type == "cuda" else None
+            self.net = DistributedDataParallel(self.model, device_ids=ids)
         self.optimizer = torch.optim.AdamW(
             self.model.parameters(), lr=config.lr, weight_decay=config.weight_decay
         )
@@ -171,6 +150,7 @@ class Trainer:
         )
         mgn_kw = {} if config.mgn_lr is None else {"lr": config.mgn_lr}
         self.mgn = MGN(num_tasks=len(TASKS), alpha=config.mgn_alpha, **mgn_kw)
+        self.mgn.distributed = self.ctx.enabled
         self.epoch, self.best_val, self.best_epoch, self.bad_epochs = 0, math.inf, 0, 0
         self.stopped_early, self.history = False, []
         self.init_from: dict | None = None  # the warm start's checkpoint: path, sha256, epoch
@@ -204,7 +184,7 @@ class Trainer:
                 "projection_config": dataclasses.asdict(self.projection), "rng": rng_state(),
                 "history": self.history, "best_val": self.best_val, "best_epoch": self.best_epoch,
                 "bad_epochs": self.bad_epochs, "stopped_early": self.stopped_early, "sensor": self.sensor,
-                "init_from": self.init_from}
+                "init_from": self.init_from, "world_size": self.ctx.world_size}
 
     def load_state_dict(self, state: dict) -> None:
         self.model.load_state_dict(state["model_state"])
@@ -225,16 +205,34 @@ class Trainer:
     # ----------------------------------------------------------------------------------- epochs
     def _loader(self, dataset: DrivingDataset, shuffle: bool) -> DataLoader:
         # (seed, epoch) -> a 64-bit generator seed; the modulo only matters for seeds above 1.8e14
-        generator = torch.Generator().manual_seed((self.config.seed * 100_003 + self.epoch) % 2**64)
-        return DataLoader(dataset, batch_size=self.config.batch_size, shuffle=shuffle, generator=generator,
-                          num_workers=self.config.num_workers, worker_init_fn=_seed_worker,
-                          pin_memory=self.device.type == "cuda")
+        seed = (self.config.seed * 100_003 + self.epoch) % 2**64
+        kw = dict(num_workers=self.config.num_workers, worker_init_fn=_seed_worker,
+                  generator=torch.Generator().manual_seed(seed), pin_memory=self.device.type == "cuda")
+        if not self.ctx.enabled:
+            return DataLoader(dataset, batch_size=self.config.batch_size, shuffle=shuffle, **kw)
+        if shuffle:  # this process's share of every batch of the one-process order
+            part = distributed.shard_indices(distributed.epoch_order(len(dataset), seed),
+                                             self.config.batch_size, self.ctx)
+        else:  # validation: every sample once, summed over the processes
+            part = list(range(self.ctx.rank, len(dataset), self.ctx.world_size))
+        return DataLoader(distributed.shard(dataset, part), batch_size=self.local_batch, **kw)
 
-    def _forward(self, batch: dict) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    def _forward(self, batch: dict, net: torch.nn.Module | None = None
+                 ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         batch = {k: v.to(self.device, non_blocking=True) for k, v in batch.items()}
-        out = self.model(batch.get("front"), batch.get("bev"), batch["rp1"], batch["rp2"], batch["wheels"],
-                         batch["command"])
+        net = self.net if net is None else net
+        with torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=self.config.precision == "bf16"):
+            out = net(batch.get("front"), batch.get("bev"), batch["rp1"], batch["rp2"], batch["wheels"],
+                           batch["command"])
+        out = DeepIPCv2Output(*(t.float() for t in out))  # the losses in float32 (a no-op without bf16)
         return multitask_losses(out, batch)
+
+    def _sum(self, sums: np.ndarray, *scalars: float) -> np.ndarray:
+        """``sums`` and ``scalars`` in one float64 vector, summed over the processes of the run."""
+        values = torch.tensor([*sums, *scalars], dtype=torch.float64)
+        if self.ctx.enabled:  # on the run's device: NCCL reduces CUDA tensors only
+            values = distributed.all_reduce_sum(values.to(self.device), self.ctx).cpu()
+        return values.numpy()
 
     def train_epoch(self) -> tuple[np.ndarray, float]:
         """One pass over the training set with MGN; returns mean task losses (3,) and mean weighted L_MTL."""
@@ -253,17 +251,20 @@ class Trainer:
             b = int(batch["index"].shape[0])
             sums, total, n = sums + values * b, total + weighted * b, n + b
             bar.set_postfix(loss=f"{total / n:.4f}")
-        return sums / n, total / n
+        *sums, total, n = self._sum(sums, total, n)
+        return np.array(sums) / n, float(total / n)
 
     @torch.no_grad()
     def validate(self) -> np.ndarray:
         """Mean task losses (3,) over the validation set, the network's own outputs (no PID blending)."""
         self.model.eval()
+        distributed.broadcast_buffers(self.model, self.ctx)  # rank 0's BatchNorm statistics everywhere
         sums, n = np.zeros(3), 0
-        for batch in self._loader(self.val_data, shuffle=False):
+        for batch in self._loader(self.val_data, shuffle=False):  # the model itself: shards may differ by one
             b = int(batch["index"].shape[0])
-            sums, n = sums + np.array([float(v) for v in self._forward(batch)]) * b, n + b
-        return sums / n
+            sums, n = sums + np.array([float(v) for v in self._forward(batch, self.model)]) * b, n + b
+        *sums, n = self._sum(sums, n)
+        return np.array(sums) / n
 
     def fit(self) -> TrainResult:
         """Train until early stopping or ``max_epochs``, checkpointing and logging after every epoch."""
@@ -289,14 +290,21 @@ class Trainer:
                    **{f"a_{t}": float(v) for t, v in zip(TASKS, weights)},
                    "epoch_time_s": time.perf_counter() - start}
             self.history.append(row)
-            state = self.state_dict()
-            save_checkpoint(self.out_dir / LAST, state)
-            if improved:
-                save_checkpoint(self.out_dir / BEST, state)
-            self._write_log()
+            if self.ctx.is_main:  # one writer; every process holds the same weights and history
+                state = self.state_dict()
+                save_checkpoint(self.out_dir / LAST, state)
+                if improved:
+                    save_checkpoint(self.out_dir / BEST, state)
+                self._write_log()
+        distributed.barrier(self.ctx)
         return TrainResult(
             self.out_dir, self.epoch, self.best_epoch, self.best_val, self.stopped_early, list(self.history)
         )
+
+    def close(self) -> None:
+        """Leave the process group of a multi-process run (nothing on one process)."""
+        distributed.stop(self._group)
+        self._group = False
 
     def _write_log(self) -> None:
         with atomic_write(self.out_dir / LOG, "w") as f:
@@ -330,9 +338,13 @@ def train(data_root: str | Path, out_dir: str | Path, config: TrainConfig | None
     Returns
     -------
     TrainResult
+
+    Under ``torchrun`` (its environment variables set) every process calls this function and the run is
+    spread over them with DistributedDataParallel ([ipclab.distributed][]); rank 0 writes the files.
     """
     out_dir = Path(out_dir)
     last = out_dir / LAST
+    ctx = distributed.context_from_env()
     if not resume:
         if last.exists():
             raise ValueError(
@@ -343,14 +355,14 @@ def train(data_root: str | Path, out_dir: str | Path, config: TrainConfig | None
         source = None if config.init is None else load_checkpoint(config.init)  # checked before any work
         if source is not None:
             _check_warm_start(source, config.model_config())
-        trainer = Trainer(data_root, out_dir, config, progress, cache_dir)
+        trainer = Trainer(data_root, out_dir, config, progress, cache_dir, ctx)
         if source is not None:
             trainer.warm_start(source)
-        return trainer.fit()
+        return _fit(trainer)
     if not last.is_file():
         raise FileNotFoundError(f"nothing to resume: {last} does not exist")
     saved = load_checkpoint(last).state
-    notes = sync_run(out_dir, saved)
+    notes = sync_run(out_dir, saved) if ctx.is_main else []  # the others only read last.pt
     run_config = TrainConfig.from_dict(saved["train_config"])
     if config is not None:
         differ = [
@@ -362,8 +374,15 @@ def train(data_root: str | Path, out_dir: str | Path, config: TrainConfig | None
             raise ValueError(f"cannot resume {out_dir} with different {differ}: the run was started with "
                              + ", ".join(f"{k}={getattr(run_config, k)!r}" for k in differ))
         run_config = dataclasses.replace(run_config, **{k: getattr(config, k) for k in RESUMABLE_CHANGES})
-    trainer = Trainer(data_root, out_dir, run_config, progress, cache_dir)
+    trainer = Trainer(data_root, out_dir, run_config, progress, cache_dir, ctx)
     trainer.load_state_dict(saved)
-    result = trainer.fit()
+    result = _fit(trainer)
     result.notes = notes
     return result
+
+
+def _fit(trainer: Trainer) -> TrainResult:
+    try:
+        return trainer.fit()
+    finally:
+        trainer.close()

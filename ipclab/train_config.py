@@ -23,6 +23,7 @@ PRESETS = ("lite", "paper")
 PROJECTIONS = ("paper", "reference")  # ProjectionConfig() (BEV from y = 0) or .reference() (from 1.25 m)
 TASKS = ("wp", "st", "th")  # waypoints, steering, throttle: the order of the loss weights a0, a1, a2
 RESUMABLE_CHANGES = ("max_epochs", "device", "num_workers")  # may differ between a run and its resume
+PRECISIONS = ("fp32", "bf16")  # float32 throughout, or the forward pass under bfloat16 autocast
 SEED_LIMIT = 2**63  # seeds are integers 0 .. 2**63 - 1, the range every ipclab command accepts
 
 
@@ -47,10 +48,12 @@ class TrainConfig:
     device: str = "cpu"  # "cpu", "cuda", "cuda:N" or "mps"
     num_workers: int = 0  # DataLoader worker processes
     init: str | None = None  # warm start: a checkpoint whose network weights a fresh run starts from
+    precision: str = "fp32"  # see PRECISIONS; bf16 is meant for CUDA (on most CPUs it is slower)
 
     def __post_init__(self) -> None:
         for name, options in (("inputs", INPUT_SETS), ("views", VIEWS), ("preset", PRESETS),
-                              ("projection", PROJECTIONS), ("schedule", tuple(PLATEAU_PATIENCE))):
+                              ("projection", PROJECTIONS), ("schedule", tuple(PLATEAU_PATIENCE)),
+                              ("precision", PRECISIONS)):
             if getattr(self, name) not in options:
                 raise ValueError(f"{name} must be one of {options}, got {getattr(self, name)!r}")
         for name in ("batch_size", "max_epochs", "early_stop_patience"):

@@ -10,6 +10,7 @@ from ipclab.cli import UserError, check_seed
 from ipclab.dataset import VIEWS
 from ipclab.projection import INPUT_SETS
 from ipclab.train import LAST, PLATEAU_PATIENCE, PRESETS, PROJECTIONS, TrainConfig, train
+from ipclab.train_config import PRECISIONS
 
 _DEFAULTS = TrainConfig()
 
@@ -20,7 +21,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="train DeepIPCv2 (AdamW, plateau schedule, MGN loss weights, early stopping)",
         description="Train DeepIPCv2 on <DATA>/train_routes, validate on <DATA>/val_routes. Writes last.pt "
         "after every epoch, best.pt for the lowest validation loss and log.csv into --out. "
-        "A killed run continues with --resume (only the epoch in progress is repeated).",
+        "A killed run continues with --resume (only the epoch in progress is repeated). Under torchrun "
+        "(torchrun --nproc_per_node N $(which ipclab) train ...) the run is spread over N processes with "
+        "DistributedDataParallel; --batch-size stays the global batch.",
     )
     p.add_argument("--data", type=Path, required=True, help="dataset root in the published layout")
     p.add_argument("--out", type=Path, required=True, help="run folder (checkpoints and log.csv)")
@@ -35,7 +38,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    f"after {_DEFAULTS.early_stop_patience} epochs without improvement)")
     p.add_argument("--batch-size", type=int, help=f"default {_DEFAULTS.batch_size}")
     p.add_argument("--seed", type=int, help=f"default {_DEFAULTS.seed}")
-    p.add_argument("--device", help="cpu, cuda, cuda:N or mps (default cpu)")
+    p.add_argument("--device", help="cpu, cuda, cuda:N or mps (default cpu); under torchrun, cuda gives each "
+                   "process the GPU of its LOCAL_RANK")
+    p.add_argument("--precision", choices=PRECISIONS, help="fp32, or the forward pass under bfloat16 "
+                   "autocast (bf16, for CUDA); default fp32")
     p.add_argument("--num-workers", type=int, help="DataLoader workers (default 0)")
     p.add_argument("--cache-dir", type=Path, help="projection cache folder (default <DATA>/.ipclab_cache)")
     p.add_argument("--resume", action="store_true", help=f"continue the run in --out from its {LAST}")
@@ -47,7 +53,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 _FIELDS = {"inputs": "inputs", "views": "views", "preset": "preset", "projection": "projection",
            "schedule": "schedule", "epochs": "max_epochs", "batch_size": "batch_size", "seed": "seed",
-           "device": "device", "num_workers": "num_workers"}
+           "device": "device", "num_workers": "num_workers", "precision": "precision"}
 
 
 def run(args: argparse.Namespace) -> int:
@@ -75,6 +81,10 @@ def run(args: argparse.Namespace) -> int:
     result = train(
         args.data, args.out, config, resume=args.resume, progress=not args.quiet, cache_dir=args.cache_dir
     )
+    from ipclab.distributed import context_from_env
+
+    if not context_from_env().is_main:  # under torchrun, rank 0 alone reports
+        return 0
     for note in result.notes:
         print(f"note: {note}")
     how = "stopped early" if result.stopped_early else "reached the epoch cap"

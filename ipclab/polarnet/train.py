@@ -43,8 +43,8 @@ from ipclab.polarnet.network import PolarNet, collate
 from ipclab.polarnet.presets import PRESETS, PolarNetConfig
 from ipclab.polarnet.segment import predict_voxels, scan_frames
 from ipclab.polarnet.voxel import polar_voxelize, voxel_labels
-from ipclab.train import rng_state, seed_everything, set_rng_state
 from ipclab.train_config import resolve_device
+from ipclab.train_rng import rng_state, seed_everything, set_rng_state
 
 LAST, BEST, LOG = "last.pt", "best.pt", "log.csv"
 LOG_COLUMNS = ("epoch", "train_loss", "val_loss", "val_miou", "lr", "frames", "epoch_time_s")
