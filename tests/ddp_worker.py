@@ -1,7 +1,8 @@
 """Run under torchrun by tests/test_distributed.py: ``ipclab.train.train`` on this process's share, then
 each rank saves what it ended with (weights, buffers, MGN loss weights, history) to ``<out>/rank<R>.pt``.
 
-    python -m torch.distributed.run --standalone --nproc_per_node 2 tests/ddp_worker.py DATA OUT EPOCHS BATCH
+    python -m torch.distributed.run --standalone --nproc_per_node 2 tests/ddp_worker.py \
+        DATA OUT EPOCHS BATCH [resume]
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from ipclab.train import TrainConfig, Trainer, train
 
 def main() -> None:
     data, out, epochs, batch = sys.argv[1], Path(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])
+    resume = sys.argv[5:] == ["resume"]
     close = Trainer.close
 
     def save_then_close(self: Trainer) -> None:  # what every rank holds at the end of the run
@@ -26,7 +28,8 @@ def main() -> None:
 
     Trainer.close = save_then_close
     torch.set_num_threads(1)
-    train(data, out, TrainConfig(preset="lite", max_epochs=epochs, batch_size=batch, seed=0), progress=False)
+    config = TrainConfig(preset="lite", max_epochs=epochs, batch_size=batch, seed=0)
+    train(data, out, config, resume=resume, progress=False)
 
 
 if __name__ == "__main__":

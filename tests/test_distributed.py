@@ -56,18 +56,27 @@ def test_epoch_order_is_the_one_process_shuffle():
         assert epoch_order(n, seed) == [int(i) for batch in loader for i in batch]
 
 
-@pytest.fixture(scope="module")
-def two_process_run(synthetic_root, tmp_path_factory) -> Path:
-    data = tmp_path_factory.mktemp("ddp") / "data"
-    shutil.copytree(synthetic_root, data, ignore=shutil.ignore_patterns(".ipclab_cache"))
-    out = data.parent / "run"
-    out.mkdir()
+def torchrun(data: Path, out: Path, epochs: int, *extra: str) -> None:
+    """tests/ddp_worker.py on two gloo processes."""
+    out.mkdir(exist_ok=True)
     cmd = [sys.executable, "-m", "torch.distributed.run", "--standalone", "--nproc_per_node", "2",
-           str(WORKER), str(data), str(out), "1", str(BATCH)]
+           str(WORKER), str(data), str(out), str(epochs), str(BATCH), *extra]
     done = subprocess.run(cmd, capture_output=True, text=True, timeout=600,
                           env={**os.environ, "OMP_NUM_THREADS": "1"})
     assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-4000:]
-    return out
+
+
+@pytest.fixture(scope="module")
+def ddp_data(synthetic_root, tmp_path_factory) -> Path:
+    data = tmp_path_factory.mktemp("ddp") / "data"
+    shutil.copytree(synthetic_root, data, ignore=shutil.ignore_patterns(".ipclab_cache"))
+    return data
+
+
+@pytest.fixture(scope="module")
+def two_process_run(ddp_data) -> Path:
+    torchrun(ddp_data, ddp_data.parent / "run", 1)
+    return ddp_data.parent / "run"
 
 
 def test_torchrun_two_processes_end_identical_and_match_one_process(two_process_run, synthetic_root,
@@ -115,3 +124,17 @@ def test_bf16_autocast_trains_close_to_float32(synthetic_root, tmp_path):
     assert bf16["train_total"] != fp32["train_total"]
     with pytest.raises(ValueError, match="precision must be one of"):
         TrainConfig(precision="fp16")
+
+
+def test_torchrun_resume_equals_an_uninterrupted_run(ddp_data, two_process_run, tmp_path):
+    resumed = tmp_path / "resumed"
+    shutil.copytree(two_process_run, resumed)
+    torchrun(ddp_data, resumed, 2, "resume")  # epoch 2 on top of the 1-epoch run
+    torchrun(ddp_data, tmp_path / "straight", 2)
+    a, b = (load_checkpoint(p / LAST) for p in (resumed, tmp_path / "straight"))
+    assert a.epoch == b.epoch == 2
+    assert all(torch.equal(v, b.model.state_dict()[k]) for k, v in a.model.state_dict().items())
+    assert a.state["loss_weights"] == b.state["loss_weights"]
+    for row_a, row_b in zip(a.state["history"], b.state["history"]):
+        assert {k: v for k, v in row_a.items() if k != "epoch_time_s"} == \
+            {k: v for k, v in row_b.items() if k != "epoch_time_s"}
