@@ -40,6 +40,7 @@ from ipclab.projection_grid import (  # noqa: F401  (re-exported; these now live
     ProjectionConfig,
     _bev_cells,
     _front_cells,
+    _inside,
     _norms,
     _prepare,
     bev_indices,
@@ -107,10 +108,10 @@ def _render(
     out = np.zeros((input_channels(inputs), size), dtype=np.float32)
     if inputs != "dep":
         seg = out[:NUM_CLASSES].reshape(-1)
-        seg[cells if classes is None else classes[inside] * size + cells] = 1.0  # unlabeled when no classes
+        seg[cells if classes is None else classes.take(inside) * size + cells] = 1.0  # None: unlabeled
     if inputs != "seg":
         nearest = np.full(size, np.inf, dtype=r.dtype)
-        np.minimum.at(nearest, cells, r[inside])
+        np.minimum.at(nearest, cells, r.take(inside))
         hit = np.flatnonzero(nearest < np.inf)
         out[-1, hit] = np.log(nearest[hit] + epsilon)
     return out.reshape(-1, *shape)
@@ -212,9 +213,9 @@ def histogram_bev(points: np.ndarray, config: HistogramConfig | None = None) -> 
     rows, cols = config.shape
     col = (x + config.x_max) * config.pixels_per_meter
     ahead = y * config.pixels_per_meter
-    inside = (col >= 0) & (col < cols) & (ahead >= 0) & (ahead < rows)
-    flat = ((rows - 1) - ahead[inside].astype(np.int64)) * cols + col[inside].astype(np.int64)
-    flat += (z[inside] > config.split_z) * (rows * cols)
+    inside = _inside(col >= 0, col < cols, ahead >= 0, ahead < rows)
+    flat = ((rows - 1) - ahead.take(inside).astype(np.int64)) * cols + col.take(inside).astype(np.int64)
+    flat += (z.take(inside) > config.split_z) * (rows * cols)
     counts = np.bincount(flat, minlength=2 * rows * cols)
     return (np.minimum(counts, config.max_count) / config.max_count).astype(np.float32).reshape(2, rows, cols)
 

@@ -147,35 +147,54 @@ def _norms(x: np.ndarray, y: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.
 
 
 # ------------------------------------------------------------------------------------------ index maths
+def _inside(*conditions: np.ndarray) -> np.ndarray:
+    """Positions (int64, increasing) where all boolean conditions hold.
+
+    Gathering with these positions (``a.take(inside)``) gives exactly ``a[mask]``, but boolean-mask
+    indexing branches on every element and runs about 7x slower when the points come in random order
+    (the mask then has no runs); ``np.flatnonzero`` and ``take`` do not branch.
+    """
+    mask = conditions[0]
+    for condition in conditions[1:]:
+        mask &= condition
+    return np.flatnonzero(mask)
+
+
 def _bev_cells(x: np.ndarray, y: np.ndarray, config: ProjectionConfig) -> tuple[np.ndarray, np.ndarray]:
-    """Eq. 1: flat cell index row * W + col of the points inside the BEV, and their mask."""
+    """Eq. 1: flat cell index row * W + col of the points inside the BEV, and their positions."""
     inv = 1.0 / config.bev_cell
-    col = (x + config.bev_x_max) * inv
-    ahead = (y - config.bev_y0) * inv
-    inside = (col >= 0) & (col < config.bev_cols) & (ahead >= 0) & (ahead < config.bev_rows)
-    row = (config.bev_rows - 1) - ahead[inside].astype(np.int64)  # row 0 farthest
-    return row * config.bev_cols + col[inside].astype(np.int64), inside
+    col = x + config.bev_x_max  # then * inv, in place (the same operations as (x + x_max) * inv)
+    col *= inv
+    ahead = y - config.bev_y0
+    ahead *= inv
+    inside = _inside(col >= 0, col < config.bev_cols, ahead >= 0, ahead < config.bev_rows)
+    cell = ahead.take(inside).astype(np.int64)
+    np.subtract(config.bev_rows - 1, cell, out=cell)  # row, row 0 farthest
+    cell *= config.bev_cols
+    cell += col.take(inside).astype(np.int64)
+    return cell, inside
 
 
 def _front_cells(
     x: np.ndarray, y: np.ndarray, z: np.ndarray, rho: np.ndarray, config: ProjectionConfig
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Eq. 4-5: flat cell index row * W + col of the points inside the front view, and their mask."""
-    azimuth = np.arctan2(-x, y)  # alpha: 0 straight ahead, positive to the left
-    elevation = np.arctan2(z, rho)  # phi of Eq. 4
-    col = (config.front_azimuth_left - azimuth) * (
-        config.front_cols / (config.front_azimuth_left - config.front_azimuth_right)
-    )
-    row = (config.front_elevation_top - elevation) * (
-        config.front_rows / (config.front_elevation_top - config.front_elevation_bottom)
-    )
-    inside = (y > 0) & (col >= 0) & (col < config.front_cols) & (row >= 0) & (row < config.front_rows)
-    return row[inside].astype(np.int64) * config.front_cols + col[inside].astype(np.int64), inside
+    """Eq. 4-5: flat cell index row * W + col of the points inside the front view, and their positions."""
+    col = np.arctan2(-x, y)  # azimuth alpha: 0 straight ahead, positive to the left
+    np.subtract(config.front_azimuth_left, col, out=col)  # then scaled to columns, in place
+    col *= config.front_cols / (config.front_azimuth_left - config.front_azimuth_right)
+    row = np.arctan2(z, rho)  # elevation phi of Eq. 4
+    np.subtract(config.front_elevation_top, row, out=row)
+    row *= config.front_rows / (config.front_elevation_top - config.front_elevation_bottom)
+    inside = _inside(y > 0, col >= 0, col < config.front_cols, row >= 0, row < config.front_rows)
+    cell = row.take(inside).astype(np.int64)
+    cell *= config.front_cols
+    cell += col.take(inside).astype(np.int64)
+    return cell, inside
 
 
-def _indices(flat: np.ndarray, inside: np.ndarray, cols: int) -> tuple[np.ndarray, np.ndarray]:
-    row = np.full(len(inside), -1, dtype=np.int64)
-    col = np.full(len(inside), -1, dtype=np.int64)
+def _indices(flat: np.ndarray, inside: np.ndarray, cols: int, n: int) -> tuple[np.ndarray, np.ndarray]:
+    row = np.full(n, -1, dtype=np.int64)
+    col = np.full(n, -1, dtype=np.int64)
     row[inside], col[inside] = np.divmod(flat, cols)
     return row, col
 
@@ -198,7 +217,7 @@ def bev_indices(points: np.ndarray, config: ProjectionConfig | None = None) -> t
     """
     config = config or ProjectionConfig()
     x, y, _, _ = _prepare(points, None, stacklevel=2, drop=False)
-    return _indices(*_bev_cells(x, y, config), config.bev_cols)
+    return _indices(*_bev_cells(x, y, config), config.bev_cols, len(x))
 
 
 def front_indices(
@@ -218,4 +237,4 @@ def front_indices(
     config = config or ProjectionConfig()
     x, y, z, _ = _prepare(points, None, stacklevel=2, drop=False)
     rho, _ = _norms(x, y, z)
-    return _indices(*_front_cells(x, y, z, rho, config), config.front_cols)
+    return _indices(*_front_cells(x, y, z, rho, config), config.front_cols, len(x))

@@ -128,7 +128,7 @@ def test_bev_indices_by_hand():
 
 def test_nearest_point_sets_the_depth_and_classes_are_multi_hot():
     far, near = [1.01, 5.01, -1.5], [1.02, 5.02, 0.5]  # same cell (row 87, col 136)
-    expected = math.log(math.sqrt(1.02**2 + 5.02**2 + 0.5**2) + 1e-6)  # log(5.1700) = 1.6429
+    expected = math.log(math.sqrt(1.02**2 + 5.02**2 + 0.5**2) + 1e-6)  # log(5.1469) = 1.6384
     for points, classes in (([far, near], [9, 1]), ([near, far], [1, 9])):
         bev = P.project_bev(np.array(points, dtype=np.float32), np.array(classes))
         assert bev.dtype == np.float32 and bev.shape == (21, 128, 256)
@@ -141,6 +141,47 @@ def test_nearest_point_sets_the_depth_and_classes_are_multi_hot():
     row, col = (int(v[0]) for v in P.front_indices(np.array(ray[:1])))
     assert front[20, row, col] == pytest.approx(math.log(5.0 + 1e-6), abs=1e-6)
     assert front[6, row, col] == 1 and front[13, row, col] == 1
+
+
+def test_views_follow_the_per_point_loop_and_ignore_point_order():
+    # Eq. 2-3 and 6 written as a plain loop over the points (cells from the index functions, checked by hand
+    # above): each cell holds the set of its points' classes and the range of its nearest point.
+    hand = np.array([
+        [1.01, 5.01, -1.5],  # cell row 87, col 136 (as above), the far point: range 5.3264
+        [1.02, 5.02, 0.5],  # the nearest point of that cell, range 5.1469 ...
+        [1.02, 5.02, 0.5],  # ... an exact duplicate of it with another class ...
+        [1.02, 5.02, -0.5],  # ... and a tie at the same range below it
+        [0.0, -5.0, 0.0],  # behind: in neither view
+        [-16.0, 5.0, 0.0],  # x = -16 is the closed left edge of the BEV: col 0, row 87
+        [16.0, 5.0, 0.0],  # x = 16 is outside the BEV, but in the front view (azimuth -72.6 deg)
+    ], dtype=np.float32)  # fmt: skip
+    street = scenes.scan(azimuth_step=math.radians(2.0), seed=4)
+    points = np.vstack([hand, street.points])
+    classes = np.concatenate([[9, 1, 11, 6, 2, 3, 4], street.classes])
+    views = P.project_views(points, classes)
+    rows_b, cols_b = P.bev_indices(points)
+    assert (rows_b[:7].tolist(), cols_b[:7].tolist()) == ([87] * 4 + [-1, 87, -1], [136] * 4 + [-1, 0, -1])
+    for tensor, (rows, cols) in ((views.front, P.front_indices(points)), (views.bev, (rows_b, cols_b))):
+        seen: dict[tuple[int, int], set[int]] = {}
+        nearest: dict[tuple[int, int], float] = {}
+        for (x, y, z), c, row, col in zip(points.tolist(), classes.tolist(), rows, cols, strict=True):
+            if row >= 0:
+                cell = (int(row), int(col))
+                seen.setdefault(cell, set()).add(c)
+                nearest[cell] = min(nearest.get(cell, math.inf), math.sqrt(x * x + y * y + z * z))
+        occupied = np.argwhere(tensor[:20].any(axis=0))
+        assert {tuple(cell) for cell in occupied.tolist()} == set(seen)
+        for (row, col), expected in seen.items():
+            assert set(np.flatnonzero(tensor[:20, row, col]).tolist()) == expected
+            assert tensor[20, row, col] == pytest.approx(math.log(nearest[row, col] + 1e-6), abs=2e-6)
+    assert set(np.flatnonzero(views.bev[:20, 87, 136]).tolist()) == {1, 6, 9, 11}
+    assert views.bev[20, 87, 136] == pytest.approx(1.63840, abs=1e-5)  # log |(1.02, 5.02, 0.5)| = log 5.1469
+    # Any order of the same points gives the same tensors, bit for bit (what a shuffled cloud relies on).
+    for seed in range(3):
+        order = np.random.default_rng(seed).permutation(len(points))
+        shuffled = P.project_views(points[order], classes[order])
+        np.testing.assert_array_equal(shuffled.front, views.front)
+        np.testing.assert_array_equal(shuffled.bev, views.bev)
 
 
 def test_input_sets_are_slices_of_segdep():
