@@ -133,6 +133,7 @@ nav:
       - Network, training, evaluation:
           - ipclab.model: api/model.md
           - ipclab.model_config: api/model_config.md
+          - ipclab.onnx_export: api/onnx_export.md
           - ipclab.mgn: api/mgn.md
           - ipclab.policy: api/policy.md
           - ipclab.blend: api/blend.md

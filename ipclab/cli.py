@@ -20,7 +20,7 @@ from collections.abc import Sequence
 import ipclab
 
 # Order here is the order in ``ipclab --help``.
-COMMANDS = ("project", "simulate", "check-dataset", "train", "evaluate", "online", "reproduce",
+COMMANDS = ("project", "simulate", "check-dataset", "train", "evaluate", "export", "online", "reproduce",
             "train-segmenter", "segment")
 
 

@@ -40,6 +40,8 @@ from ipclab.model import DeepIPCv2, fuse_for_inference
 from ipclab.pid import WHEEL_RADIUS, ControllerGains, PIDControl, make_controllers, waypoints_to_control
 from ipclab.projection import ProjectionConfig, project_bev, project_front, project_views
 
+BACKENDS = ("torch", "onnx")  # what runs DrivingAgent's network: PyTorch, or ONNX Runtime (the extra "onnx")
+
 
 def controllers(gains: str | ControllerGains = "paper"):
     """Fresh (steering, throttle) PIDs: a ``ipclab.pid.GAIN_PRESETS`` name or ControllerGains
@@ -209,13 +211,20 @@ class DrivingAgent:
     segmenter : str, Path, Segmenter or Labels
         ``"oracle"`` (default) projects the classes given to ``step``; a PolarNet checkpoint (run on
         ``device``) replaces them by its prediction ([resolve_labels][ipclab.labels.resolve_labels]).
+    backend : {"torch", "onnx"}
+        ``"onnx"`` exports the deployment network in memory and runs it with ONNX Runtime on the CPU
+        ([OnnxRunner][ipclab.onnx_export.OnnxRunner], the optional extra ``onnx``); its outputs equal
+        PyTorch's within 1e-5.
     """
 
     def __init__(self, model: DeepIPCv2, loss_weights: Any, projection: ProjectionConfig | None = None,
                  gains: str | ControllerGains = "paper", device: str = "cpu", fuse: bool = True,
-                 mode: str = "blend", segmenter=None) -> None:
+                 mode: str = "blend", segmenter=None, backend: str = "torch") -> None:
         if not isinstance(model, DeepIPCv2):
             raise TypeError(f"model must be a DeepIPCv2, got {type(model).__name__}")
+        if backend not in BACKENDS or (backend == "onnx" and torch.device(device).type != "cpu"):
+            raise ValueError(f"backend must be one of {BACKENDS} ('onnx' on device 'cpu'), got {backend!r} "
+                             f"on {device!r}")
         self.config = model.config
         self.projection = projection if projection is not None else ProjectionConfig()
         p = self.projection
@@ -225,6 +234,10 @@ class DrivingAgent:
                              f"{(self.config.front_size, self.config.bev_size)}")
         self.device = torch.device(device)
         self.model = (fuse_for_inference(model) if fuse else model.eval()).to(self.device)
+        if backend == "onnx":
+            from ipclab.onnx_export import OnnxRunner  # deferred: onnxruntime loads only for this backend
+
+            self.model = OnnxRunner.from_model(self.model)
         self.policy = ControlPolicy(loss_weights, gains, mode=mode)
         self.labels = resolve_labels(segmenter, device)
         self.tracker: RouteTracker | None = None
@@ -232,13 +245,13 @@ class DrivingAgent:
     @classmethod
     def from_checkpoint(cls, path: str | Path, gains: str | ControllerGains = "paper", device: str = "cpu",
                         projection: ProjectionConfig | None = None, mode: str = "blend",
-                        segmenter=None) -> DrivingAgent:
+                        segmenter=None, backend: str = "torch") -> DrivingAgent:
         """Build an agent from an ``ipclab train`` checkpoint (model, loss weights and projection config)."""
         from ipclab.train import load_checkpoint  # deferred: train imports the data pipeline
 
         ckpt = load_checkpoint(path, device=device)
         return cls(ckpt.model, ckpt.loss_weights, projection if projection is not None else ckpt.projection,
-                   gains=gains, device=device, mode=mode, segmenter=segmenter)
+                   gains=gains, device=device, mode=mode, segmenter=segmenter, backend=backend)
 
     def set_route(self, lat: Any, lon: Any, reach_radius: float | None = None) -> None:
         """Give the route to follow, (M,) latitudes and longitudes [deg]; restarts the PIDs too."""
