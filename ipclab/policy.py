@@ -41,6 +41,7 @@ from ipclab.pid import WHEEL_RADIUS, ControllerGains, PIDControl, make_controlle
 from ipclab.projection import ProjectionConfig, project_bev, project_front, project_views
 
 BACKENDS = ("torch", "onnx")  # what runs DrivingAgent's network: PyTorch, or ONNX Runtime (the extra "onnx")
+PRECISIONS = ("fp32", "bf16")  # the torch backend's arithmetic: float32, or bfloat16 autocast
 
 
 def controllers(gains: str | ControllerGains = "paper"):
@@ -215,16 +216,26 @@ class DrivingAgent:
         ``"onnx"`` exports the deployment network in memory and runs it with ONNX Runtime on the CPU
         ([OnnxRunner][ipclab.onnx_export.OnnxRunner], the optional extra ``onnx``); its outputs equal
         PyTorch's within 1e-5.
+    precision : {"fp32", "bf16"}
+        ``"bf16"`` runs the torch backend under bfloat16 autocast: on CPUs with bfloat16 matrix units (Intel
+        AMX) about 4x faster for the paper preset at batch 1 (``benchmarks/bench_model.py``), at the price of
+        outputs rounded to bfloat16's 8 significant bits (the bundled ``seg_both``'s waypoints move by up to
+        about 2 cm). Not available with ``backend="onnx"``.
     """
 
     def __init__(self, model: DeepIPCv2, loss_weights: Any, projection: ProjectionConfig | None = None,
                  gains: str | ControllerGains = "paper", device: str = "cpu", fuse: bool = True,
-                 mode: str = "blend", segmenter=None, backend: str = "torch") -> None:
+                 mode: str = "blend", segmenter=None, backend: str = "torch",
+                 precision: str = "fp32") -> None:
         if not isinstance(model, DeepIPCv2):
             raise TypeError(f"model must be a DeepIPCv2, got {type(model).__name__}")
         if backend not in BACKENDS or (backend == "onnx" and torch.device(device).type != "cpu"):
             raise ValueError(f"backend must be one of {BACKENDS} ('onnx' on device 'cpu'), got {backend!r} "
                              f"on {device!r}")
+        if precision not in PRECISIONS or (precision == "bf16" and backend != "torch"):
+            raise ValueError(f"precision must be one of {PRECISIONS} ('bf16' with backend 'torch'), got "
+                             f"{precision!r} with backend {backend!r}")
+        self.precision = precision
         self.config = model.config
         self.projection = projection if projection is not None else ProjectionConfig()
         p = self.projection
@@ -245,13 +256,14 @@ class DrivingAgent:
     @classmethod
     def from_checkpoint(cls, path: str | Path, gains: str | ControllerGains = "paper", device: str = "cpu",
                         projection: ProjectionConfig | None = None, mode: str = "blend",
-                        segmenter=None, backend: str = "torch") -> DrivingAgent:
+                        segmenter=None, backend: str = "torch", precision: str = "fp32") -> DrivingAgent:
         """Build an agent from an ``ipclab train`` checkpoint (model, loss weights and projection config)."""
         from ipclab.train import load_checkpoint  # deferred: train imports the data pipeline
 
         ckpt = load_checkpoint(path, device=device)
         return cls(ckpt.model, ckpt.loss_weights, projection if projection is not None else ckpt.projection,
-                   gains=gains, device=device, mode=mode, segmenter=segmenter, backend=backend)
+                   gains=gains, device=device, mode=mode, segmenter=segmenter, backend=backend,
+                   precision=precision)
 
     def set_route(self, lat: Any, lon: Any, reach_radius: float | None = None) -> None:
         """Give the route to follow, (M,) latitudes and longitudes [deg]; restarts the PIDs too."""
@@ -309,7 +321,8 @@ class DrivingAgent:
         def tensor(x: np.ndarray | None) -> torch.Tensor | None:
             return None if x is None else torch.as_tensor(x, dtype=torch.float32, device=self.device)[None]
 
-        with torch.inference_mode():
+        bf16 = self.precision == "bf16"
+        with torch.inference_mode(), torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=bf16):
             out = self.model(tensor(front), tensor(bev), tensor(rp1), tensor(rp2), tensor(wheels),
                              torch.tensor([command], device=self.device))
         waypoints = out.waypoints[0].double().cpu().numpy()

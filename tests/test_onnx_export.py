@@ -185,3 +185,25 @@ def test_agent_onnx_backend_drives_like_torch():
         assert out.branch == ref.branch and out.command == ref.command
     with pytest.raises(ValueError, match="backend must be one of"):
         DrivingAgent(agents[0].model, [1.0, 1.0, 1.0], backend="tensorrt")
+
+
+@needs_bundle
+def test_agent_bf16_precision_stays_close_to_float32():
+    lat, lon = local_to_gnss(np.array([0.0, 2.0, 6.0, 12.0]), np.array([8.0, 16.0, 24.0, 30.0]), *ORIGIN, 0.0)
+    agents = [DrivingAgent.from_checkpoint(CHECKPOINT, mode="mlp", precision=p) for p in ("fp32", "bf16")]
+    for agent in agents:
+        agent.set_route(lat, lon)
+    moved = 0.0
+    for k, wheels in enumerate(([0.0, 0.0], [4.0, 4.2], [6.0, 5.5])):
+        scan = load_scan(SCANS / f"scan_{k:03d}.pcd", SCANS / f"scan_{k:03d}.npy")
+        ref, out = (a.step(scan.points, scan.classes, *ORIGIN, 0.1 * k, wheels) for a in agents)
+        # bfloat16 keeps 8 significant bits: a few centimetres on waypoints metres away, ~1e-2 on controls
+        np.testing.assert_allclose(out.waypoints, ref.waypoints, atol=0.05, rtol=0)
+        assert out.mlp_steering == pytest.approx(ref.mlp_steering, abs=0.02)
+        assert out.mlp_throttle == pytest.approx(ref.mlp_throttle, abs=0.02)
+        moved = max(moved, float(np.abs(out.waypoints - ref.waypoints).max()))
+    assert moved > 0  # it did run in bfloat16
+    with pytest.raises(ValueError, match="'bf16' with backend 'torch'"):
+        DrivingAgent(agents[0].model, [1.0, 1.0, 1.0], backend="onnx", precision="bf16")
+    with pytest.raises(ValueError, match="precision must be one of"):
+        DrivingAgent(agents[0].model, [1.0, 1.0, 1.0], precision="fp16")
