@@ -155,6 +155,15 @@ nav:
           - ipclab.report: api/report.md
           - ipclab.report_tables: api/report_tables.md
           - ipclab.report_figures: api/report_figures.md
+      - Camera-LiDAR baselines:
+          - ipclab.baselines: api/baselines.md
+          - ipclab.baselines.config: api/baselines.config.md
+          - ipclab.baselines.resnet: api/baselines.resnet.md
+          - ipclab.baselines.gpt: api/baselines.gpt.md
+          - ipclab.baselines.parts: api/baselines.parts.md
+          - ipclab.baselines.transfuser: api/baselines.transfuser.md
+          - ipclab.baselines.latefusion: api/baselines.latefusion.md
+          - ipclab.baselines.controller: api/baselines.controller.md
       - The online test:
           - ipclab.online.safety: api/online.safety.md
           - ipclab.online.drivers: api/online.drivers.md

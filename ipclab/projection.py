@@ -60,14 +60,33 @@ class HistogramConfig:
     that is 0.2 m above the ground. ipclab stores the two numbers separately so the split keeps its meaning
     on a lower sensor: pass ``sensor_height`` of the rig (e.g. ``ipclab.scenes.LIDAR_HEIGHT``). The
     defaults reproduce TransFuser's split exactly.
+    [HistogramConfig.authors][ipclab.projection.HistogramConfig.authors] is the DeepIPCv2 authors' grid for
+    their TransFuser and late-fusion baselines (2 x 128 x 256).
     """
 
-    pixels_per_meter: float = 8.0  # [px/m] 256 px over 32 m
-    x_max: float = 16.0  # [m] columns span x in [-16, 16)
-    y_max: float = 32.0  # [m] rows span forward y in [0, 32), row 0 farthest
+    pixels_per_meter: float = 8.0  # [px/m] 256 px over 32 m (rows; columns too unless ``columns`` is set)
+    x_max: float = 16.0  # [m] columns span x in [-16, 16) (or [x_min, x_max))
+    y_max: float = 32.0  # [m] rows span forward y in [y_min, 32), row 0 farthest
     max_count: int = 5  # points per pixel at which the density saturates (then divided by it)
     sensor_height: float = 2.5  # [m] TransFuser's LiDAR height above the ground
     split_above_ground: float = 0.2  # [m] height of the split above the ground
+    y_min: float = 0.0  # [m] forward distance where the nearest row starts
+    x_min: float | None = None  # [m] left edge of column 0; None: -x_max (a symmetric grid)
+    columns: int | None = None  # number of columns over [x_min, x_max); None: square pixels
+
+    @classmethod
+    def authors(cls) -> HistogramConfig:
+        """The DeepIPCv2 authors' histogram for their camera-LiDAR baselines: 128 x 256, the size of the
+        camera image it is fused with.
+
+        Rows: forward y from 1.25 m (bottom edge of row 127) to 9.25 m (top edge of row 0), 16 rows per m
+        (their code halves TransFuser's 16 m cover area to 8 m). Columns: x from -16 m to +17 m, 256 equal
+        columns of 33/256 = 0.1289 m (one metre more on the right than on the left). Split at the sensor's
+        own plane, z = 0: channel 0 holds z <= 0, channel 1 z > 0 (both heights are measured from the
+        sensor, so ``split_z`` is 0 whatever its mount height). Counts capped at 5 and divided by 5.
+        """
+        return cls(pixels_per_meter=16.0, x_max=17.0, y_max=9.25, sensor_height=0.0, split_above_ground=0.0,
+                   y_min=1.25, x_min=-16.0, columns=256)
 
     @property
     def split_z(self) -> float:
@@ -75,8 +94,21 @@ class HistogramConfig:
         return self.split_above_ground - self.sensor_height
 
     @property
+    def x_left(self) -> float:
+        """[m] left edge of column 0 (-16 m by default)."""
+        return -self.x_max if self.x_min is None else self.x_min
+
+    @property
+    def column_scale(self) -> float:
+        """[columns/m] ``pixels_per_meter`` for square pixels, else columns / (x_max - x_left)."""
+        return self.pixels_per_meter if self.columns is None else self.columns / (self.x_max - self.x_left)
+
+    @property
     def shape(self) -> tuple[int, int]:
-        return round(self.y_max * self.pixels_per_meter), round(2 * self.x_max * self.pixels_per_meter)
+        rows = round((self.y_max - self.y_min) * self.pixels_per_meter)
+        if self.columns is not None:
+            return rows, self.columns
+        return rows, round((self.x_max - self.x_left) * self.pixels_per_meter)
 
 
 class Views(NamedTuple):
@@ -202,17 +234,19 @@ def histogram_bev(points: np.ndarray, config: HistogramConfig | None = None) -> 
 
     Returns
     -------
-    ndarray, shape (2, 256, 256), float32
+    ndarray, shape (2, rows, cols), float32
+        (2, 256, 256) by default, (2, 128, 256) for
+        [HistogramConfig.authors][ipclab.projection.HistogramConfig.authors].
         Channel 0 counts points with z <= split_z, channel 1 points above; each count is capped at
         ``max_count`` (5) and divided by it, so values lie in {0, 0.2, ..., 1}. Rows and columns are laid
-        out like [project_bev][ipclab.projection.project_bev] (row 0 farthest, column 0 at x = -16 m), 0.125 m
-        a pixel.
+        out like [project_bev][ipclab.projection.project_bev] (row 0 farthest, column 0 at x = x_left,
+        -16 m), 0.125 m a pixel by default.
     """
     config = config or HistogramConfig()
     x, y, z, _ = _prepare(points, None, stacklevel=2)
     rows, cols = config.shape
-    col = (x + config.x_max) * config.pixels_per_meter
-    ahead = y * config.pixels_per_meter
+    col = (x - config.x_left) * config.column_scale  # x - (-16) is bit-identical to x + 16
+    ahead = (y - config.y_min) * config.pixels_per_meter
     inside = _inside(col >= 0, col < cols, ahead >= 0, ahead < rows)
     flat = ((rows - 1) - ahead.take(inside).astype(np.int64)) * cols + col.take(inside).astype(np.int64)
     flat += (z.take(inside) > config.split_z) * (rows * cols)

@@ -1,0 +1,65 @@
+"""The DeepIPCv2 paper's camera-LiDAR baselines, TransFuser and late fusion (Prakash, Chitta and Geiger,
+"Multi-Modal Fusion Transformer for End-to-End Autonomous Driving", CVPR 2021), in plain PyTorch, as the
+DeepIPCv2 authors' code builds them: the paper's Table 2 counts, 66,233,922 (66.23M) and 32,644,482 (32.64M)
+trainable parameters, are those of the ``paper`` presets exactly.
+
+The modules, in the order they depend on each other:
+
+- [ipclab.baselines.config][]: the sizes, ``paper`` and ``lite`` presets (no torch);
+- [ipclab.baselines.resnet][]: ResNet-18 and ResNet-34 with torchvision's names;
+- [ipclab.baselines.gpt][]: the fusion transformer;
+- [ipclab.baselines.parts][]: the camera normalisation, the join MLP, the waypoint GRU, the input checks;
+- [ipclab.baselines.transfuser][] and [ipclab.baselines.latefusion][]: the two networks;
+- [ipclab.baselines.controller][]: the two PIDs that turn their waypoints into steering and throttle.
+
+Inputs, for both: the front camera frame resized to (B, 3, 128, 256), BGR, 0-255; the authors' 2-bin LiDAR
+histogram (B, 2, 128, 256) ([HistogramConfig.authors][ipclab.projection.HistogramConfig.authors]); the wheel
+angular speeds (B, 2) [rad/s] (TransFuser only); the route points rp1, rp2 (B, 2) [m]. Output: 4 waypoints
+(B, 4, 2) in the ego frame, x right and y forward ([Conventions: frames][conventions-frames]).
+
+```python
+import torch
+from ipclab.baselines import BaselineController, TransFuser, TransFuserConfig
+
+model = TransFuser(TransFuserConfig.lite(), seed=0).eval()
+image = torch.zeros(1, 3, 128, 256)  # BGR 0-255
+lidar = torch.zeros(1, 2, 128, 256)
+wheels, rp1, rp2 = torch.tensor([[4.0, 4.0]]), torch.tensor([[0.0, 4.0]]), torch.tensor([[0.0, 8.0]])
+waypoints = model(image, lidar, wheels, rp1, rp2)[0].detach().numpy()  # (4, 2)
+control = BaselineController().step(waypoints, wheels[0].numpy())
+```
+
+The authors start the camera trunk from ImageNet weights; ipclab downloads none, so both trunks start from
+random weights. The counts do not change; what does is that the camera branch must learn its features from
+the driving data alone, which on a small data set favours the LiDAR branch.
+"""
+
+from ipclab.baselines.config import (
+    NORMALIZATIONS,
+    BaselineConfig,
+    LateFusionConfig,
+    TransFuserConfig,
+)
+from ipclab.baselines.controller import BaselineControl, BaselineController
+from ipclab.baselines.gpt import FusionGPT
+from ipclab.baselines.latefusion import LateFusion
+from ipclab.baselines.parts import WaypointDecoder, normalize_image
+from ipclab.baselines.resnet import ResNet, resnet18, resnet34
+from ipclab.baselines.transfuser import TransFuser
+
+__all__ = [
+    "NORMALIZATIONS",
+    "BaselineConfig",
+    "BaselineControl",
+    "BaselineController",
+    "FusionGPT",
+    "LateFusion",
+    "LateFusionConfig",
+    "ResNet",
+    "TransFuser",
+    "TransFuserConfig",
+    "WaypointDecoder",
+    "normalize_image",
+    "resnet18",
+    "resnet34",
+]
