@@ -117,6 +117,8 @@ nav:
           - ipclab.sim.traffic: api/sim.traffic.md
           - ipclab.sim.density: api/sim.density.md
           - ipclab.sim.lidar: api/sim.lidar.md
+          - ipclab.sim.camera: api/sim.camera.md
+          - ipclab.sim.camera_light: api/sim.camera_light.md
           - ipclab.sim.sensors: api/sim.sensors.md
           - ipclab.sim.gnss: api/sim.gnss.md
           - ipclab.sim.expert: api/sim.expert.md

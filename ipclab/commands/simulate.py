@@ -5,6 +5,7 @@ ipclab simulate --out data/campus                      # the default `campus` pr
 ipclab simulate --preset tiny --out /tmp/tiny --seed 3
 ipclab simulate --preset paper --out data/paper --labels --azimuth-step 0.166
 ipclab simulate --out data/campus --workers 2           # two processes, the same bytes
+ipclab simulate --out data/campus_rgb --camera          # also the front camera's stereolabs/rgb/*.png
 ```
 
 Drives the presets' routes with the expert ([ipclab.sim.record][]), writes the published layout's folders
@@ -39,6 +40,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--labels", action="store_true", help="also write SemanticKITTI .label files")
     parser.add_argument("--azimuth-step", type=float, metavar="DEG",
                         help="LiDAR azimuth step in degrees instead of the preset's (real HDL-32E: 0.166)")
+    parser.add_argument("--camera", action="store_true",
+                        help="also record the front camera as stereolabs/rgb/<frame>.png (camera baselines)")
     parser.add_argument("--workers", type=int, default=1, metavar="N",
                         help="record in N processes side by side (default 1; the output is the same bytes)")
     parser.add_argument("--quiet", action="store_true", help="no progress bars")
@@ -55,7 +58,7 @@ def run(args: argparse.Namespace) -> int:
     check_workers(args.workers)
     report = simulate(args.preset, args.out, seed=args.seed, overwrite=args.overwrite,
                       labels=True if args.labels else None, azimuth_step_deg=args.azimuth_step,
-                      progress=not args.quiet, workers=args.workers)
+                      progress=not args.quiet, workers=args.workers, camera=True if args.camera else None)
     for line in report.problems:
         print(f"ipclab simulate: warning: {line}", file=sys.stderr)
     print(report.summary())

@@ -76,6 +76,7 @@ POINTS_PER_DEGREE = 9_070  # [points x deg] measured: a campus scan holds about 
 BYTES_PER_POINT = 17  # [B] 16 in the PCD (4 float32, LZF finds little to compress) + 1 of lidseg (uint8)
 LABEL_BYTES_PER_POINT = 4  # [B] of a SemanticKITTI .label (uint32)
 META_BYTES = 1_200  # [B] one meta YAML
+IMAGE_BYTES = 68_500  # [B] measured: one 256 x 128 camera PNG (noise compresses badly: 60-82 kB)
 PAPER_SAMPLES = {"train_routes": 19_781, "val_routes": 9_695, "test_routes": 29_123}  # Table 2
 
 
@@ -120,6 +121,9 @@ class Preset:
         entry) placed on every train and val recording, at places drawn from the recording's own seed
         ([draw_situations][ipclab.sim.situations.draw_situations]; one that finds no room is left out);
         () = background traffic only. Test routes never get any.
+    camera : bool
+        Also record the front camera ([ipclab.sim.camera][]) as ``stereolabs/rgb/<frame>.png``, for the
+        camera baselines; off by default, and no other file changes with it. Not with ``windows``.
     """
 
     name: str
@@ -138,6 +142,7 @@ class Preset:
     recovery: RecoveryConfig | None = None
     windows: WindowConfig | None = None
     situations: tuple[str, ...] = ()
+    camera: bool = False
 
     def __post_init__(self) -> None:
         for name in ("train_routes", "val_routes", "test_routes", "test_repeats"):
@@ -168,6 +173,9 @@ class Preset:
         if self.windows is not None and (self.train_routes or self.val_routes or self.max_frames is not None):
             raise ValueError("Preset.windows cuts test recordings only: train_routes and val_routes must be "
                              "0 and max_frames None")
+        if self.camera and self.windows is not None:
+            raise ValueError("Preset.camera is not available with Preset.windows (a windowed preset records "
+                             "no camera); record the full preset with the camera instead")
 
     @property
     def train_val_routes(self) -> int:
@@ -213,6 +221,7 @@ class Preset:
         measured sizes above (a windowed preset's future-pose frames: meta only)."""
         per_point = BYTES_PER_POINT + (LABEL_BYTES_PER_POINT if self.labels else 0)
         per_frame = per_point * POINTS_PER_DEGREE / self.azimuth_step_deg + META_BYTES
+        per_frame += IMAGE_BYTES if self.camera else 0
         if self.windows is not None:
             scored, future = self.window_frames()
             return int(scored * per_frame + future * (per_frame if self.windows.future_scans else META_BYTES))
@@ -221,11 +230,12 @@ class Preset:
     def to_dict(self) -> dict:
         """Plain mapping of every field, tuples as lists (written to the data set's manifest).
 
-        ``balance_turns``, ``recovery``, ``windows`` and ``situations`` are left out while they are off, so
-        the manifest of a preset without them reads as it did before they existed.
+        ``balance_turns``, ``recovery``, ``windows``, ``situations`` and ``camera`` are left out while they
+        are off, so the manifest of a preset without them reads as it did before they existed.
         """
         out = asdict(self)
-        offs = (("balance_turns", False), ("recovery", None), ("windows", None), ("situations", ()))
+        offs = (("balance_turns", False), ("recovery", None), ("windows", None), ("situations", ()),
+                ("camera", False))
         for name, off in offs:
             if out[name] == off:
                 del out[name]

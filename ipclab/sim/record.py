@@ -8,6 +8,7 @@ expert through [CampusEnv][ipclab.sim.env.CampusEnv] and writes, through [ipclab
     <out>/test_routes/{noon0..2,evening0..2,night0..2}/<route>/    (test area, three traffic seeds)
         <route>_routepoint_list.yml   meta/<frame>.yml   velodyne/lidar/<frame>.pcd (sensor frame,
         binary_compressed)   velodyne/lidseg/<frame>.npy   [velodyne/labels/<frame>.label with --labels]
+        [stereolabs/rgb/<frame>.png with --camera: the front camera, ipclab.sim.camera]
 
 Each frame's meta holds every key of ``ipclab.layout.META_KEYS`` (``whill_steering`` and ``whill_throttle``
 are the expert's joystick output at that frame) plus the keys of ``EXTRA_META_KEYS``. With a preset's
@@ -63,8 +64,10 @@ from ipclab.sim.recording import (  # noqa: F401  (re-exported: ipclab.sim.recor
     STATE_DIR,
     RecordingPlan,
     RecordingResult,
+    camera_seed,
     done_path,
     drive,
+    drive_with_camera,
     frame_meta,
     write_frame,
 )
@@ -163,10 +166,14 @@ def record_one(plan: RecordingPlan, root: Path, preset: Preset, lidar_config: Li
     result = RecordingResult(str(rec), 0, False, situations=[sit.to_dict() for sit in plan.situations])
     total = preset.max_frames or math.ceil(plan.route.length * FRAMES_PER_METRE * SLOWDOWN) + START_FRAMES
     obs = None
-    frames = drive(plan, lidar_config, preset.recovery is not None, max_frames=preset.max_frames)
-    for index, obs, action, meta in tqdm(frames, total=total, desc=str(rec), unit="frame", leave=False,
-                                         disable=not progress):
-        write_frame(rec, index, obs, meta, labels)
+    if preset.camera:
+        frames = drive_with_camera(plan, lidar_config, preset.recovery is not None, preset.max_frames)
+    else:
+        frames = ((*f, None) for f in drive(plan, lidar_config, preset.recovery is not None,
+                                            max_frames=preset.max_frames))
+    for index, obs, action, meta, image in tqdm(frames, total=total, desc=str(rec), unit="frame",
+                                                leave=False, disable=not progress):
+        write_frame(rec, index, obs, meta, labels, image)
         result.frames += 1
         result.collisions += int(obs.collision)
         result.off_road += int(obs.off_road)
@@ -246,7 +253,8 @@ def prepare_output(root: Path, manifest: dict, overwrite: bool) -> None:
 
 def simulate(preset: str | Preset = "campus", out: str | Path = "data/campus", seed: int = 0,
              overwrite: bool = False, labels: bool | None = None, azimuth_step_deg: float | None = None,
-             progress: bool = True, check_space: bool = True, workers: int = 1) -> SimulationReport:
+             progress: bool = True, check_space: bool = True, workers: int = 1,
+             camera: bool | None = None) -> SimulationReport:
     """Record a whole data set (see the module docstring); resumes an interrupted run.
 
     Parameters
@@ -270,6 +278,9 @@ def simulate(preset: str | Preset = "campus", out: str | Path = "data/campus", s
     workers : int
         Processes recording side by side ([ipclab.sim.parallel][]); the files are the same bytes for any
         number.
+    camera : bool, optional
+        Also record the front camera's images (default: the preset's choice, off;
+        ``ipclab.sim.presets.Preset.camera``).
 
     Returns
     -------
@@ -289,6 +300,8 @@ def simulate(preset: str | Preset = "campus", out: str | Path = "data/campus", s
         preset = replace(preset, azimuth_step_deg=float(azimuth_step_deg))
     if labels is not None:
         preset = replace(preset, labels=bool(labels))
+    if camera is not None:
+        preset = replace(preset, camera=bool(camera))
     root = Path(out)
     lidar_config = LidarConfig(azimuth_step_deg=preset.azimuth_step_deg)
     plans = plan_recordings(preset, seed)

@@ -6,6 +6,8 @@ its random streams), [drive][ipclab.sim.recording.drive] (the expert's drive of 
 its meta mapping), [frame_meta][ipclab.sim.recording.frame_meta] (every key of
 ``ipclab.layout.META_KEYS`` and ``EXTRA_META_KEYS``), [write_frame][ipclab.sim.recording.write_frame]
 (scan, lidseg and meta in the published layout) and [RecordingResult][ipclab.sim.recording.RecordingResult].
+With a camera ([drive_with_camera][ipclab.sim.recording.drive_with_camera]) each frame also gets the front
+camera's image ([ipclab.sim.camera][]), written as ``stereolabs/rgb/<frame>.png``.
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ import numpy as np
 
 from ipclab import io
 from ipclab.layout import Recording, frame_name, write_meta
+from ipclab.sim.camera import CAMERA_STREAM, Camera, write_png
 from ipclab.sim.env import CampusEnv, Observation
 from ipclab.sim.expert import ExpertAction
 from ipclab.sim.lidar import LidarConfig
@@ -134,9 +137,13 @@ def frame_meta(obs: Observation, action: ExpertAction, world: World,
     return meta
 
 
-def write_frame(rec: Recording, index: int, obs: Observation, meta: dict, labels: bool = False) -> None:
-    """Write one frame: scan (sensor frame) and lidseg (and ``.label``) first, the meta YAML last."""
+def write_frame(rec: Recording, index: int, obs: Observation, meta: dict, labels: bool = False,
+                image: np.ndarray | None = None) -> None:
+    """Write one frame: scan (sensor frame) and lidseg (and ``.label``, and the camera ``image``, uint8 RGB
+    (H, W, 3)) first, the meta YAML last."""
     frame = frame_name(index)
+    if image is not None:
+        write_png(rec.rgb_path(frame), image)
     io.write_pcd(rec.pcd_path(frame), io.ego_to_kitti(obs.points), compression="binary_compressed")
     io.write_lidseg(rec.lidseg_path(frame), obs.classes)
     if labels:
@@ -162,6 +169,33 @@ def drive(plan: RecordingPlan, lidar_config: LidarConfig, recovery_keys: bool = 
     max_frames : int, optional
         Stop after this many frames (None: drive to the end of the route).
     """
+    for index, obs, action, meta, _ in _drive(plan, lidar_config, recovery_keys, max_frames, None):
+        yield index, obs, action, meta
+
+
+def drive_with_camera(plan: RecordingPlan, lidar_config: LidarConfig, recovery_keys: bool = False,
+                      max_frames: int | None = None, camera: Camera | None = None
+                      ) -> Iterator[tuple[int, Observation, ExpertAction, dict, np.ndarray]]:
+    """[drive][ipclab.sim.recording.drive], each frame with the front camera's image as well.
+
+    The image (uint8 RGB, (H, W, 3), [Camera.render][ipclab.sim.camera.Camera.render]) shows the true pose
+    and the traffic of the frame under ``plan.condition``; its noise is seeded by
+    [camera_seed][ipclab.sim.recording.camera_seed], so the other streams, and every other file of the
+    recording, are those of [drive][ipclab.sim.recording.drive]. ``camera`` defaults to
+    ``Camera(seed=camera_seed(plan.seed))``.
+    """
+    camera = camera or Camera(seed=camera_seed(plan.seed))
+    yield from _drive(plan, lidar_config, recovery_keys, max_frames, camera)
+
+
+def camera_seed(seed: np.random.SeedSequence) -> int:
+    """The camera noise seed of a recording: a sibling stream of ``seed`` (spawn key + ``CAMERA_STREAM``)."""
+    sibling = np.random.SeedSequence(seed.entropy, spawn_key=(*seed.spawn_key, CAMERA_STREAM))
+    return int(sibling.generate_state(1)[0])
+
+
+def _drive(plan: RecordingPlan, lidar_config: LidarConfig, recovery_keys: bool, max_frames: int | None,
+           camera: Camera | None):
     world = World.generate(plan.area, plan.world_seed)
     env = CampusEnv(world, lidar_config=lidar_config)
     hand = None if plan.recovery is None else Perturbation(plan.recovery, perturbation_seed(plan.seed))
@@ -170,7 +204,11 @@ def drive(plan: RecordingPlan, lidar_config: LidarConfig, recovery_keys: bool = 
     for index, step in enumerate(steps):
         executed = step.executed if recovery_keys else None
         meta = frame_meta(step.obs, step.action, world, executed, step.perturbation)
-        yield index, step.obs, step.action, meta
+        image = None
+        if camera is not None:  # the traffic is that of the frame until the next step is asked for
+            s = step.obs.state
+            image = camera.render(world, (s.x, s.y, s.heading), env.traffic, plan.condition, index)
+        yield index, step.obs, step.action, meta, image
 
 
 def done_path(root: Path, rec: Recording) -> Path:
