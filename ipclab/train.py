@@ -217,10 +217,10 @@ class Trainer:
             part = list(range(self.ctx.rank, len(dataset), self.ctx.world_size))
         return DataLoader(distributed.shard(dataset, part), batch_size=self.local_batch, **kw)
 
-    def _forward(self, batch: dict, net: torch.nn.Module | None = None
-                 ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    def _forward(self, batch: dict) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         batch = {k: v.to(self.device, non_blocking=True) for k, v in batch.items()}
-        net = self.net if net is None else net
+        # training goes through DDP; validation through the model itself (the shards may differ by one)
+        net = self.net if self.model.training else self.model
         with torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=self.config.precision == "bf16"):
             out = net(batch.get("front"), batch.get("bev"), batch["rp1"], batch["rp2"], batch["wheels"],
                            batch["command"])
@@ -260,9 +260,9 @@ class Trainer:
         self.model.eval()
         distributed.broadcast_buffers(self.model, self.ctx)  # rank 0's BatchNorm statistics everywhere
         sums, n = np.zeros(3), 0
-        for batch in self._loader(self.val_data, shuffle=False):  # the model itself: shards may differ by one
+        for batch in self._loader(self.val_data, shuffle=False):
             b = int(batch["index"].shape[0])
-            sums, n = sums + np.array([float(v) for v in self._forward(batch, self.model)]) * b, n + b
+            sums, n = sums + np.array([float(v) for v in self._forward(batch)]) * b, n + b
         *sums, n = self._sum(sums, n)
         return np.array(sums) / n
 
