@@ -166,6 +166,8 @@ nav:
           - ipclab.baselines.transfuser: api/baselines.transfuser.md
           - ipclab.baselines.latefusion: api/baselines.latefusion.md
           - ipclab.baselines.controller: api/baselines.controller.md
+          - ipclab.baselines.dataset: api/baselines.dataset.md
+          - ipclab.baselines.train: api/baselines.train.md
       - The online test:
           - ipclab.online.safety: api/online.safety.md
           - ipclab.online.drivers: api/online.drivers.md

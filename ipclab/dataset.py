@@ -101,11 +101,14 @@ def _vector(meta: dict, key: str, size: int, where: Path) -> np.ndarray:
     return value[:size]
 
 
-def index_recording(recording: Recording, reach_radius: float = REACH_RADIUS) -> _RecordingIndex:
+def index_recording(recording: Recording, reach_radius: float = REACH_RADIUS,
+                    offsets: tuple[int, ...] = WAYPOINT_OFFSETS) -> _RecordingIndex:
     """Read one recording's route and meta files and compute every sample's inputs and targets.
 
     The route tracker is driven through *all* frames in record order (as the vehicle would have seen
-    them), so rp1/rp2 of a frame depend on the route points reached before it.
+    them), so rp1/rp2 of a frame depend on the route points reached before it. ``offsets`` are the frames
+    ahead of each waypoint target ([waypoint_targets][ipclab.samples.waypoint_targets]; the baselines use 4,
+    8, 12 and 16); the last ``max(offsets)`` frames have no sample.
     """
     frames = recording.frames()
     if not frames:
@@ -129,7 +132,7 @@ def index_recording(recording: Recording, reach_radius: float = REACH_RADIUS) ->
         wheels[i] = _vector(meta, "whill_LR_wheel_angular_velo", 2, where)
         controls[i] = (_vector(meta, "whill_steering", 1, where)[0],
                        _vector(meta, "whill_throttle", 1, where)[0])
-    waypoints = waypoint_targets(pos, yaw)
+    waypoints = waypoint_targets(pos, yaw, offsets)
     n = waypoints.shape[0]
     command = np.array([route_command(rp[i, 0], rp[i, 1]) for i in range(n)], dtype=np.int64)
     return _RecordingIndex(frames[:n], rp[:n, 0], rp[:n, 1], command, waypoints, wheels[:n], controls[:n, 0],

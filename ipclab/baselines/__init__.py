@@ -10,7 +10,9 @@ The modules, in the order they depend on each other:
 - [ipclab.baselines.gpt][]: the fusion transformer;
 - [ipclab.baselines.parts][]: the camera normalisation, the join MLP, the waypoint GRU, the input checks;
 - [ipclab.baselines.transfuser][] and [ipclab.baselines.latefusion][]: the two networks;
-- [ipclab.baselines.controller][]: the two PIDs that turn their waypoints into steering and throttle.
+- [ipclab.baselines.controller][]: the two PIDs that turn their waypoints into steering and throttle;
+- [ipclab.baselines.dataset][] and [ipclab.baselines.train][]: their samples (camera frame, histogram, 4
+  waypoints) and their training (``ipclab train --model transfuser|latefusion``).
 
 Inputs, for both: the front camera frame resized to (B, 3, 128, 256), BGR, 0-255; the authors' 2-bin LiDAR
 histogram (B, 2, 128, 256) ([HistogramConfig.authors][ipclab.projection.HistogramConfig.authors]); the wheel
@@ -41,10 +43,12 @@ from ipclab.baselines.config import (
     TransFuserConfig,
 )
 from ipclab.baselines.controller import BaselineControl, BaselineController
+from ipclab.baselines.dataset import BaselineDataset
 from ipclab.baselines.gpt import FusionGPT
 from ipclab.baselines.latefusion import LateFusion
 from ipclab.baselines.parts import WaypointDecoder, normalize_image
 from ipclab.baselines.resnet import ResNet, resnet18, resnet34
+from ipclab.baselines.train import BaselineTrainConfig, load_baseline_checkpoint, train_baseline
 from ipclab.baselines.transfuser import TransFuser
 
 __all__ = [
@@ -52,6 +56,8 @@ __all__ = [
     "BaselineConfig",
     "BaselineControl",
     "BaselineController",
+    "BaselineDataset",
+    "BaselineTrainConfig",
     "FusionGPT",
     "LateFusion",
     "LateFusionConfig",
@@ -59,7 +65,9 @@ __all__ = [
     "TransFuser",
     "TransFuserConfig",
     "WaypointDecoder",
+    "load_baseline_checkpoint",
     "normalize_image",
     "resnet18",
     "resnet34",
+    "train_baseline",
 ]

@@ -1,4 +1,5 @@
-"""``ipclab train``: train DeepIPCv2 with MGN on a dataset in the published layout (paper Sec. III-C)."""
+"""``ipclab train``: train DeepIPCv2 with MGN on a dataset in the published layout (paper Sec. III-C), or,
+with ``--model transfuser|latefusion``, a camera-LiDAR baseline ([ipclab.baselines.train][])."""
 
 from __future__ import annotations
 
@@ -13,18 +14,24 @@ from ipclab.train import LAST, PLATEAU_PATIENCE, PRESETS, PROJECTIONS, TrainConf
 from ipclab.train_config import PRECISIONS
 
 _DEFAULTS = TrainConfig()
+MODELS = ("deepipcv2", "transfuser", "latefusion")  # DeepIPCv2, or one of the paper's camera-LiDAR baselines
+_DEEPIPCV2_ONLY = ("inputs", "views", "projection", "schedule", "precision", "init", "cache_dir")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser(
         "train",
-        help="train DeepIPCv2 (AdamW, plateau schedule, MGN loss weights, early stopping)",
+        help="train DeepIPCv2 (AdamW, plateau schedule, MGN loss weights, early stopping) or a baseline",
         description="Train DeepIPCv2 on <DATA>/train_routes, validate on <DATA>/val_routes. Writes last.pt "
         "after every epoch, best.pt for the lowest validation loss and log.csv into --out. "
         "A killed run continues with --resume (only the epoch in progress is repeated). Under torchrun "
         "(torchrun --nproc_per_node N $(which ipclab) train ...) the run is spread over N processes with "
-        "DistributedDataParallel; --batch-size stays the global batch.",
+        "DistributedDataParallel; --batch-size stays the global batch. --model transfuser or latefusion "
+        "trains a camera-LiDAR baseline instead (data recorded with ipclab simulate --camera; --preset, "
+        "--epochs, --batch-size, --seed, --device, --num-workers, --resume apply).",
     )
+    p.add_argument("--model", choices=MODELS, default="deepipcv2",
+                   help="network: deepipcv2 (default), transfuser or latefusion (the camera-LiDAR baselines)")
     p.add_argument("--data", type=Path, required=True, help="dataset root in the published layout")
     p.add_argument("--out", type=Path, required=True, help="run folder (checkpoints and log.csv)")
     p.add_argument("--inputs", choices=INPUT_SETS, help=f"projection channels (default {_DEFAULTS.inputs})")
@@ -62,6 +69,8 @@ def run(args: argparse.Namespace) -> int:
         check_seed(args.seed)
     if not args.data.is_dir():
         raise FileNotFoundError(f"dataset folder not found: {args.data}")
+    if args.model != "deepipcv2":
+        return _run_baseline(args)
     given = {field: getattr(args, arg) for arg, field in _FIELDS.items() if getattr(args, arg) is not None}
     if args.init is not None:
         if args.resume:
@@ -90,4 +99,35 @@ def run(args: argparse.Namespace) -> int:
     how = "stopped early" if result.stopped_early else "reached the epoch cap"
     print(f"trained {result.epochs} epochs ({how}); best validation L_MTL {result.best_val:.4f} at epoch "
           f"{result.best_epoch}; checkpoints and log.csv in {result.out_dir}")
+    return 0
+
+
+def _run_baseline(args: argparse.Namespace) -> int:
+    """``--model transfuser|latefusion``: refuse DeepIPCv2's own options, then train (or resume) the baseline
+    ([train_baseline][ipclab.baselines.train.train_baseline]) and print one summary line."""
+    only = [f"--{name.replace('_', '-')}" for name in _DEEPIPCV2_ONLY if getattr(args, name) is not None]
+    if only:
+        raise UserError(f"{', '.join(only)} only apply to --model deepipcv2, not to --model {args.model}")
+    from ipclab.baselines.train import BaselineTrainConfig, read_state, train_baseline
+    from ipclab.distributed import context_from_env
+
+    if context_from_env().enabled:
+        raise UserError(f"--model {args.model} trains on one process; torchrun is for --model deepipcv2")
+    options = {"preset": args.preset, "max_epochs": args.epochs, "batch_size": args.batch_size,
+               "seed": args.seed, "device": args.device, "num_workers": args.num_workers}
+    given = {k: v for k, v in options.items() if v is not None}
+    if args.resume:
+        if not (args.out / LAST).is_file():
+            raise UserError(f"nothing to resume: {args.out / LAST} does not exist")
+        saved = BaselineTrainConfig.from_dict(read_state(args.out / LAST)["train_config"])
+        config = dataclasses.replace(saved, model=args.model, **given)
+    else:
+        config = BaselineTrainConfig(model=args.model, **given)
+    result = train_baseline(args.data, args.out, config, resume=args.resume, progress=not args.quiet)
+    for note in result.notes:
+        print(f"note: {note}")
+    how = "stopped early" if result.stopped_early else "reached the epoch cap"
+    print(f"trained {args.model} {result.epochs} epochs ({how}); best validation waypoint L1 "
+          f"{result.best_val:.4f} m at epoch {result.best_epoch}; checkpoints and log.csv in "
+          f"{result.out_dir}")
     return 0
