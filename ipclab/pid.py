@@ -334,6 +334,20 @@ class PIDControl:
     speed: float
 
 
+def control_inputs(waypoints: np.ndarray, wheel_speeds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Checked float copies of a waypoint controller's inputs: waypoints (K, 2), K >= 2, the first two
+    finite [m], and wheel speeds (2,) (w_l, w_r) [rad/s], finite; a ValueError says what came instead."""
+    wp = np.asarray(waypoints, dtype=float)
+    if wp.ndim != 2 or wp.shape[0] < 2 or wp.shape[1] != 2:
+        raise ValueError(f"waypoints must have shape (K, 2) with K >= 2, got {wp.shape}")
+    wheels = np.asarray(wheel_speeds, dtype=float)
+    if wheels.shape != (2,):
+        raise ValueError(f"wheel_speeds must have shape (2,) [w_l, w_r], got {wheels.shape}")
+    if not (np.isfinite(wp[:2]).all() and np.isfinite(wheels).all()):
+        raise ValueError("waypoints and wheel_speeds must be finite (got NaN or inf)")
+    return wp, wheels
+
+
 def waypoints_to_control(
     waypoints: np.ndarray, wheel_speeds: np.ndarray, steer_pid: WindowPID | StandardPID,
     throttle_pid: WindowPID | StandardPID, wheel_radius: float = WHEEL_RADIUS,
@@ -364,14 +378,7 @@ def waypoints_to_control(
     -------
     PIDControl
     """
-    wp = np.asarray(waypoints, dtype=float)
-    if wp.ndim != 2 or wp.shape[0] < 2 or wp.shape[1] != 2:
-        raise ValueError(f"waypoints must have shape (K, 2) with K >= 2, got {wp.shape}")
-    wheels = np.asarray(wheel_speeds, dtype=float)
-    if wheels.shape != (2,):
-        raise ValueError(f"wheel_speeds must have shape (2,) [w_l, w_r], got {wheels.shape}")
-    if not (np.isfinite(wp[:2]).all() and np.isfinite(wheels).all()):
-        raise ValueError("waypoints and wheel_speeds must be finite (got NaN or inf)")
+    wp, wheels = control_inputs(waypoints, wheel_speeds)
     aim = (wp[0] + wp[1]) / 2.0
     theta = math.atan2(aim[1], aim[0])
     heading_error = (theta - math.pi / 2.0 + math.pi) % (2.0 * math.pi) - math.pi

@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ipclab.blend import THRESHOLD
-from ipclab.pid import DESIRED_SPEED_FACTOR, WHEEL_RADIUS, ControllerGains, make_controllers
+from ipclab.pid import DESIRED_SPEED_FACTOR, WHEEL_RADIUS, ControllerGains, control_inputs, make_controllers
 
 STRAIGHT_AHEAD_DEG = 90.0  # atan2(y, x) of a point straight ahead (x right, y forward) [deg]
 
@@ -107,14 +107,7 @@ class BaselineController:
         -------
         BaselineControl
         """
-        wp = np.asarray(waypoints, dtype=float)
-        if wp.ndim != 2 or wp.shape[0] < 2 or wp.shape[1] != 2:
-            raise ValueError(f"waypoints must have shape (K, 2) with K >= 2, got {wp.shape}")
-        wheels = np.asarray(wheel_speeds, dtype=float)
-        if wheels.shape != (2,):
-            raise ValueError(f"wheel_speeds must have shape (2,) [w_l, w_r], got {wheels.shape}")
-        if not (np.isfinite(wp[:2]).all() and np.isfinite(wheels).all()):
-            raise ValueError("waypoints and wheel_speeds must be finite (got NaN or inf)")
+        wp, wheels = control_inputs(waypoints, wheel_speeds)
         aim = (wp[0] + wp[1]) / 2.0
         angle = math.degrees(math.atan2(aim[1], aim[0]))
         if self.clip_angle:
