@@ -8,12 +8,12 @@ improvement, early stopping after 30. Only the network preset differs: ``lite`` 
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from dataclasses import dataclass
 
 import torch
 
+from ipclab._config import PlainConfig
 from ipclab.dataset import VIEWS
 from ipclab.model import DeepIPCv2Config
 from ipclab.projection import INPUT_SETS, ProjectionConfig
@@ -28,7 +28,7 @@ SEED_LIMIT = 2**63  # seeds are integers 0 .. 2**63 - 1, the range every ipclab 
 
 
 @dataclass
-class TrainConfig:
+class TrainConfig(PlainConfig):
     """Options of one training run; the defaults are the paper's (Sec. III-C) except the network preset."""
 
     inputs: str = "seg"  # projection channels: the paper's best variant
@@ -84,16 +84,6 @@ class TrainConfig:
     def projection_config(self) -> ProjectionConfig:
         return ProjectionConfig() if self.projection == "paper" else ProjectionConfig.reference()
 
-    def to_dict(self) -> dict:
-        return dataclasses.asdict(self)
-
-    @classmethod
-    def from_dict(cls, data: dict) -> TrainConfig:
-        names = {f.name for f in dataclasses.fields(cls)}
-        unknown = sorted(set(data) - names)
-        if unknown:
-            raise ValueError(f"unknown TrainConfig keys {unknown}; expected some of {sorted(names)}")
-        return cls(**data)
 
 
 def resolve_device(name: str) -> torch.device:

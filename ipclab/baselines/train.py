@@ -31,6 +31,7 @@ from tqdm.auto import tqdm
 
 import ipclab
 from ipclab._atomic import atomic_write
+from ipclab._config import PlainConfig
 from ipclab.baselines.config import NORMALIZATIONS, BaselineConfig, LateFusionConfig, TransFuserConfig
 from ipclab.baselines.dataset import BaselineDataset
 from ipclab.baselines.latefusion import LateFusion
@@ -52,7 +53,7 @@ _REQUIRED = ("model", "model_config", "model_state", "train_config", "epoch", "h
 
 
 @dataclass
-class BaselineTrainConfig:
+class BaselineTrainConfig(PlainConfig):
     """Options of one baseline training run; the defaults are the authors' except the network preset."""
 
     model: str = "transfuser"  # see MODELS
@@ -91,16 +92,6 @@ class BaselineTrainConfig:
         """The network this run trains (the ``paper`` or ``lite`` preset of the model's config class)."""
         return getattr(MODELS[self.model][1], self.preset)(normalize=self.normalize)
 
-    def to_dict(self) -> dict:
-        return dataclasses.asdict(self)
-
-    @classmethod
-    def from_dict(cls, data: dict) -> BaselineTrainConfig:
-        names = {f.name for f in dataclasses.fields(cls)}
-        unknown = sorted(set(data) - names)
-        if unknown:
-            raise ValueError(f"unknown BaselineTrainConfig keys {unknown}; expected some of {sorted(names)}")
-        return cls(**data)
 
 
 @dataclass

@@ -30,6 +30,7 @@ from tqdm.auto import tqdm
 
 import ipclab
 from ipclab._atomic import atomic_write
+from ipclab._config import PlainConfig
 from ipclab.checkpoint import log_text as checkpoint_log_text
 from ipclab.checkpoint import sync_log
 from ipclab.classes import CLASS_NAMES, NUM_CLASSES
@@ -53,7 +54,7 @@ SEED_LIMIT = 2**63
 
 
 @dataclass
-class SegmenterTrainConfig:
+class SegmenterTrainConfig(PlainConfig):
     """Options of one PolarNet training run (defaults: the ``lite`` preset on a CPU)."""
 
     preset: str = "lite"  # PolarNetConfig preset
@@ -88,16 +89,6 @@ class SegmenterTrainConfig:
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0):
                 raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
 
-    def to_dict(self) -> dict:
-        return dataclasses.asdict(self)
-
-    @classmethod
-    def from_dict(cls, data: dict) -> SegmenterTrainConfig:
-        names = {f.name for f in dataclasses.fields(cls)}
-        unknown = sorted(set(data) - names)
-        if unknown:
-            raise ValueError(f"unknown SegmenterTrainConfig keys {unknown}; expected some of {sorted(names)}")
-        return cls(**data)
 
 
 class ScanDataset(torch.utils.data.Dataset):
