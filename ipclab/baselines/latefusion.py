@@ -21,18 +21,13 @@ TransFuser file. ipclab follows it and names where it differs from the original 
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from typing import Any
-
 import torch
-from torch import nn
 
 from ipclab.baselines.config import LateFusionConfig
-from ipclab.baselines.parts import WaypointDecoder, check_inputs, join_mlp, normalize_image
-from ipclab.baselines.resnet import ResNet
+from ipclab.baselines.parts import TwoTrunkNet, check_inputs, normalize_image
 
 
-class LateFusion(nn.Module):
+class LateFusion(TwoTrunkNet):
     """Late fusion with the authors' inputs (see the module docstring).
 
     Parameters
@@ -43,34 +38,11 @@ class LateFusion(nn.Module):
         Seeds the weight initialisation without touching the global RNG; ``None`` uses the global RNG.
     """
 
-    def __init__(self, config: LateFusionConfig | None = None, seed: int | None = None) -> None:
-        super().__init__()
-        self.config = config = config if config is not None else LateFusionConfig.paper()
-        if not isinstance(config, LateFusionConfig):
-            raise TypeError(f"config must be a LateFusionConfig, got {type(config).__name__}")
-        with torch.random.fork_rng(devices=[], enabled=seed is not None):
-            if seed is not None:
-                torch.manual_seed(seed)
-            self.image_encoder = ResNet(config.image_layers, None, 3, config.width)
-            self.lidar_encoder = ResNet(config.lidar_layers, None, config.lidar_channels, config.width)
-            if not config.lidar_kaiming:
-                self.lidar_encoder.conv1.reset_parameters()
-            self.join = join_mlp(config.features, config.join, config.join_relu)
-            self.waypoints = WaypointDecoder(config.join[-1], config.num_waypoints, config.gru_inputs)
+    config_class = LateFusionConfig
 
-    def to_dict(self) -> dict[str, Any]:
-        """The config as a plain dict, enough (with ``state_dict()``) to rebuild this model."""
-        return self.config.to_dict()
-
-    @classmethod
-    def from_dict(cls, data: Mapping[str, Any],
-                  state_dict: Mapping[str, torch.Tensor] | None = None) -> LateFusion:
-        """Rebuild a model from [to_dict][ipclab.baselines.latefusion.LateFusion.to_dict] output and
-        optionally load its ``state_dict``."""
-        model = cls(LateFusionConfig.from_dict(data))
-        if state_dict is not None:
-            model.load_state_dict(state_dict)
-        return model
+    def _build(self, config: LateFusionConfig) -> None:
+        if not config.lidar_kaiming:
+            self.lidar_encoder.conv1.reset_parameters()
 
     def features(self, image: torch.Tensor, lidar: torch.Tensor) -> torch.Tensor:
         """The fused 512-vector: the sum of both trunks' pooled features (unchecked inputs)."""

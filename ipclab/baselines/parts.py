@@ -12,10 +12,14 @@ in it too. No conversion is needed.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Any
+
 import torch
 from torch import nn
 
 from ipclab.baselines.config import NORMALIZATIONS, BaselineConfig
+from ipclab.baselines.resnet import ResNet
 
 IMAGENET_MEAN = (0.485, 0.456, 0.406)  # ImageNet channel means, RGB order, for values in [0, 1]
 IMAGENET_STD = (0.229, 0.224, 0.225)  # ImageNet channel standard deviations, RGB order
@@ -133,3 +137,49 @@ def check_inputs(config: BaselineConfig, image: torch.Tensor, lidar: torch.Tenso
         if not bool(torch.isfinite(x).all()):
             raise ValueError(f"{name} contains NaN or inf: {x.tolist()}")
     return batch
+
+
+class TwoTrunkNet(nn.Module):
+    """What both baselines share: the config, a seeded initialisation, the camera ResNet and the LiDAR ResNet,
+    the join MLP, the waypoint GRU and the plain-dict round trip. A subclass names its ``config_class`` and
+    builds its own parts in ``_build`` (called between the trunks and the join, in that order, so the
+    initial weights follow the authors' construction order).
+
+    Parameters
+    ----------
+    config : BaselineConfig, optional
+        The subclass's ``config_class``; its ``paper()`` preset when None.
+    seed : int, optional
+        Seeds the weight initialisation without touching the global RNG; ``None`` uses the global RNG.
+    """
+
+    config_class: type = BaselineConfig
+
+    def __init__(self, config: BaselineConfig | None = None, seed: int | None = None) -> None:
+        super().__init__()
+        self.config = config = config if config is not None else self.config_class.paper()
+        if not isinstance(config, self.config_class):
+            raise TypeError(f"config must be a {self.config_class.__name__}, got {type(config).__name__}")
+        with torch.random.fork_rng(devices=[], enabled=seed is not None):
+            if seed is not None:
+                torch.manual_seed(seed)
+            self.image_encoder = ResNet(config.image_layers, None, 3, config.width)
+            self.lidar_encoder = ResNet(config.lidar_layers, None, config.lidar_channels, config.width)
+            self._build(config)
+            self.join = join_mlp(config.features, config.join, config.join_relu)
+            self.waypoints = WaypointDecoder(config.join[-1], config.num_waypoints, config.gru_inputs)
+
+    def _build(self, config: BaselineConfig) -> None:
+        """The subclass's own modules."""
+
+    def to_dict(self) -> dict[str, Any]:
+        """The config as a plain dict, enough (with ``state_dict()``) to rebuild this model."""
+        return self.config.to_dict()
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any], state_dict: Mapping[str, torch.Tensor] | None = None):
+        """Rebuild a model from ``to_dict`` output and optionally load its ``state_dict``."""
+        model = cls(cls.config_class.from_dict(data))
+        if state_dict is not None:
+            model.load_state_dict(state_dict)
+        return model

@@ -34,20 +34,16 @@ driving data alone.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from typing import Any
-
 import torch
 from torch import nn
 from torch.nn import functional as F
 
 from ipclab.baselines.config import TransFuserConfig
 from ipclab.baselines.gpt import FusionGPT
-from ipclab.baselines.parts import WaypointDecoder, check_inputs, join_mlp, normalize_image
-from ipclab.baselines.resnet import ResNet
+from ipclab.baselines.parts import TwoTrunkNet, check_inputs, normalize_image
 
 
-class TransFuser(nn.Module):
+class TransFuser(TwoTrunkNet):
     """TransFuser with the authors' inputs (see the module docstring).
 
     Parameters
@@ -58,40 +54,17 @@ class TransFuser(nn.Module):
         Seeds the weight initialisation without touching the global RNG; ``None`` uses the global RNG.
     """
 
-    def __init__(self, config: TransFuserConfig | None = None, seed: int | None = None) -> None:
-        super().__init__()
-        self.config = config = config if config is not None else TransFuserConfig.paper()
-        if not isinstance(config, TransFuserConfig):
-            raise TypeError(f"config must be a TransFuserConfig, got {type(config).__name__}")
-        with torch.random.fork_rng(devices=[], enabled=seed is not None):
-            if seed is not None:
-                torch.manual_seed(seed)
-            self.image_encoder = ResNet(config.image_layers, None, 3, config.width)
-            self.lidar_encoder = ResNet(config.lidar_layers, None, config.lidar_channels, config.width)
-            # The authors replace the LiDAR ResNet's conv1 by a new 2-input conv: PyTorch's default init.
-            self.lidar_encoder.conv1.reset_parameters()
-            self.transformers = nn.ModuleList(
-                FusionGPT(c, config.n_head, config.n_layer, config.anchors, config.velocity_size,
-                          config.dropout)
-                for c in config.stage_widths
-            )
-            self.anchor_pool = nn.AdaptiveAvgPool2d(config.anchors)
-            self.join = join_mlp(config.features, config.join, config.join_relu)
-            self.waypoints = WaypointDecoder(config.join[-1], config.num_waypoints, config.gru_inputs)
+    config_class = TransFuserConfig
 
-    def to_dict(self) -> dict[str, Any]:
-        """The config as a plain dict, enough (with ``state_dict()``) to rebuild this model."""
-        return self.config.to_dict()
-
-    @classmethod
-    def from_dict(cls, data: Mapping[str, Any],
-                  state_dict: Mapping[str, torch.Tensor] | None = None) -> TransFuser:
-        """Rebuild a model from [to_dict][ipclab.baselines.transfuser.TransFuser.to_dict] output and
-        optionally load its ``state_dict``."""
-        model = cls(TransFuserConfig.from_dict(data))
-        if state_dict is not None:
-            model.load_state_dict(state_dict)
-        return model
+    def _build(self, config: TransFuserConfig) -> None:
+        # The authors replace the LiDAR ResNet's conv1 by a new 2-input conv: PyTorch's default init.
+        self.lidar_encoder.conv1.reset_parameters()
+        self.transformers = nn.ModuleList(
+            FusionGPT(c, config.n_head, config.n_layer, config.anchors, config.velocity_size,
+                      config.dropout)
+            for c in config.stage_widths
+        )
+        self.anchor_pool = nn.AdaptiveAvgPool2d(config.anchors)
 
     def _fuse(self, stage: int, image: torch.Tensor, lidar: torch.Tensor,
               velocity: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
