@@ -168,6 +168,8 @@ nav:
           - ipclab.baselines.controller: api/baselines.controller.md
           - ipclab.baselines.dataset: api/baselines.dataset.md
           - ipclab.baselines.train: api/baselines.train.md
+          - ipclab.baselines.evaluate: api/baselines.evaluate.md
+          - ipclab.baselines.agent: api/baselines.agent.md
       - The online test:
           - ipclab.online.safety: api/online.safety.md
           - ipclab.online.drivers: api/online.drivers.md

@@ -15,6 +15,7 @@ import functools
 import io
 from dataclasses import dataclass
 
+from ipclab.baselines.evaluate import BASELINE_VARIANTS
 from ipclab.layout import TRAIN_CONDITIONS
 from ipclab.metrics import METRICS, PAPER_TABLE3, PAPER_TABLE4, EvaluationResult, PaperScore, Score
 from ipclab.model import DeepIPCv2, DeepIPCv2Config, count_parameters
@@ -67,24 +68,38 @@ def comparison_rows(repro, table: str) -> list[dict]:
 
     Every row has ``table, condition, source ("ipclab" | "paper"), variant, inputs, views, runs, frames``
     and the four metrics with their std over runs (``tm_std``, ...); paper rows have only ``tm_std``.
-    Table 3 also lists the paper's TransFuser rows (camera baselines ipclab does not reproduce).
+    Table 3 also lists the paper's TransFuser rows, beside ipclab's where ``repro.baselines`` scored them
+    ([ipclab.baselines.evaluate][]: MAE_WP over 4 waypoints); when the baselines could not be scored, a last
+    row of source ``"note"`` carries the one line saying why in ``variant``.
     """
     rows = []
+    baselines = {BASELINE_VARIANTS[r.inputs]: r for r in getattr(repro, "baselines", {}).values()}
     for cond in conditions(repro):
         for run in table_runs(repro, table):
             score = condition_score(repro.results[run.name], cond)
             if score is not None:
-                rows.append({"table": table, "condition": cond, "source": "ipclab", "variant": run.name,
-                             "inputs": run.inputs, "views": run.views, "runs": score.runs,
-                             "frames": score.frames, **{m: score.mean[m] for m in METRICS},
-                             **{f"{m}_std": score.std[m] for m in METRICS}})
+                rows.append(_ipclab_row(table, cond, run.name, run.inputs, run.views, score))
             paper = paper_score(table, in_table(table, run.inputs, run.views), cond)
             if paper is not None:
                 rows.append(_paper_row(table, cond, run.name, run.inputs, run.views, paper))
-        if table == "table3":
-            rows += [_paper_row(table, cond, f"TransFuser {v}", "", "", s[cond])
-                     for (m, v), s in PAPER_TABLE3.items() if m == "TransFuser" and cond in s]
-    return rows
+        for (m, v), s in PAPER_TABLE3.items():
+            if table != "table3" or m != "TransFuser":
+                continue
+            score = condition_score(baselines[v], cond) if v in baselines else None
+            if score is not None:
+                rows.append(_ipclab_row(table, cond, f"TransFuser {v}", baselines[v].inputs,
+                                        baselines[v].views, score))
+            if cond in s:
+                rows.append(_paper_row(table, cond, f"TransFuser {v}", "", "", s[cond]))
+    note = getattr(repro, "baseline_note", None) if table == "table3" else None
+    return rows + ([{**dict.fromkeys(rows[0] if rows else ()), "table": table, "source": "note",
+                     "variant": note}] if note else [])
+
+
+def _ipclab_row(table, cond, variant, inputs, views, score: Score) -> dict:
+    return {"table": table, "condition": cond, "source": "ipclab", "variant": variant, "inputs": inputs,
+            "views": views, "runs": score.runs, "frames": score.frames, **{m: score.mean[m] for m in METRICS},
+            **{f"{m}_std": score.std[m] for m in METRICS}}
 
 
 def _paper_row(table, cond, variant, inputs, views, p: PaperScore) -> dict:
@@ -117,13 +132,15 @@ def table_markdown(rows: list[dict]) -> str:
     """A Table 3/4 analogue as markdown: one line per condition and variant, ipclab beside the paper."""
     head = "| Condition | Variant | " + " | ".join(f"{METRIC_LABELS[m]} ipclab | paper" for m in METRICS)
     lines = [head + " | runs | frames |", "|---|---|" + "---|---|" * len(METRICS) + "---|---|"]
+    notes = [r["variant"] for r in rows if r["source"] == "note"]  # printed under the table
+    rows = [r for r in rows if r["source"] != "note"]
     keyed = {(r["condition"], r["variant"], r["source"]): r for r in rows}
     for cond, variant in dict.fromkeys((r["condition"], r["variant"]) for r in rows):
         ours, paper = keyed.get((cond, variant, "ipclab")), keyed.get((cond, variant, "paper"))
         cells = [f"{_fmt(ours, m, std=True)} | {_fmt(paper, m, std=m == 'tm')}" for m in METRICS]
         n = f"{ours['runs']} | {ours['frames']}" if ours else "– | –"
         lines.append(f"| {cond} | {variant} | " + " | ".join(cells) + f" | {n} |")
-    return "\n".join(lines) + "\n"
+    return "\n".join(lines) + "\n" + "".join(f"\n{n}\n" for n in notes)
 
 
 @dataclass(frozen=True)

@@ -35,6 +35,7 @@ from tqdm.auto import tqdm
 
 import ipclab
 from ipclab._hash import _code_only
+from ipclab.baselines.evaluate import camera_note, evaluate_baselines, find_baselines
 from ipclab.dataset import resolve_split
 from ipclab.labels import resolve_labels
 from ipclab.layout import list_recordings
@@ -74,6 +75,9 @@ EVAL_CODE = ("metrics", "policy", "blend", "pid", "model", "model_config", "chec
              "projection", "projection_grid", "geo", "geodesy", "io", "classes", "layout", "labels",
              "polarnet.segment", "polarnet.checkpoint", "polarnet.keymap", "polarnet.network",
              "polarnet.presets", "polarnet.voxel")
+BASELINE_CODE = EVAL_CODE + tuple(f"baselines.{m}" for m in (  # keys the cached TransFuser evaluations
+    "evaluate", "controller", "dataset", "train", "transfuser", "latefusion", "gpt", "parts", "resnet",
+    "config")) + ("sim.camera",)
 
 
 def check_defaults(checkpoints: Path, data: Path) -> None:
@@ -251,7 +255,9 @@ def reproduce(checkpoints: str | Path = DEFAULT_CHECKPOINTS, data: str | Path = 
     Parameters
     ----------
     checkpoints : str or Path
-        One subfolder per variant, each holding ``best.pt`` (default ``checkpoints/``).
+        One subfolder per variant, each holding ``best.pt`` (default ``checkpoints/``); ``transfuser/`` and
+        ``latefusion/`` baseline runs, where present, fill Table 3's TransFuser rows
+        ([ipclab.baselines.evaluate][]).
     data : str or Path
         Data set root with ``<split>_routes/`` (default ``data_samples/campus_test``).
     out : str or Path
@@ -306,6 +312,7 @@ def reproduce(checkpoints: str | Path = DEFAULT_CHECKPOINTS, data: str | Path = 
         raise FileNotFoundError(f"checkpoint folder not found: {checkpoints} (expected <folder>/<variant>/"
                                 f"{BEST}; run from the repository root or pass --checkpoints)")
     runs = [load_variant(checkpoints, n, device) for n in names]
+    baseline_runs = find_baselines(checkpoints, device)  # transfuser/, latefusion/ (Table 3) when present
     out_dir = Path(out)
     if recompute and (out_dir / EVAL_CACHE).is_dir():
         shutil.rmtree(out_dir / EVAL_CACHE)
@@ -320,7 +327,13 @@ def reproduce(checkpoints: str | Path = DEFAULT_CHECKPOINTS, data: str | Path = 
                 "split": split_name, "frames_drawn": frames, "data": fingerprint,
                 "cache_dir": cache_dir and str(cache_dir), "environment": report.environment(),
                 "labels": labels.to_dict()}
-    repro = Reproduction(runs, results, Path(data), split_name, out_dir, settings)
+    note = camera_note(data, split) if baseline_runs else None
+    key = {"batch_size": batch_size, "gains": gains, "device": device}
+    baselines = {} if note else evaluate_baselines(  # cached as the variants, by BASELINE_CODE
+        baseline_runs, data, split, device, batch_size, gains, progress, lambda run: out_dir / EVAL_CACHE /
+        _eval_key(run, fingerprint, key, [code_digest(f"ipclab.{m}") for m in BASELINE_CODE]))
+    repro = Reproduction(runs, results, Path(data), split_name, out_dir, settings, baselines=baselines,
+                         baseline_note=note)
     if write_reference:
         agreement.write_reference(repro)
     repro.agreement = agreement.agreement_for(checkpoints, results, {r.name: r.sha256 for r in runs},

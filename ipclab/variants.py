@@ -100,6 +100,11 @@ class Reproduction:
     agreement : object
         The [Agreement][ipclab.agreement.Agreement] of these results with the full test split's reference
         numbers, when the checkpoint folder holds a reference for this data; else None.
+    baselines : dict
+        Baseline folder (``transfuser``, ``latefusion``) -> its
+        [BaselineEvaluation][ipclab.baselines.evaluate.BaselineEvaluation] (Table 3's TransFuser rows).
+    baseline_note : str or None
+        The one line saying why baselines present in the checkpoints folder were not scored (no camera).
     """
 
     runs: list[VariantRun]
@@ -111,6 +116,8 @@ class Reproduction:
     files: list[Path] = field(default_factory=list)
     online: object = None
     agreement: object = None
+    baselines: dict = field(default_factory=dict)
+    baseline_note: str | None = None
 
 
 def variant_spec(name: str) -> tuple[str, str]:

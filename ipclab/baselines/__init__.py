@@ -12,7 +12,10 @@ The modules, in the order they depend on each other:
 - [ipclab.baselines.transfuser][] and [ipclab.baselines.latefusion][]: the two networks;
 - [ipclab.baselines.controller][]: the two PIDs that turn their waypoints into steering and throttle;
 - [ipclab.baselines.dataset][] and [ipclab.baselines.train][]: their samples (camera frame, histogram, 4
-  waypoints) and their training (``ipclab train --model transfuser|latefusion``).
+  waypoints) and their training (``ipclab train --model transfuser|latefusion``);
+- [ipclab.baselines.evaluate][]: their offline test (``ipclab evaluate``, Table 3's TransFuser rows of
+  ``ipclab reproduce``);
+- [ipclab.baselines.agent][]: a trained one driving in closed loop (``ipclab online --checkpoint``).
 
 Inputs, for both: the front camera frame resized to (B, 3, 128, 256), BGR, 0-255; the authors' 2-bin LiDAR
 histogram (B, 2, 128, 256) ([HistogramConfig.authors][ipclab.projection.HistogramConfig.authors]); the wheel
@@ -36,6 +39,7 @@ random weights. The counts do not change; what does is that the camera branch mu
 the driving data alone, which on a small data set favours the LiDAR branch.
 """
 
+from ipclab.baselines.agent import BaselineAgent
 from ipclab.baselines.config import (
     NORMALIZATIONS,
     BaselineConfig,
@@ -44,6 +48,11 @@ from ipclab.baselines.config import (
 )
 from ipclab.baselines.controller import BaselineControl, BaselineController
 from ipclab.baselines.dataset import BaselineDataset
+from ipclab.baselines.evaluate import (
+    BaselineEvaluation,
+    evaluate_baseline,
+    evaluate_baseline_checkpoint,
+)
 from ipclab.baselines.gpt import FusionGPT
 from ipclab.baselines.latefusion import LateFusion
 from ipclab.baselines.parts import WaypointDecoder, normalize_image
@@ -52,11 +61,13 @@ from ipclab.baselines.train import BaselineTrainConfig, load_baseline_checkpoint
 from ipclab.baselines.transfuser import TransFuser
 
 __all__ = [
+    "BaselineAgent",
     "NORMALIZATIONS",
     "BaselineConfig",
     "BaselineControl",
     "BaselineController",
     "BaselineDataset",
+    "BaselineEvaluation",
     "BaselineTrainConfig",
     "FusionGPT",
     "LateFusion",
@@ -65,6 +76,8 @@ __all__ = [
     "TransFuser",
     "TransFuserConfig",
     "WaypointDecoder",
+    "evaluate_baseline",
+    "evaluate_baseline_checkpoint",
     "load_baseline_checkpoint",
     "normalize_image",
     "resnet18",

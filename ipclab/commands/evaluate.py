@@ -14,7 +14,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description="Replay the test recordings in record order at batch 1 through the checkpoint's network "
         "and Algorithm 1's MLP/PID blending; print a table shaped like the paper's Table 3 and "
         "write it as <checkpoint stem>_eval.csv and .md beside the checkpoint. --segmenter draws the views "
-        "from a PolarNet's labels instead of the recorded ones, as the paper's system does.",
+        "from a PolarNet's labels instead of the recorded ones, as the paper's system does. A TransFuser or "
+        "late-fusion checkpoint (ipclab train --model) is scored by its PID controllers alone, on 4 "
+        "waypoints (ipclab.baselines.evaluate; --gains paper means the authors' reference gains).",
     )
     p.add_argument("--checkpoint", type=Path, required=True, help="a best.pt or last.pt from ipclab train")
     p.add_argument("--data", type=Path, required=True, help="dataset root in the published layout")
@@ -41,6 +43,8 @@ def run(args: argparse.Namespace) -> int:
     A ``best.pt`` beside its run's ``last.pt`` is first brought in line with it
     ([`sync_run`][ipclab.checkpoint.sync_run]: a training run killed between its two writes).
     """
+    from ipclab.baselines.evaluate import evaluate_baseline_checkpoint, is_baseline_checkpoint
+    from ipclab.baselines.train import sync_run as sync_baseline_run
     from ipclab.cli import check_at_least, check_gains
     from ipclab.labels import resolve_labels
     from ipclab.metrics import evaluate_checkpoint  # torch and the model load only when the command runs
@@ -54,12 +58,20 @@ def run(args: argparse.Namespace) -> int:
     if not args.checkpoint.is_file():
         raise FileNotFoundError(f"checkpoint not found: {args.checkpoint}")
     labels = resolve_labels(args.segmenter, args.device)  # a missing or foreign file: one line, exit 2
+    baseline = is_baseline_checkpoint(args.checkpoint)  # ipclab train --model transfuser|latefusion
+    if baseline and not labels.oracle:
+        raise ValueError("--segmenter applies to DeepIPCv2 checkpoints: the baselines read the raw scans")
     if args.checkpoint.name == BEST and (args.checkpoint.parent / LAST).is_file():
-        for note in sync_run(args.checkpoint.parent):
+        for note in (sync_baseline_run if baseline else sync_run)(args.checkpoint.parent):
             print(f"note: {note}", file=sys.stderr)
-    result = evaluate_checkpoint(args.checkpoint, args.data, split=args.split, device=args.device,
-                                 batch_size=args.batch_size, gains=args.gains, cache_dir=args.cache_dir,
-                                 progress=not args.quiet, segmenter=labels)
+    if baseline:
+        result = evaluate_baseline_checkpoint(args.checkpoint, args.data, split=args.split,
+                                              device=args.device, batch_size=args.batch_size,
+                                              gains=args.gains, progress=not args.quiet)
+    else:
+        result = evaluate_checkpoint(args.checkpoint, args.data, split=args.split, device=args.device,
+                                     batch_size=args.batch_size, gains=args.gains, cache_dir=args.cache_dir,
+                                     progress=not args.quiet, segmenter=labels)
     suffix = "" if labels.oracle else f"_{labels.checkpoint.stem}"
     csv_path, md_path = result.save(args.checkpoint.parent, f"{args.checkpoint.stem}_eval{suffix}")
     print(result.to_markdown(), end="")

@@ -4,6 +4,7 @@
 ipclab online --checkpoint checkpoints/seg_both/best.pt          # 6 routes x 3 conditions x 3 runs
 ipclab online --checkpoint checkpoints/seg_both/best.pt --quick  # one drive per condition
 ipclab online --checkpoint checkpoints/seg_both/best.pt --segmenter checkpoints/polarnet_lite.pt
+ipclab online --checkpoint runs/transfuser/best.pt --quick       # a camera-LiDAR baseline (the camera on)
 ipclab online --driver expert --out reports/online/expert        # the sanity check
 ipclab online --driver route-follower                            # GNSS route points only, no LiDAR
 ```
@@ -38,13 +39,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "interrupted run.",
     )
     who = p.add_mutually_exclusive_group(required=True)
-    who.add_argument("--checkpoint", type=Path, help="a best.pt from ipclab train")
+    who.add_argument("--checkpoint", type=Path, help="a best.pt from ipclab train (DeepIPCv2, or a "
+                     "TransFuser / late-fusion baseline trained with --model)")
     who.add_argument("--driver", choices=[k for k in DRIVER_KINDS if k != "checkpoint"],
                      help="a driver without a checkpoint: the expert, or the GNSS route follower")
-    p.add_argument("--mode", default="blend", choices=MODES,
-                   help="a checkpoint's controller: Algorithm 1's blend, or the MLP or the PIDs alone")
-    p.add_argument("--gains", default="paper", choices=(*GAIN_PRESETS, *ZN_RULES),
-                   help="PID gains: a preset or a Ziegler-Nichols rule tuned on the WHILL (default paper)")
+    p.add_argument("--mode", choices=MODES,
+                   help="a DeepIPCv2 checkpoint's controller: Algorithm 1's blend (default), or the MLP or "
+                   "the PIDs alone")
+    p.add_argument("--gains", choices=(*GAIN_PRESETS, *ZN_RULES),
+                   help="PID gains: a preset or a Ziegler-Nichols rule tuned on the WHILL (default paper; "
+                   "reference, its authors', for a baseline checkpoint)")
     p.add_argument("--routes", nargs="+", metavar="ROUTE",
                    help=f"route indices 0..{ROUTES - 1} or names route00.. (default all {ROUTES})")
     p.add_argument("--conditions", nargs="+", choices=CONDITIONS, help="default noon evening night")
@@ -61,8 +65,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--lateral-limit", type=float, default=rule.lateral_limit,
                    help=f"safety driver's largest offset from the lane centre [m] "
                    f"(default {rule.lateral_limit})")
-    p.add_argument("--segmenter", default="oracle", metavar="CKPT",
-                   help="a checkpoint driver's per-point classes: oracle (the simulator's exact ones, "
+    p.add_argument("--segmenter", metavar="CKPT",
+                   help="a DeepIPCv2 checkpoint's per-point classes: oracle (the simulator's exact ones, "
                    "default) or a PolarNet checkpoint that labels every scan in closed loop, as in the paper")
     p.add_argument("--no-figures", action="store_true", help="no route figures and no animation")
     p.add_argument("--overwrite", action="store_true", help="replace an online test with other settings")
@@ -90,6 +94,7 @@ def parse_routes(values: list[str] | None) -> tuple[int, ...]:
 
 def run(args: argparse.Namespace) -> int:
     """Validate every argument, then run (or resume) the online test and print its Table 5 analogue."""
+    from ipclab.baselines.agent import AUTHORS_GAINS, checkpoint_model
     from ipclab.labels import ORACLE, resolve_labels
     from ipclab.online.campaign import DriverSpec, load_driver, plan_drives, run_online
     from ipclab.online.routes import CONDITIONS, RUNS
@@ -110,14 +115,21 @@ def run(args: argparse.Namespace) -> int:
     if args.checkpoint is not None:
         if not args.checkpoint.is_file():
             raise UserError(f"checkpoint not found: {args.checkpoint}")
-        resolve_labels(args.segmenter)  # a missing or foreign segmenter: one line, before the network loads
-        spec = DriverSpec("checkpoint", str(args.checkpoint), mode=args.mode, gains=args.gains,
-                          segmenter=args.segmenter)
+        baseline = checkpoint_model(args.checkpoint)
+        if baseline is not None and (args.mode is not None or args.segmenter is not None):
+            given = " and ".join(o for o, v in (("--mode", args.mode), ("--segmenter", args.segmenter)) if v)
+            raise UserError(f"{given}: for a DeepIPCv2 checkpoint only; {args.checkpoint} is a {baseline} "
+                            "baseline, driven by its authors' PIDs alone and reading no per-point classes")
+        segmenter = args.segmenter or ORACLE
+        resolve_labels(segmenter)  # a missing or foreign segmenter: one line, before the network loads
+        gains = args.gains or (AUTHORS_GAINS if baseline else "paper")
+        spec = DriverSpec("checkpoint", str(args.checkpoint), mode=args.mode or "blend", gains=gains,
+                          segmenter=segmenter)
         load_driver(spec, args.device)  # a foreign or broken file fails here, before anything is written
     else:
-        if args.segmenter != ORACLE:
+        if args.segmenter not in (None, ORACLE):
             raise UserError(f"--segmenter applies to a --checkpoint driver; the {args.driver} sees no scan")
-        spec = DriverSpec(args.driver, gains=args.gains)
+        spec = DriverSpec(args.driver, gains=args.gains or "paper")
     out = args.out or DEFAULT_OUT / spec.label.replace(" ", "_").replace("(", "").replace(")", "")
     if out.exists() and not out.is_dir():
         raise UserError(f"--out {out} is a file, expected a folder")

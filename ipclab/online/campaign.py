@@ -6,8 +6,8 @@
 into its output folder:
 
 ```text
-online.yml          what was asked for: driver (checkpoint hash), labels (oracle, or the PolarNet
-                    checkpoint and its hash), seed, sensor settings, safety rule
+online.yml          what was asked for: driver (checkpoint hash; network of a baseline), labels (oracle,
+                    or the PolarNet checkpoint and its hash), seed, sensor settings, safety rule
 drives/<route>_<condition><run>.json / .npz     each finished drive's numbers and frame log
 summary.json        every drive and the per-condition table, byte-identical for the same settings
 table5.md, .csv     the Table 5 analogue beside the paper's numbers
@@ -37,7 +37,7 @@ import ipclab
 from ipclab._atomic import atomic_write
 from ipclab._hash import sha256_file, source_fingerprint
 from ipclab.online.drive import DriveLog, DriveResult, drive_route
-from ipclab.online.drivers import ExpertDriver, ModelDriver
+from ipclab.online.drivers import BaselineDriver, ExpertDriver, ModelDriver
 from ipclab.online.routes import CONDITIONS, ROUTE_LENGTH, ROUTES, RUNS, drive_seed, online_routes
 from ipclab.online.safety import SafetyRule
 from ipclab.online.spec import (  # noqa: F401  (re-exported: ipclab.online.campaign was their first home)
@@ -59,7 +59,13 @@ ONLINE_CODE = ("online.safety", "online.drive", "online.drivers", "online.routes
                "vehicle", "whill", "imu", "ekf", "ekf_config", "ekf_residual", "heading_math",
                "heading_field", "heading_baselines", "io", "sim.presets", "labels", "polarnet",
                "polarnet.segment", "polarnet.checkpoint", "polarnet.keymap", "polarnet.network",
-               "polarnet.presets", "polarnet.voxel")
+               "polarnet.presets", "polarnet.voxel",
+               # a camera-LiDAR baseline's drive: its network, controller, inputs, loader and the camera
+               "baselines", "baselines.agent", "baselines.config", "baselines.controller",
+               "baselines.dataset", "baselines.gpt", "baselines.latefusion", "baselines.parts",
+               "baselines.resnet", "baselines.train", "baselines.transfuser", "sim.camera",
+               "sim.camera_light", "checkpoint", "dataset", "samples", "synthetic", "mgn", "distributed",
+               "train", "train_config", "train_rng", "_config", "baselines.evaluate", "metrics")
 
 
 @dataclass
@@ -159,7 +165,8 @@ def run_online(spec: DriverSpec, out: str | Path, seed: int = 0,
     figures : bool
         Draw each route's drives over the map (``figures/<route>.png``, with the expert's drive beside).
     animation : bool
-        Animate the first drive of a checkpoint driver (``animation_<route>_<condition><run>.gif``).
+        Animate the first drive of a DeepIPCv2 checkpoint driver (``animation_<route>_<condition><run>.gif``;
+        a camera-LiDAR baseline's BEV is a point histogram, not classes: no animation).
     progress : bool
 
     Returns
@@ -178,6 +185,8 @@ def run_online(spec: DriverSpec, out: str | Path, seed: int = 0,
     driver_info = asdict(spec)
     if spec.kind == "checkpoint":
         driver_info["sha256"] = sha256_file(spec.checkpoint)
+    if isinstance(driver, BaselineDriver):
+        driver_info["network"] = driver.agent.network  # "transfuser" or "latefusion": a camera-LiDAR baseline
     labels = driver.agent.labels if isinstance(driver, ModelDriver) else None
     if labels is not None and not labels.oracle:
         notes.append(f"per-point classes predicted by {labels.describe()}, not the simulator's exact ones")
@@ -219,7 +228,7 @@ def run_online(spec: DriverSpec, out: str | Path, seed: int = 0,
     write_summary(report)
     if figures:
         report.files += write_figures(report, test_routes, env, progress)
-    if animation and spec.kind == "checkpoint" and drives:
+    if animation and isinstance(driver, ModelDriver) and drives:  # a DeepIPCv2's BEV classes, animated
         report.files.append(write_animation(report, spec, test_routes, env, drives[0], rule, device))
     if frames:
         with atomic_write(out / TIMING, "w") as f:
@@ -313,7 +322,7 @@ def write_summary(report: OnlineReport) -> None:
 
 
 def _label(driver: dict) -> str:
-    return DriverSpec(**{k: v for k, v in driver.items() if k != "sha256"}).label
+    return DriverSpec(**{k: v for k, v in driver.items() if k in DriverSpec.__dataclass_fields__}).label
 
 
 def load_report(out: str | Path) -> OnlineReport:

@@ -2,7 +2,8 @@
 
 The loop of the paper's online test (Section IV, Table 5), frame by frame at 4 Hz:
 
-1. the driver sees the frame (scan, GNSS, EKF heading, wheel speeds) and proposes a command;
+1. the driver sees the frame (scan, GNSS, EKF heading, wheel speeds; the front camera's image too for a
+   driver with ``uses_camera``, which alone makes the environment render it) and proposes a command;
 2. the safety expert ([`ipclab.sim.expert.Expert`][ipclab.sim.expert.Expert] on the route's lane-centre path)
    decides what it would do, and the [`SafetyDriver`][ipclab.online.safety.SafetyDriver] decides who drives
    the frame;
@@ -208,7 +209,8 @@ def drive_route(env: CampusEnv, route, driver, condition: str = "noon0",
     """
     seq = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(int(seed))
     env_seed, driver_seed, safety_seed = seq.spawn(3)
-    obs = env.reset(route, condition, seed=env_seed, situations=situations)
+    obs = env.reset(route, condition, seed=env_seed, situations=situations,
+                    camera=bool(getattr(driver, "uses_camera", False)))
     lat, lon = route.gnss()
     driver.reset(lat, lon, env, driver_seed)
     safety_expert = Expert(route.xy, params=env.params, seed=safety_seed)

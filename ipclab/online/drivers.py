@@ -1,4 +1,4 @@
-"""Who drives in the online test: one small protocol, three drivers.
+"""Who drives in the online test: one small protocol, four drivers.
 
 A driver is told the route as GNSS points (the paper's route points, 12 m apart) and then sees one
 [`ipclab.sim.env.Observation`][ipclab.sim.env.Observation] a frame; it answers with a
@@ -10,6 +10,9 @@ test: it drives from the true pose, like the person who recorded the data.)
   [`ipclab.policy.DrivingAgent`][ipclab.policy.DrivingAgent], with Algorithm 1's MLP/PID blend or one half of
   it alone (``mode``); an agent with a segmenter ([ipclab.labels][]) projects PolarNet's labels of each scan
   instead of the simulator's exact ones.
+- [`BaselineDriver`][ipclab.online.drivers.BaselineDriver]: a trained camera-LiDAR baseline (TransFuser or
+  late fusion) through [`ipclab.baselines.agent.BaselineAgent`][ipclab.baselines.agent.BaselineAgent]: the
+  front camera's image, the scan's histogram, GNSS, heading and wheel speeds in, the authors' PIDs out.
 - [`ExpertDriver`][ipclab.online.drivers.ExpertDriver]: the recorder's expert
   ([`ipclab.sim.expert.Expert`][ipclab.sim.expert.Expert]): the sanity check, it should need no intervention
   at all.
@@ -17,7 +20,8 @@ test: it drives from the true pose, like the person who recorded the data.)
   at the next route point from GNSS and heading alone, to show what perception adds.
 
 Any object with ``name``, ``reset(lat, lon, env, seed)`` and ``act(obs)`` drives
-([`Driver`][ipclab.online.drivers.Driver]); the camera baselines join the same way.
+([`Driver`][ipclab.online.drivers.Driver]); one whose ``uses_camera`` is True also gets the front camera's
+frame in ``obs.image``, which the drive renders for it alone.
 """
 
 from __future__ import annotations
@@ -44,14 +48,16 @@ class DriverAction:
     ----------
     steering, throttle : float
         [-1, 1] positive left, [0, 1].
-    waypoints : ndarray, shape (3, 2), or None
-        Waypoints it aims along, ego frame (x right, y forward) [m].
+    waypoints : ndarray, shape (3, 2) (a baseline's (4, 2)), or None
+        Waypoints it aims along, 1, 2, 3 (4) s ahead, ego frame (x right, y forward) [m]; the drive log
+        keeps the first three.
     command : int
         Algorithm 1's command (0 straight, 1 left, 2 right), -1 when it has none.
     branch : str
         Which controller produced the command (Algorithm 1's case for a model).
     bev : ndarray, shape (C, 128, 256), or None
-        The BEV input of a model, kept only when the driver is asked to (animations).
+        The BEV input of a model (a baseline's: its LiDAR histogram), kept only when the driver is asked to
+        (animations).
     """
 
     steering: float
@@ -96,6 +102,43 @@ class ModelDriver:
 
     def act(self, obs) -> DriverAction:
         out = self.agent.step(obs.points, obs.classes, obs.latitude, obs.longitude, obs.heading,
+                              obs.wheel_speeds)
+        return DriverAction(out.steering, out.throttle, out.waypoints, out.command, out.branch,
+                            out.bev if self.keep_bev else None)
+
+
+class BaselineDriver:
+    """A camera-LiDAR baseline agent behind the [`Driver`][ipclab.online.drivers.Driver] protocol.
+
+    ``uses_camera`` is True, so [drive_route][ipclab.online.drive.drive_route] resets the environment with
+    the camera on and every observation carries the frame's image.
+
+    Parameters
+    ----------
+    agent : BaselineAgent
+    name : str
+        How reports call it (the checkpoint's folder, e.g. ``transfuser``).
+    keep_bev : bool
+        Keep each frame's LiDAR histogram in ``DriverAction.bev``.
+    """
+
+    uses_camera = True
+
+    def __init__(self, agent, name: str = "transfuser", keep_bev: bool = False) -> None:
+        from ipclab.baselines.agent import BaselineAgent  # deferred: DeepIPCv2 drives need no baseline
+
+        if not isinstance(agent, BaselineAgent):
+            raise TypeError(f"agent must be a BaselineAgent, got {type(agent).__name__}")
+        self.agent, self.name, self.keep_bev = agent, name, keep_bev
+
+    def reset(self, lat, lon, env, seed=None) -> None:
+        self.agent.set_route(lat, lon)
+
+    def act(self, obs) -> DriverAction:
+        if obs.image is None:
+            raise ValueError("the observation has no camera image: reset the environment with camera=True "
+                             "(drive_route does so for a driver with uses_camera)")
+        out = self.agent.step(obs.image, obs.points, obs.latitude, obs.longitude, obs.heading,
                               obs.wheel_speeds)
         return DriverAction(out.steering, out.throttle, out.waypoints, out.command, out.branch,
                             out.bev if self.keep_bev else None)

@@ -1,9 +1,11 @@
 """Which driver the online test drives, built from words a manifest can hold, and the LiDAR it drives with.
 
 [`DriverSpec`][ipclab.online.spec.DriverSpec] names a driver (a checkpoint with its controller and gains, the
-expert, or the GNSS route follower); [`load_driver`][ipclab.online.spec.load_driver] builds it
-([`ipclab.online.drivers`][ipclab.online.drivers]) and [`sensor_setup`][ipclab.online.spec.sensor_setup]
-chooses the LiDAR a checkpoint was trained with. [`ipclab.online.campaign`][ipclab.online.campaign] runs them.
+expert, or the GNSS route follower; a TransFuser or late-fusion checkpoint is recognised by its ``model`` key
+and drives as a [`BaselineDriver`][ipclab.online.drivers.BaselineDriver]);
+[`load_driver`][ipclab.online.spec.load_driver] builds it ([`ipclab.online.drivers`][ipclab.online.drivers])
+and [`sensor_setup`][ipclab.online.spec.sensor_setup] chooses the LiDAR a checkpoint was trained with.
+[`ipclab.online.campaign`][ipclab.online.campaign] runs them.
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from ipclab.labels import ORACLE
-from ipclab.online.drivers import ExpertDriver, ModelDriver, RouteFollower
+from ipclab.online.drivers import BaselineDriver, ExpertDriver, ModelDriver, RouteFollower
 from ipclab.sim.lidar import LidarConfig
 
 DRIVER_KINDS = ("checkpoint", "expert", "route-follower")
@@ -27,13 +29,15 @@ class DriverSpec:
     Attributes
     ----------
     kind : str
-        ``checkpoint`` (a DeepIPCv2 run's ``best.pt``), ``expert`` or ``route-follower``.
+        ``checkpoint`` (a DeepIPCv2 run's ``best.pt``, or a TransFuser / late-fusion one), ``expert`` or
+        ``route-follower``.
     checkpoint : str
         Path of the checkpoint (``kind="checkpoint"``).
     mode : str
-        ``blend``, ``mlp`` or ``pid`` (``ipclab.blend.MODES``).
+        ``blend``, ``mlp`` or ``pid`` (``ipclab.blend.MODES``); a baseline has only its PIDs: ``blend``.
     gains : str
-        PID gain preset of the policy or the route follower.
+        PID gain preset of the policy, the baseline's controller or the route follower (a baseline's authors
+        drive it with ``"reference"``, the default of ``ipclab online`` for a baseline checkpoint).
     name : str
         How the report calls it (default: the checkpoint's folder name, or the kind).
     segmenter : str
@@ -81,13 +85,31 @@ def load_driver(spec: DriverSpec, device: str = "cpu", keep_bev: bool = False):
         return ExpertDriver(), None
     if spec.kind == "route-follower":
         return RouteFollower(spec.gains), None
+    from ipclab.baselines.agent import checkpoint_model
     from ipclab.checkpoint import load_checkpoint
     from ipclab.policy import DrivingAgent
 
+    if checkpoint_model(spec.checkpoint) is not None:
+        return _baseline_driver(spec, device, keep_bev)
     ckpt = load_checkpoint(spec.checkpoint, device=device)
     agent = DrivingAgent(ckpt.model, ckpt.loss_weights, ckpt.projection, gains=spec.gains, device=device,
                          mode=spec.mode, segmenter=spec.segmenter)
     return ModelDriver(agent, spec.label, keep_bev=keep_bev), ckpt.sensor
+
+
+def _baseline_driver(spec: DriverSpec, device: str, keep_bev: bool):
+    from ipclab.baselines.agent import BaselineAgent
+
+    if spec.mode != "blend" or spec.segmenter != ORACLE:
+        raise ValueError(f"{spec.checkpoint} is a camera-LiDAR baseline: it has no MLP to choose a mode of "
+                         "and reads no per-point classes, so mode and segmenter do not apply")
+    from ipclab.pid import GAIN_PRESETS
+
+    if spec.gains not in GAIN_PRESETS:
+        raise ValueError(f"a camera-LiDAR baseline drives with window PIDs: gains must be one of "
+                         f"{sorted(GAIN_PRESETS)} (its authors': 'reference'), got {spec.gains!r}")
+    agent = BaselineAgent.from_checkpoint(spec.checkpoint, gains=spec.gains, device=device)
+    return BaselineDriver(agent, spec.label, keep_bev=keep_bev), agent.sensor
 
 
 def sensor_setup(sensor: dict | None, azimuth_step_deg: float | None) -> tuple[LidarConfig, list[str]]:

@@ -5,7 +5,9 @@ while the WHILL ([ipclab.vehicle.step][], the only vehicle model), the IMU, the 
 odometry run at ``ipclab.sim.sensors.IMU_RATE``; at the end of the frame the traffic moves, the LiDAR
 scans and the GNSS fixes. The [Observation][ipclab.sim.env.Observation] holds what the vehicle's sensors
 report (the inputs of DeepIPCv2: scan, GNSS, EKF heading, wheel speeds) and what only a simulator knows (true
-pose, labels, collision and off-road flags).
+pose, labels, collision and off-road flags). An episode reset with ``camera=True`` also renders the front
+camera's frame ([ipclab.sim.camera][]) into ``Observation.image``, for the camera-LiDAR baselines; without
+it nothing is rendered and no random stream changes.
 
 The recorder ([ipclab.sim.record][]) drives it with [ipclab.sim.expert.Expert][]; a closed-loop test
 drives it with a trained model ([ipclab.policy.DrivingAgent][]) through the same two calls.
@@ -19,6 +21,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -34,6 +37,9 @@ from ipclab.sim.traffic import Traffic
 from ipclab.sim.world import World
 from ipclab.vehicle import DT, WHILL_C2, VehicleState, WhillC2, wrap_angle
 from ipclab.vehicle import step as vehicle_step
+
+if TYPE_CHECKING:
+    from ipclab.sim.camera import CameraConfig
 
 EGO_LENGTH = 0.985  # [m] WHILL Model C2 overall length (spec sheet)
 EGO_WIDTH = 2 * EGO_HALF_WIDTH  # [m] WHILL Model C2 overall width (0.554 m on the spec sheet)
@@ -79,6 +85,9 @@ class Observation:
         Signed distance of the pose point from the route's lane-centre path [m], positive to the left.
     heading_error : float
         Vehicle heading minus the path's heading there [rad], wrapped to [-pi, pi).
+    image : ndarray, shape (128, 256, 3), uint8, or None
+        The front camera's RGB frame ([Camera.render][ipclab.sim.camera.Camera.render]) of the true pose and
+        the frame's traffic, when the episode was reset with ``camera``; None otherwise.
     """
 
     frame: int
@@ -95,6 +104,7 @@ class Observation:
     progress: float = 0.0
     lateral_offset: float = 0.0
     heading_error: float = 0.0
+    image: np.ndarray | None = None
 
     @property
     def latitude(self) -> float:
@@ -145,11 +155,12 @@ class CampusEnv:
         self.route = None
         self.traffic = None
         self.state: VehicleState | None = None
+        self.camera = None  # the episode's front camera (reset with camera=True), else None
         self.frame = -1
 
     # -- episode -------------------------------------------------------------------------------------------
     def reset(self, route, condition: str = "noon", seed: int | np.random.SeedSequence = 0,
-              situations: Sequence[Situation] = ()) -> Observation:
+              situations: Sequence[Situation] = (), camera: bool | CameraConfig = False) -> Observation:
         """Place the WHILL, standing, at the start of ``route`` and return the first observation.
 
         Parameters
@@ -163,6 +174,10 @@ class CampusEnv:
         situations : sequence of Situation
             Staged encounters along the route ([`ipclab.sim.situations`][ipclab.sim.situations]), added to the
             traffic.
+        camera : bool or CameraConfig
+            Render the front camera (this config, or the default one) into every ``Observation.image`` of the
+            episode. Its noise depends only on (``seed``, frame): the stream is a sibling of ``seed``'s
+            (spawn key + ``CAMERA_STREAM``, as a recording's), so the other streams are unchanged.
 
         Returns
         -------
@@ -192,6 +207,14 @@ class CampusEnv:
         self.lidar = Lidar(self.lidar_config, seed=int(lidar_seq.generate_state(1)[0]))
         self.sensors = SensorSuite(self.world.to_gnss, sensor_seq, self.gnss_mode, params=self.params)
         self.sensors.start(self.state, self._steel())
+        self.camera = None
+        if camera:
+            from ipclab.sim.camera import CAMERA_STREAM, Camera, CameraConfig  # deferred: camera drivers only
+
+            if not (camera is True or isinstance(camera, CameraConfig)):
+                raise TypeError(f"camera must be a bool or a CameraConfig, got {type(camera).__name__}")
+            sibling = np.random.SeedSequence(seq.entropy, spawn_key=(*seq.spawn_key, CAMERA_STREAM))
+            self.camera = Camera(None if camera is True else camera, seed=int(sibling.generate_state(1)[0]))
         self.frame = 0
         self.time = 0.0
         return self._observe(collision=self._collides(self.state))
@@ -334,9 +357,12 @@ class CampusEnv:
         progress = self._progress()
         done = self._s[-1] - progress <= FINISH_DISTANCE
         lateral, heading_error = self._offset(s, self._k)
+        image = None if self.camera is None else self.camera.render(
+            self.world, (s.x, s.y, s.heading), self.traffic, self.condition, self.frame)
         return Observation(self.frame, self.time, points, labels, classes, instances, readings, s,
                            collision=bool(collision), off_road=self.off_road(), done=bool(done),
-                           progress=progress, lateral_offset=lateral, heading_error=heading_error)
+                           progress=progress, lateral_offset=lateral, heading_error=heading_error,
+                           image=image)
 
 
 def drive_expert(env: CampusEnv, route, condition: str = "noon", seed: int | np.random.SeedSequence = 0,
