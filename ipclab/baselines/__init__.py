@@ -39,48 +39,33 @@ random weights. The counts do not change; what does is that the camera branch mu
 the driving data alone, which on a small data set favours the LiDAR branch.
 """
 
-from ipclab.baselines.agent import BaselineAgent
-from ipclab.baselines.config import (
-    NORMALIZATIONS,
-    BaselineConfig,
-    LateFusionConfig,
-    TransFuserConfig,
-)
-from ipclab.baselines.controller import BaselineControl, BaselineController
-from ipclab.baselines.dataset import BaselineDataset
-from ipclab.baselines.evaluate import (
-    BaselineEvaluation,
-    evaluate_baseline,
-    evaluate_baseline_checkpoint,
-)
-from ipclab.baselines.gpt import FusionGPT
-from ipclab.baselines.latefusion import LateFusion
-from ipclab.baselines.parts import WaypointDecoder, normalize_image
-from ipclab.baselines.resnet import ResNet, resnet18, resnet34
-from ipclab.baselines.train import BaselineTrainConfig, load_baseline_checkpoint, train_baseline
-from ipclab.baselines.transfuser import TransFuser
+from importlib import import_module
 
-__all__ = [
-    "BaselineAgent",
-    "NORMALIZATIONS",
-    "BaselineConfig",
-    "BaselineControl",
-    "BaselineController",
-    "BaselineDataset",
-    "BaselineEvaluation",
-    "BaselineTrainConfig",
-    "FusionGPT",
-    "LateFusion",
-    "LateFusionConfig",
-    "ResNet",
-    "TransFuser",
-    "TransFuserConfig",
-    "WaypointDecoder",
-    "evaluate_baseline",
-    "evaluate_baseline_checkpoint",
-    "load_baseline_checkpoint",
-    "normalize_image",
-    "resnet18",
-    "resnet34",
-    "train_baseline",
-]
+# Public name -> the submodule it lives in. The submodules load on first use (PEP 562), so a drive that only
+# needs the network and its controller does not import the trainer, the evaluation or the metrics.
+_HOMES = {
+    "BaselineAgent": "agent",
+    "NORMALIZATIONS": "config", "BaselineConfig": "config", "LateFusionConfig": "config",
+    "TransFuserConfig": "config",
+    "BaselineControl": "controller", "BaselineController": "controller",
+    "BaselineDataset": "dataset",
+    "BaselineEvaluation": "evaluate", "evaluate_baseline": "evaluate",
+    "evaluate_baseline_checkpoint": "evaluate",
+    "FusionGPT": "gpt",
+    "LateFusion": "latefusion",
+    "WaypointDecoder": "parts", "normalize_image": "parts",
+    "ResNet": "resnet", "resnet18": "resnet", "resnet34": "resnet",
+    "BaselineTrainConfig": "train", "load_baseline_checkpoint": "train", "train_baseline": "train",
+    "TransFuser": "transfuser",
+}
+__all__ = sorted(_HOMES)
+
+
+def __getattr__(name: str):
+    if name in _HOMES:
+        return getattr(import_module(f"ipclab.baselines.{_HOMES[name]}"), name)
+    raise AttributeError(f"module 'ipclab.baselines' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_HOMES))
