@@ -64,6 +64,7 @@ nav:
       - Offline metrics: notebooks/08_offline_metrics.ipynb
       - The online test: notebooks/09_online_test.ipynb
       - PolarNet, the segmenter: notebooks/10_polarnet.ipynb
+      - The camera and TransFuser: notebooks/11_camera_and_transfuser.ipynb
   - API reference:
       - Perception:
           - ipclab.io: api/io.md
