@@ -7,7 +7,7 @@ exactly as [BaselineDataset][ipclab.baselines.dataset.BaselineDataset] builds a 
 
 - the camera frame (the simulator's uint8 RGB, [Camera.render][ipclab.sim.camera.Camera.render]) in BGR
   order, resized by nearest neighbour to 256 x 128 if it is another size, as float 0-255
-  ([image_input][ipclab.baselines.agent.image_input]);
+  ([image_input][ipclab.baselines.dataset.image_input]);
 - the authors' 2-bin LiDAR histogram of the scan ([histogram_bev][ipclab.projection.histogram_bev] with
   [HistogramConfig.authors][ipclab.projection.HistogramConfig.authors]);
 - the velocity |w_l|, |w_r| [rad/s];
@@ -40,7 +40,7 @@ import torch
 from torch import nn
 
 from ipclab.baselines.controller import BaselineControl, BaselineController
-from ipclab.baselines.dataset import IMAGE_SIZE, resize_nearest
+from ipclab.baselines.dataset import image_input  # noqa: F401  (re-exported: its first home)
 from ipclab.baselines.latefusion import LateFusion
 from ipclab.baselines.transfuser import TransFuser
 from ipclab.blend import BRANCH_PID, BRANCH_STOP
@@ -69,32 +69,6 @@ def checkpoint_model(path: str | Path) -> str | None:
                                                                                           str):
         return state["model"]
     return None
-
-
-def image_input(image: np.ndarray, size: tuple[int, int] = IMAGE_SIZE) -> np.ndarray:
-    """A camera frame as the baselines read it: BGR, (3, H, W) float32, 0-255.
-
-    The same array [BaselineDataset.image][ipclab.baselines.dataset.BaselineDataset.image] reads from the
-    frame's PNG (which holds the RGB frame losslessly): channels reversed to OpenCV's BGR, resized by
-    [resize_nearest][ipclab.baselines.dataset.resize_nearest] if it is not (H, W) already, channels first.
-
-    Parameters
-    ----------
-    image : ndarray, shape (H_in, W_in, 3), uint8
-        RGB frame ([Camera.render][ipclab.sim.camera.Camera.render]).
-    size : (int, int)
-        (H, W) of the network's input; (128, 256).
-
-    Returns
-    -------
-    ndarray, shape (3, H, W), float32
-    """
-    image = np.asarray(image)
-    if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
-        raise ValueError(f"image must be a uint8 RGB frame of shape (H, W, 3), got {image.dtype} "
-                         f"{image.shape}")
-    bgr = resize_nearest(image[..., ::-1], size)
-    return np.ascontiguousarray(bgr.transpose(2, 0, 1), dtype=np.float32)
 
 
 @dataclass(frozen=True)
@@ -219,7 +193,7 @@ class BaselineAgent:
         Returns
         -------
         image : ndarray, shape (3, 128, 256), float32
-            BGR 0-255 ([image_input][ipclab.baselines.agent.image_input]).
+            BGR 0-255 ([image_input][ipclab.baselines.dataset.image_input]).
         lidar : ndarray, shape (2, 128, 256), float32
             The histogram of ``points`` (ego frame [m]).
         velocity : ndarray, shape (2,)

@@ -71,6 +71,34 @@ def resize_nearest(image: np.ndarray, size: tuple[int, int] = IMAGE_SIZE) -> np.
     return image[rows[:, None], cols[None, :]]
 
 
+def image_input(image: np.ndarray, size: tuple[int, int] = IMAGE_SIZE) -> np.ndarray:
+    """A camera frame as the baselines read it: BGR, (3, H, W) float32, 0-255.
+
+    What [BaselineDataset.image][ipclab.baselines.dataset.BaselineDataset.image] makes of the frame's PNG
+    (which holds the RGB frame losslessly) and [BaselineAgent][ipclab.baselines.agent.BaselineAgent] of the
+    rendered frame: channels reversed to OpenCV's BGR, resized by
+    [resize_nearest][ipclab.baselines.dataset.resize_nearest] if it is not (H, W) already, channels first.
+
+    Parameters
+    ----------
+    image : ndarray, shape (H_in, W_in, 3), uint8
+        RGB frame ([Camera.render][ipclab.sim.camera.Camera.render]).
+    size : (int, int)
+        (H, W) of the network's input; (128, 256).
+
+    Returns
+    -------
+    ndarray, shape (3, H, W), float32
+    """
+    image = np.asarray(image)
+    if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
+        raise ValueError(f"image must be a uint8 RGB frame of shape (H, W, 3), got {image.dtype} "
+                         f"{image.shape}")
+    bgr = resize_nearest(image[..., ::-1], size)
+    return np.ascontiguousarray(bgr.transpose(2, 0, 1), dtype=np.float32)
+
+
+
 class BaselineDataset(Dataset):
     """PyTorch dataset of TransFuser / late-fusion samples over one split of the published layout.
 
@@ -149,8 +177,7 @@ class BaselineDataset(Dataset):
     def image(self, index: int) -> np.ndarray:
         """Sample ``index``'s camera frame, (3, 128, 256) float32, BGR 0-255."""
         sample = self.samples[index]
-        bgr = resize_nearest(read_png(sample.recording.rgb_path(sample.frame), bgr=True))
-        return np.ascontiguousarray(bgr.transpose(2, 0, 1), dtype=np.float32)
+        return image_input(read_png(sample.recording.rgb_path(sample.frame)))
 
     def lidar(self, index: int) -> np.ndarray:
         """Sample ``index``'s 2-bin LiDAR histogram, (2, 128, 256) float32 in [0, 1]."""
