@@ -6,8 +6,7 @@ point, a longitudinal one on the speed error. The reference code uses a *window*
 the last n errors (starting as zeros), its "integral" is their mean and its "derivative" the last difference,
 with no dt. [WindowPID][ipclab.pid.WindowPID] is that form; [StandardPID][ipclab.pid.StandardPID] is the
 textbook one in SI units (dt, integral anti-windup, filtered derivative).
-[window_to_standard][ipclab.pid.window_to_standard] / [standard_to_window][ipclab.pid.standard_to_window]
-convert gains.
+[window_to_standard][ipclab.pid.window_to_standard] and its inverse convert gains.
 
 How the two forms relate, exactly:
 
@@ -335,8 +334,7 @@ class PIDControl:
 
 
 def control_inputs(waypoints: np.ndarray, wheel_speeds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Checked float copies of a waypoint controller's inputs: waypoints (K, 2), K >= 2, the first two
-    finite [m], and wheel speeds (2,) (w_l, w_r) [rad/s], finite; a ValueError says what came instead."""
+    """Checked float copies of waypoints (K >= 2, 2) [m] and wheel speeds (w_l, w_r) [rad/s]."""
     wp = np.asarray(waypoints, dtype=float)
     if wp.ndim != 2 or wp.shape[0] < 2 or wp.shape[1] != 2:
         raise ValueError(f"waypoints must have shape (K, 2) with K >= 2, got {wp.shape}")
@@ -369,10 +367,8 @@ def waypoints_to_control(
         (w_l, w_r) in rad/s.
     steer_pid, throttle_pid : WindowPID or StandardPID
         The lateral and longitudinal controllers (see [make_controllers][ipclab.pid.make_controllers]).
-    wheel_radius : float
-        r [m].
-    speed_factor : float
-        Factor of the desired speed [1/s].
+    wheel_radius, speed_factor : float
+        r [m] and the factor of the desired speed [1/s].
 
     Returns
     -------
