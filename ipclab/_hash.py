@@ -16,7 +16,7 @@ def sha256_file(path: str | Path) -> str:
     return h.hexdigest()
 
 
-def _code_only(source: str) -> str:
+def code_only(source: str) -> str:
     """The module's syntax tree with docstrings removed, as text: comments, docstrings and layout drop out."""
     tree = ast.parse(source)
     for node in ast.walk(tree):
@@ -37,5 +37,16 @@ def source_fingerprint(modules: tuple[str, ...]) -> str:
     for name in modules:
         h.update(name.encode())
         source = Path(importlib.import_module(f"ipclab.{name}").__file__).read_text(encoding="utf-8")
-        h.update(_code_only(source).encode())
+        h.update(code_only(source).encode())
     return h.hexdigest()
+
+
+def code_digest(module: str) -> str:
+    """SHA-256 of a module's code without its docstrings and comments (``code_only``).
+
+    Rewording a docstring leaves it alone; any change to what the code does changes it.
+    """
+    import importlib
+
+    source = Path(importlib.import_module(module).__file__).read_text(encoding="utf-8")
+    return hashlib.sha256(code_only(source).encode()).hexdigest()

@@ -24,7 +24,6 @@ from here.
 from __future__ import annotations
 
 import hashlib
-import importlib
 import json
 import os
 import shutil
@@ -34,7 +33,7 @@ import yaml
 from tqdm.auto import tqdm
 
 import ipclab
-from ipclab._hash import _code_only
+from ipclab._hash import code_digest
 from ipclab.baselines.evaluate import camera_note, evaluate_baselines, find_baselines
 from ipclab.dataset import resolve_split
 from ipclab.labels import resolve_labels
@@ -70,7 +69,7 @@ SCRATCH_DATA = Path("data") / "campus"  # --from-scratch defaults, in folders gi
 SCRATCH_CHECKPOINTS = Path("runs") / "reproduce"
 SCRATCH_OUT = Path("reports") / "reproduce_from_scratch"
 EVAL_CACHE = ".cache"  # cached evaluations, inside the report folder
-# Modules whose code keys the evaluation cache (their code, not docstrings or comments: see code_digest).
+# Modules whose code keys the evaluation cache (their code, not docstrings: ipclab._hash.code_digest).
 EVAL_CODE = ("metrics", "policy", "blend", "pid", "model", "model_config", "checkpoint", "dataset", "samples",
              "projection", "projection_grid", "geo", "geodesy", "io", "classes", "layout", "labels",
              "polarnet.segment", "polarnet.checkpoint", "polarnet.keymap", "polarnet.network",
@@ -162,15 +161,6 @@ def data_fingerprint(data_root: str | Path, split: str = "test") -> dict:
 
 
 # ------------------------------------------------------------------------------------------- evaluation
-def code_digest(module: str) -> str:
-    """SHA-256 of a module's code without its docstrings and comments (``ast.dump`` of its syntax tree).
-
-    Rewording a docstring leaves it alone; any change to what the code does changes it.
-    """
-    source = Path(importlib.import_module(module).__file__).read_text(encoding="utf-8")
-    return hashlib.sha256(_code_only(source).encode()).hexdigest()
-
-
 def _eval_key(run: VariantRun, data: dict, settings: dict, code: list[str]) -> str:
     payload = {"checkpoint": run.sha256, "data": data["sha256"], "split": data["split"], **settings,
                "code": code, "ipclab": ipclab.__version__}

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import hashlib
 
-from ipclab._hash import _code_only, sha256_file, source_fingerprint
+from ipclab._hash import code_only, sha256_file, source_fingerprint
 
 CODE = '''"""Module docstring."""
 LIMIT = 2.0  # metres
@@ -18,13 +18,13 @@ def rule(x):
 
 def test_documentation_edits_keep_the_fingerprint():
     edited = CODE.replace("Say what it does.", "Say it better,\n    over two lines.").replace("# metres", "")
-    assert _code_only(edited) == _code_only(CODE)
-    assert _code_only(CODE.replace('    """Say what it does."""\n', "")) == _code_only(CODE)
+    assert code_only(edited) == code_only(CODE)
+    assert code_only(CODE.replace('    """Say what it does."""\n', "")) == code_only(CODE)
 
 
 def test_code_edits_change_the_fingerprint():
-    assert _code_only(CODE.replace("2.0", "2.5")) != _code_only(CODE)
-    assert _code_only(CODE.replace("x > LIMIT", "x >= LIMIT")) != _code_only(CODE)
+    assert code_only(CODE.replace("2.0", "2.5")) != code_only(CODE)
+    assert code_only(CODE.replace("x > LIMIT", "x >= LIMIT")) != code_only(CODE)
     assert source_fingerprint(("geo",)) != source_fingerprint(("pid",))
     assert source_fingerprint(("geo", "pid")) == source_fingerprint(("geo", "pid"))
 
