@@ -111,8 +111,10 @@ def versions(repro) -> dict:
             "evaluation": {**{k: s[k] for k in ("device", "batch_size", "gains", "split", "cache_dir")},
                            "labels": s.get("labels", {"labels": "oracle"})},
             "data": data, "seeds": {"simulation": sim.get("seed"),
-                                    "training": {r.name: r.checkpoint.train_config.seed for r in repro.runs}},
-            "checkpoints": {r.name: r.info() for r in repro.runs}}
+                                    "training": {r.name: r.checkpoint.train_config.seed for r in
+                                                 [*repro.runs, *getattr(repro, "baseline_runs", [])]}},
+            "checkpoints": {r.name: r.info() for r in repro.runs},
+            "baseline_checkpoints": {r.name: r.info() for r in getattr(repro, "baseline_runs", [])}}
 
 
 # ------------------------------------------------------------------------------------------ whole report

@@ -323,7 +323,7 @@ def reproduce(checkpoints: str | Path = DEFAULT_CHECKPOINTS, data: str | Path = 
         baseline_runs, data, split, device, batch_size, gains, progress, lambda run: out_dir / EVAL_CACHE /
         _eval_key(run, fingerprint, key, [code_digest(f"ipclab.{m}") for m in BASELINE_CODE]))
     repro = Reproduction(runs, results, Path(data), split_name, out_dir, settings, baselines=baselines,
-                         baseline_note=note)
+                         baseline_note=note, baseline_runs=baseline_runs)
     if write_reference:
         agreement.write_reference(repro)
     repro.agreement = agreement.agreement_for(checkpoints, results, {r.name: r.sha256 for r in runs},

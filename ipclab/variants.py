@@ -105,6 +105,9 @@ class Reproduction:
         [BaselineEvaluation][ipclab.baselines.evaluate.BaselineEvaluation] (Table 3's TransFuser rows).
     baseline_note : str or None
         The one line saying why baselines present in the checkpoints folder were not scored (no camera).
+    baseline_runs : list
+        The [BaselineRun][ipclab.baselines.evaluate.BaselineRun]s found beside the variants, scored or not
+        (their checkpoints go into ``versions.json``).
     """
 
     runs: list[VariantRun]
@@ -118,6 +121,7 @@ class Reproduction:
     agreement: object = None
     baselines: dict = field(default_factory=dict)
     baseline_note: str | None = None
+    baseline_runs: list = field(default_factory=list)
 
 
 def variant_spec(name: str) -> tuple[str, str]:

@@ -14,6 +14,7 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import io
+import json
 import math
 import shutil
 
@@ -23,6 +24,7 @@ import torch
 import yaml
 
 from ipclab import cli
+from ipclab._hash import sha256_file
 from ipclab.baselines.controller import BaselineController
 from ipclab.baselines.dataset import RGB_FOLDER, BaselineDataset
 from ipclab.baselines.evaluate import (
@@ -213,6 +215,10 @@ def test_reproduce_fills_the_transfuser_row(checkpoints, camera_root, result, tm
     assert "| noon | seg_both | " in text
     assert "TransFuser Transformer" in (tmp_path / "report" / "table3.md").read_text()
     assert len(list((tmp_path / "report" / ".cache").glob("transfuser-*.json"))) == 1  # cached as variants
+    versions = json.loads((tmp_path / "report" / "versions.json").read_text())
+    listed = versions["baseline_checkpoints"]["transfuser"]
+    assert listed["sha256"] == sha256_file(checkpoints / "transfuser" / BEST)
+    assert versions["seeds"]["training"]["transfuser"] == listed["seed"] and listed["epoch"] >= 1
 
     alone = tmp_path / "alone"  # seg_both only: the TransFuser rows stay the paper's alone
     shutil.copytree(checkpoints / "seg_both", alone / "seg_both")

@@ -270,6 +270,14 @@ class BaselineRun:
     sha256: str
     checkpoint: BaselineCheckpoint = field(repr=False)
 
+    def info(self) -> dict:
+        """Plain mapping for ``versions.json``: path, hash, preset, seed, epochs and validation loss."""
+        ck = self.checkpoint
+        return {"path": str(self.path), "sha256": self.sha256, "model": self.name,
+                "preset": ck.train_config.preset, "seed": ck.train_config.seed, "epoch": ck.epoch,
+                "best_val_wp": ck.best_val, "parameters": sum(p.numel() for p in ck.model.parameters()
+                                                               if p.requires_grad)}
+
 
 def find_baselines(checkpoints: str | Path, device: str = "cpu") -> list[BaselineRun]:
     """The baseline runs of a checkpoints folder: ``transfuser/best.pt`` and ``latefusion/best.pt`` where
