@@ -171,6 +171,7 @@ nav:
           - ipclab.baselines.train: api/baselines.train.md
           - ipclab.baselines.evaluate: api/baselines.evaluate.md
           - ipclab.baselines.agent: api/baselines.agent.md
+          - ipclab.baselines.light: api/baselines.light.md
       - The online test:
           - ipclab.online.safety: api/online.safety.md
           - ipclab.online.drivers: api/online.drivers.md

@@ -15,7 +15,8 @@ The modules, in the order they depend on each other:
   waypoints) and their training (``ipclab train --model transfuser|latefusion``);
 - [ipclab.baselines.evaluate][]: their offline test (``ipclab evaluate``, Table 3's TransFuser rows of
   ``ipclab reproduce``);
-- [ipclab.baselines.agent][]: a trained one driving in closed loop (``ipclab online --checkpoint``).
+- [ipclab.baselines.agent][]: a trained one driving in closed loop (``ipclab online --checkpoint``);
+- [ipclab.baselines.light][]: how far the time of day moves a driver's waypoints at the same poses.
 
 Inputs, for both: the front camera frame resized to (B, 3, 128, 256), BGR, 0-255; the authors' 2-bin LiDAR
 histogram (B, 2, 128, 256) ([HistogramConfig.authors][ipclab.projection.HistogramConfig.authors]); the wheel

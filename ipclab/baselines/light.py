@@ -1,0 +1,168 @@
+"""How much the time of day moves a driver's waypoints, at the same poses and the same traffic.
+
+The paper's claim (Tables 3 and 5) is that camera fusion degrades at night while LiDAR segmentation does not.
+[light_shift][ipclab.baselines.light.light_shift] isolates the light from everything else: the expert drives a
+route once at noon; at every ``every``-th frame the simulator stops and the same moment is sensed under each
+condition (the camera rendered by [Camera][ipclab.sim.camera.Camera], the LiDAR scanned again with that
+condition's sun noise). Each network predicts its waypoints from each condition's sensing, with the same route
+points and wheel speeds, and the shift is how far they move from noon's:
+
+    shift(c) = mean over frames and waypoints of || w_i(c) - w_i(noon) ||_2   [m]
+
+Nothing else differs between the conditions, so a shift is the network's sensitivity to the light alone. For a
+TransFuser the camera-to-LiDAR attention share of each fusion stage is kept too (the mean, over the camera's
+32 anchor tokens, of the attention weight the last block of each fusion transformer gives the 32 LiDAR
+tokens; 0.5 for uniform attention).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import torch
+
+from ipclab.baselines.agent import BaselineAgent
+from ipclab.baselines.transfuser import TransFuser
+from ipclab.geo import RouteTracker, route_command
+from ipclab.policy import DrivingAgent
+from ipclab.sim.camera import CONDITIONS, Camera
+
+LIDAR_TOKENS = slice(32, 64)  # a fusion transformer's tokens: 0-31 the camera's anchors, 32-63 the LiDAR's
+
+
+@dataclass
+class LightShift:
+    """What [light_shift][ipclab.baselines.light.light_shift] measured.
+
+    Attributes
+    ----------
+    frames : int
+        Moments sensed (each under every condition).
+    shift : dict
+        Driver name -> condition -> mean waypoint shift from noon's prediction [m] (noon: 0).
+    attention : dict
+        Condition -> camera-to-LiDAR attention share per fusion stage, for a TransFuser (else empty).
+    luminance : dict
+        Condition -> mean luma of the rendered images (0-255, ITU-R BT.601 weights).
+    waypoints : dict
+        Driver name -> condition -> predicted waypoints, shape (frames, n, 2) [m] (ego frame).
+    """
+
+    frames: int
+    shift: dict[str, dict[str, float]]
+    attention: dict[str, list[float]]
+    luminance: dict[str, float]
+    waypoints: dict[str, dict[str, np.ndarray]] = field(repr=False)
+
+    def markdown(self) -> str:
+        """One row per driver: its waypoint shift from noon per condition, in centimetres."""
+        lines = ["| driver | " + " | ".join(f"{c} [cm]" for c in CONDITIONS) + " |",
+                 "|---|" + "---|" * len(CONDITIONS)]
+        for name, by_condition in self.shift.items():
+            cells = " | ".join(f"{100 * by_condition[c]:.1f}" for c in CONDITIONS)
+            lines.append(f"| {name} | {cells} |")
+        return "\n".join(lines)
+
+
+def light_shift(drivers: dict[str, BaselineAgent | DrivingAgent], route, world, traffic_seed: int = 0,
+                frames: int = 80, every: int = 4, camera: Camera | None = None, env=None) -> LightShift:
+    """Waypoint shift from noon of each driver when only the light changes (module docstring).
+
+    Parameters
+    ----------
+    drivers : dict
+        Name -> a [BaselineAgent][ipclab.baselines.agent.BaselineAgent] or a
+        [DrivingAgent][ipclab.policy.DrivingAgent] (its network is called directly: no PID, no route
+        state is changed).
+    route : ipclab.sim.roads.Route
+        A route of ``env``'s world.
+    world : str
+        The [CampusEnv][ipclab.sim.env.CampusEnv] area the route belongs to (``"train_val"`` or ``"test"``);
+        ignored when ``env`` is given.
+    traffic_seed : int
+        Seed of the drive's traffic and sensor noise.
+    frames : int
+        Frames the expert drives (0.25 s each).
+    every : int
+        Sense every ``every``-th frame, from frame ``every`` on.
+    camera : Camera, optional
+        The camera (``Camera(seed=0)`` when None).
+    env : CampusEnv, optional
+        An environment to drive in (a new ``CampusEnv(world, world_seed=0)`` when None).
+
+    Returns
+    -------
+    LightShift
+
+    Raises
+    ------
+    ValueError
+        No driver, or ``frames`` / ``every`` below 1.
+    """
+    from ipclab.online.drivers import ExpertDriver
+    from ipclab.sim.env import CampusEnv
+
+    if not drivers:
+        raise ValueError("drivers must name at least one BaselineAgent or DrivingAgent")
+    if frames < 1 or every < 1:
+        raise ValueError(f"frames and every must be >= 1, got {frames} and {every}")
+    env = env if env is not None else CampusEnv(world, world_seed=0)
+    camera = camera if camera is not None else Camera(seed=0)
+    obs = env.reset(route, "noon", seed=traffic_seed)
+    lat, lon = route.gnss()
+    expert, tracker = ExpertDriver(), RouteTracker(lat, lon)
+    expert.reset(lat, lon, env, seed=traffic_seed)
+    predicted = {name: {c: [] for c in CONDITIONS} for name in drivers}
+    attention = {c: [] for c in CONDITIONS}
+    luma = {c: [] for c in CONDITIONS}
+    for frame in range(1, frames + 1):
+        action = expert.act(obs)
+        obs = env.step(action.steering, action.throttle)
+        rp1, rp2 = tracker.update(obs.latitude, obs.longitude, obs.heading)
+        if frame % every:
+            continue
+        pose = (env.state.x, env.state.y, env.state.heading)
+        for c in CONDITIONS:
+            image = camera.render(env.world, pose, env.traffic, c, obs.frame)
+            scan = env.lidar.scan(env.world, pose, env.traffic, frame=obs.frame, condition=c)
+            luma[c].append(float((image @ np.array([0.299, 0.587, 0.114])).mean()))
+            for name, agent in drivers.items():
+                wp, shares = _predict(agent, image, scan, rp1, rp2, obs.wheel_speeds)
+                predicted[name][c].append(wp)
+                if shares is not None:
+                    attention[c].append(shares)
+    waypoints = {n: {c: np.stack(v) for c, v in by.items()} for n, by in predicted.items()}
+    shift = {n: {c: float(np.linalg.norm(by[c] - by["noon"], axis=-1).mean()) for c in CONDITIONS}
+             for n, by in waypoints.items()}
+    shares = {c: [float(s) for s in np.mean(v, axis=0)] for c, v in attention.items() if v}
+    return LightShift(len(luma["noon"]), shift, shares, {c: float(np.mean(v)) for c, v in luma.items()},
+                      waypoints)
+
+
+def _predict(agent, image, scan, rp1, rp2, wheel_speeds) -> tuple[np.ndarray, list[float] | None]:
+    """One network call: (waypoints (n, 2), camera-to-LiDAR shares per stage or None)."""
+    def tensor(x) -> torch.Tensor | None:
+        return None if x is None else torch.as_tensor(np.asarray(x), dtype=torch.float32,
+                                                      device=agent.device)[None]
+
+    if isinstance(agent, BaselineAgent):
+        camera, lidar, velocity = agent.inputs(image, scan.points[:, :3], wheel_speeds)
+        fusion = isinstance(agent.model, TransFuser)
+        if fusion:
+            agent.model.keep_attention()
+        with torch.inference_mode():
+            out = agent.model(tensor(camera), tensor(lidar), tensor(velocity), tensor(rp1), tensor(rp2))
+        shares = None
+        if fusion:
+            shares = [float(blocks[-1][0].mean(0)[:32, LIDAR_TOKENS].sum(-1).mean())
+                      for blocks in agent.model.attention_maps()]
+            agent.model.keep_attention(False)
+        return out[0].double().cpu().numpy(), shares
+    if isinstance(agent, DrivingAgent):
+        front, bev = agent.project(scan.points[:, :3], scan.classes)
+        with torch.inference_mode():
+            out = agent.model(tensor(front), tensor(bev), tensor(rp1), tensor(rp2), tensor(wheel_speeds),
+                              torch.tensor([route_command(rp1, rp2)], device=agent.device))
+        return out.waypoints[0].double().cpu().numpy(), None
+    raise TypeError(f"a driver must be a BaselineAgent or DrivingAgent, got {type(agent).__name__}")
