@@ -26,6 +26,7 @@ from ipclab.baselines.train import (
     load_baseline_checkpoint,
     read_state,
     train_baseline,
+    weights_only_copy,
 )
 from ipclab.checkpoint import BEST, LAST, LOG, load_checkpoint, read_log
 from ipclab.dataset import index_recording
@@ -145,6 +146,21 @@ def test_two_epoch_transfuser_run_and_resume_equals_straight(camera_root, straig
     assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)  # bit for bit
     with pytest.raises(ValueError, match=r"different \['model'\]"):
         train_baseline(camera_root, resumed, dataclasses.replace(config, model="latefusion"), resume=True)
+
+
+def test_weights_only_copy_is_the_same_network_and_refuses_a_resume(camera_root, straight_run, tmp_path):
+    out, _ = straight_run
+    bundled = weights_only_copy(out / BEST, tmp_path / "bundle" / BEST)
+    full, slim = load_baseline_checkpoint(out / BEST), load_baseline_checkpoint(bundled)
+    a, b = full.model.state_dict(), slim.model.state_dict()
+    assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
+    assert (slim.epoch, slim.best_val, slim.history) == (full.epoch, full.best_val, full.history)
+    assert slim.state["sensor"] == full.state["sensor"] and "optimizer_state" not in slim.state
+    # Adam keeps two moments per weight: the copy drops roughly two thirds of the file
+    assert bundled.stat().st_size < 0.45 * (out / BEST).stat().st_size
+    shutil.copy(bundled, tmp_path / "bundle" / LAST)
+    with pytest.raises(ValueError, match="weights-only copy"):
+        train_baseline(camera_root, tmp_path / "bundle", resume=True, progress=False)
 
 
 def test_checkpoint_loaders_tell_the_models_apart(straight_run, tmp_path):

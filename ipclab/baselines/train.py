@@ -301,6 +301,25 @@ def sync_run(run_dir: str | Path) -> list[str]:
     return notes + sync_log(run_dir / LOG, list(state["history"]), LOG_COLUMNS)
 
 
+TRAINING_ONLY = ("optimizer_state", "scheduler_state", "rng")  # what only a resume needs
+
+
+def weights_only_copy(src: str | Path, dst: str | Path) -> Path:
+    """Copy a baseline checkpoint without what only a resume needs (optimiser, schedule and RNG states), as
+    the bundled ``checkpoints/transfuser`` and ``checkpoints/latefusion`` are: a third of the size, the same
+    network, config, history and sensor settings. The copy loads with
+    [load_baseline_checkpoint][ipclab.baselines.train.load_baseline_checkpoint] but cannot be resumed.
+
+    Raises
+    ------
+    FileNotFoundError, ValueError
+        As [read_state][ipclab.baselines.train.read_state] for ``src``.
+    """
+    state = {k: v for k, v in read_state(src).items() if k not in TRAINING_ONLY}
+    save_checkpoint(Path(dst), state)
+    return Path(dst)
+
+
 def train_baseline(data_root: str | Path, out_dir: str | Path, config: BaselineTrainConfig | None = None,
                    resume: bool = False, progress: bool = True) -> TrainResult:
     """Train TransFuser or late fusion on a data set in the published layout with camera images.
@@ -333,6 +352,9 @@ def train_baseline(data_root: str | Path, out_dir: str | Path, config: BaselineT
                              "continue it or choose another output folder")
         return BaselineTrainer(data_root, out_dir, config or BaselineTrainConfig(), progress).fit()
     saved = read_state(out_dir / LAST)  # FileNotFoundError when there is nothing to resume
+    if any(k not in saved for k in TRAINING_ONLY):
+        raise ValueError(f"{out_dir / LAST} is a weights-only copy (no optimiser, schedule or RNG state): it "
+                         "cannot be resumed; start a new run with it elsewhere, or resume the original run")
     notes = sync_run(out_dir)
     run_config = BaselineTrainConfig.from_dict(saved["train_config"])
     if config is not None:
