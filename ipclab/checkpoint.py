@@ -12,6 +12,7 @@ from __future__ import annotations
 import csv
 import io
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -142,6 +143,21 @@ def log_text(history: list[dict], columns: tuple[str, ...] = LOG_COLUMNS) -> str
     for row in history:
         writer.writerow({k: (f"{v:.8g}" if isinstance(v, float) else v) for k, v in row.items()})
     return buf.getvalue()
+
+
+def commit_epoch(run_dir: str | Path, state: dict, improved: bool, history: list[dict],
+                 columns: tuple[str, ...] = LOG_COLUMNS,
+                 save: Callable[[Path, dict], None] = save_checkpoint) -> None:
+    """End an epoch with its three writes, in the order [sync_run][ipclab.checkpoint.sync_run] recovers
+    from: ``last.pt``, then ``best.pt`` when the epoch ``improved``, then ``log.csv`` (``history`` under
+    ``columns``). Every trainer ends its epochs so (DeepIPCv2's, PolarNet's, the baselines'); ``save`` is the
+    trainer's checkpoint writer, all of them atomic."""
+    run_dir = Path(run_dir)
+    save(run_dir / LAST, state)
+    if improved:
+        save(run_dir / BEST, state)
+    with atomic_write(run_dir / LOG, "w") as f:
+        f.write(log_text(history, columns))
 
 
 def sync_run(run_dir: str | Path, state: dict | None = None) -> list[str]:

@@ -41,7 +41,6 @@ from tqdm.auto import tqdm
 
 import ipclab
 from ipclab import distributed
-from ipclab._atomic import atomic_write
 from ipclab.checkpoint import (  # noqa: F401  (re-exported: ipclab.train was their first home)
     BEST,
     CHECKPOINT_FORMAT,
@@ -50,6 +49,7 @@ from ipclab.checkpoint import (  # noqa: F401  (re-exported: ipclab.train was th
     LOG,
     LOG_COLUMNS,
     Checkpoint,
+    commit_epoch,
     load_checkpoint,
     log_text,
     read_log,
@@ -291,11 +291,7 @@ class Trainer:
                    "epoch_time_s": time.perf_counter() - start}
             self.history.append(row)
             if self.ctx.is_main:  # one writer; every process holds the same weights and history
-                state = self.state_dict()
-                save_checkpoint(self.out_dir / LAST, state)
-                if improved:
-                    save_checkpoint(self.out_dir / BEST, state)
-                self._write_log()
+                commit_epoch(self.out_dir, self.state_dict(), improved, self.history)
         distributed.barrier(self.ctx)
         return TrainResult(
             self.out_dir, self.epoch, self.best_epoch, self.best_val, self.stopped_early, list(self.history)
@@ -305,10 +301,6 @@ class Trainer:
         """Leave the process group of a multi-process run (nothing on one process)."""
         distributed.stop(self._group)
         self._group = False
-
-    def _write_log(self) -> None:
-        with atomic_write(self.out_dir / LOG, "w") as f:
-            f.write(log_text(self.history))
 
 
 def train(data_root: str | Path, out_dir: str | Path, config: TrainConfig | None = None, resume: bool = False,

@@ -36,7 +36,7 @@ from ipclab.baselines.config import NORMALIZATIONS, BaselineConfig, LateFusionCo
 from ipclab.baselines.dataset import BaselineDataset
 from ipclab.baselines.latefusion import LateFusion
 from ipclab.baselines.transfuser import TransFuser
-from ipclab.checkpoint import BEST, LAST, LOG, log_text, save_checkpoint, sync_log
+from ipclab.checkpoint import BEST, LAST, LOG, commit_epoch, save_checkpoint, sync_log
 from ipclab.checkpoint import CHECKPOINT_FORMAT as DEEPIPCV2_FORMAT
 from ipclab.layout import sensor_settings
 from ipclab.polarnet.checkpoint import _torch_load  # the one home of the checked torch.load
@@ -274,12 +274,7 @@ class BaselineTrainer:
             self.stopped_early = self.bad_epochs >= cfg.early_stop_patience
             self.history.append({"epoch": self.epoch, "train_wp": train_wp, "val_wp": val_wp, "lr": lr,
                                  "epoch_time_s": time.perf_counter() - start})
-            state = self.state_dict()
-            save_checkpoint(self.out_dir / LAST, state)
-            if improved:
-                save_checkpoint(self.out_dir / BEST, state)
-            with atomic_write(self.out_dir / LOG, "w") as f:
-                f.write(log_text(self.history, LOG_COLUMNS))
+            commit_epoch(self.out_dir, self.state_dict(), improved, self.history, LOG_COLUMNS)
         return TrainResult(self.out_dir, self.epoch, self.best_epoch, self.best_val, self.stopped_early,
                            list(self.history))
 

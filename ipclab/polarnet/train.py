@@ -31,8 +31,8 @@ from tqdm.auto import tqdm
 import ipclab
 from ipclab._atomic import atomic_write
 from ipclab._config import PlainConfig
+from ipclab.checkpoint import commit_epoch, sync_log
 from ipclab.checkpoint import log_text as checkpoint_log_text
-from ipclab.checkpoint import sync_log
 from ipclab.classes import CLASS_NAMES, NUM_CLASSES
 from ipclab.io import read_lidseg, read_pcd
 from ipclab.layout import Recording, list_recordings, sensor_settings
@@ -232,12 +232,8 @@ class SegmenterTrainer:
             self.history.append({"epoch": self.epoch, "train_loss": train_loss, "val_loss": val_loss,
                                  "val_miou": val_miou, "lr": lr, "frames": frames,
                                  "epoch_time_s": time.perf_counter() - start})
-            state = self.state_dict()
-            save_checkpoint(self.out_dir / LAST, state)
-            if improved:
-                save_checkpoint(self.out_dir / BEST, state)
-            with atomic_write(self.out_dir / LOG, "w") as f:
-                f.write(log_text(self.history))
+            commit_epoch(self.out_dir, self.state_dict(), improved, self.history, LOG_COLUMNS,
+                         save_checkpoint)
         return list(self.history)
 
 
