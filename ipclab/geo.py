@@ -225,3 +225,26 @@ class RouteTracker:
             self._finished = True
         self._remaining = pts[self.index:]
         return pts[self.index].copy(), pts[min(self.index + 1, len(self) - 1)].copy()
+
+
+class RouteFollowing:
+    """Route handling shared by the learned drivers ([DrivingAgent][ipclab.policy.DrivingAgent],
+    [BaselineAgent][ipclab.baselines.agent.BaselineAgent]): a [RouteTracker][ipclab.geo.RouteTracker] in
+    ``tracker`` and a controller that ``_restart_controllers`` clears."""
+
+    tracker: RouteTracker | None = None
+
+    def _restart_controllers(self) -> None:
+        raise NotImplementedError
+
+    def set_route(self, lat: ArrayLike, lon: ArrayLike, reach_radius: float | None = None) -> None:
+        """Give the route to follow, (M,) latitudes and longitudes [deg]; restarts the controllers too."""
+        kwargs = {} if reach_radius is None else {"reach_radius": reach_radius}
+        self.tracker = RouteTracker(lat, lon, **kwargs)
+        self._restart_controllers()
+
+    def reset(self) -> None:
+        """Start again: the route from its first point, the controllers' memories cleared."""
+        if self.tracker is not None:
+            self.tracker.reset()
+        self._restart_controllers()

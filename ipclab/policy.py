@@ -34,7 +34,7 @@ from ipclab.blend import (  # noqa: F401  (re-exported: ipclab.policy was their 
     blend_betas,
     blend_controls,
 )
-from ipclab.geo import RouteTracker, route_command
+from ipclab.geo import RouteFollowing, RouteTracker, route_command
 from ipclab.labels import resolve_labels
 from ipclab.model import DeepIPCv2, fuse_for_inference
 from ipclab.pid import WHEEL_RADIUS, ControllerGains, PIDControl, make_controllers, waypoints_to_control
@@ -187,7 +187,7 @@ class AgentOutput:
     bev: np.ndarray | None = field(default=None, repr=False)
 
 
-class DrivingAgent:
+class DrivingAgent(RouteFollowing):
     """A trained DeepIPCv2 ready to drive: raw frame in, steering and throttle out (paper Fig. 2, Alg. 1).
 
     Parameters
@@ -265,16 +265,7 @@ class DrivingAgent:
                    gains=gains, device=device, mode=mode, segmenter=segmenter, backend=backend,
                    precision=precision)
 
-    def set_route(self, lat: Any, lon: Any, reach_radius: float | None = None) -> None:
-        """Give the route to follow, (M,) latitudes and longitudes [deg]; restarts the PIDs too."""
-        kwargs = {} if reach_radius is None else {"reach_radius": reach_radius}
-        self.tracker = RouteTracker(lat, lon, **kwargs)
-        self.policy.reset()
-
-    def reset(self) -> None:
-        """Start again: route from its first point, PID memories cleared."""
-        if self.tracker is not None:
-            self.tracker.reset()
+    def _restart_controllers(self) -> None:
         self.policy.reset()
 
     def project(self, points: np.ndarray, classes: np.ndarray | None) -> tuple[np.ndarray | None, ...]:

@@ -44,7 +44,7 @@ from ipclab.baselines.dataset import image_input  # noqa: F401  (re-exported: it
 from ipclab.baselines.latefusion import LateFusion
 from ipclab.baselines.transfuser import TransFuser
 from ipclab.blend import BRANCH_PID, BRANCH_STOP
-from ipclab.geo import RouteTracker
+from ipclab.geo import RouteFollowing, RouteTracker
 from ipclab.pid import ControllerGains
 from ipclab.projection import HistogramConfig, histogram_bev
 
@@ -126,7 +126,7 @@ class BaselineOutput:
     front: None = field(default=None, repr=False)
 
 
-class BaselineAgent:
+class BaselineAgent(RouteFollowing):
     """A trained TransFuser or late fusion with the authors' PID controllers (module docstring).
 
     Parameters
@@ -174,16 +174,7 @@ class BaselineAgent:
         agent.sensor = ckpt.state.get("sensor")
         return agent
 
-    def set_route(self, lat: Any, lon: Any, reach_radius: float | None = None) -> None:
-        """Give the route to follow, (M,) latitudes and longitudes [deg]; restarts the PIDs too."""
-        kwargs = {} if reach_radius is None else {"reach_radius": reach_radius}
-        self.tracker = RouteTracker(lat, lon, **kwargs)
-        self.controller.reset()
-
-    def reset(self) -> None:
-        """Start again: route from its first point, PID windows refilled with zeros."""
-        if self.tracker is not None:
-            self.tracker.reset()
+    def _restart_controllers(self) -> None:
         self.controller.reset()
 
     def inputs(self, image: np.ndarray, points: np.ndarray,
