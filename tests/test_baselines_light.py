@@ -33,7 +33,9 @@ def test_shift_is_the_mean_waypoint_distance_from_noon(scene):
     assert study.luminance["night"] < 0.5 * study.luminance["noon"]
     again = light_shift({"tf": agent}, route, "train_val", frames=8, every=4, env=env)
     assert again.shift == study.shift  # deterministic
-    assert "| tf | 0.0 |" in study.markdown()
+    reach = np.sqrt((wp["noon"] ** 2).sum(-1)).mean()  # mean distance of noon's waypoints
+    assert study.relative["tf"]["night"] == pytest.approx(study.shift["tf"]["night"] / reach, rel=1e-12)
+    assert "| tf | 0.0 (0.0%) |" in study.markdown()
 
 
 def test_bad_drivers(scene):

@@ -9,7 +9,9 @@ points and wheel speeds, and the shift is how far they move from noon's:
 
     shift(c) = mean over frames and waypoints of || w_i(c) - w_i(noon) ||_2   [m]
 
-Nothing else differs between the conditions, so a shift is the network's sensitivity to the light alone. For a
+Nothing else differs between the conditions, so a shift is the network's sensitivity to the light alone. The
+relative shift divides it by the mean distance of noon's waypoints from the vehicle, so that drivers with
+different horizons compare (TransFuser predicts 4 waypoints, 1-4 s ahead; DeepIPCv2 3). For a
 TransFuser the camera-to-LiDAR attention share of each fusion stage is kept too (the mean, over the camera's
 32 anchor tokens, of the attention weight the last block of each fusion transformer gives the 32 LiDAR
 tokens; 0.5 for uniform attention).
@@ -41,6 +43,8 @@ class LightShift:
         Moments sensed (each under every condition).
     shift : dict
         Driver name -> condition -> mean waypoint shift from noon's prediction [m] (noon: 0).
+    relative : dict
+        Driver name -> condition -> ``shift`` over the mean distance of noon's waypoints from the vehicle.
     attention : dict
         Condition -> camera-to-LiDAR attention share per fusion stage, for a TransFuser (else empty).
     luminance : dict
@@ -51,16 +55,18 @@ class LightShift:
 
     frames: int
     shift: dict[str, dict[str, float]]
+    relative: dict[str, dict[str, float]]
     attention: dict[str, list[float]]
     luminance: dict[str, float]
     waypoints: dict[str, dict[str, np.ndarray]] = field(repr=False)
 
     def markdown(self) -> str:
-        """One row per driver: its waypoint shift from noon per condition, in centimetres."""
-        lines = ["| driver | " + " | ".join(f"{c} [cm]" for c in CONDITIONS) + " |",
+        """One row per driver: its waypoint shift from noon per condition, in centimetres and relative."""
+        lines = ["| driver | " + " | ".join(f"{c} [cm] (relative)" for c in CONDITIONS) + " |",
                  "|---|" + "---|" * len(CONDITIONS)]
         for name, by_condition in self.shift.items():
-            cells = " | ".join(f"{100 * by_condition[c]:.1f}" for c in CONDITIONS)
+            rel = self.relative[name]
+            cells = " | ".join(f"{100 * by_condition[c]:.1f} ({rel[c]:.1%})" for c in CONDITIONS)
             lines.append(f"| {name} | {cells} |")
         return "\n".join(lines)
 
@@ -135,9 +141,11 @@ def light_shift(drivers: dict[str, BaselineAgent | DrivingAgent], route, world, 
     waypoints = {n: {c: np.stack(v) for c, v in by.items()} for n, by in predicted.items()}
     shift = {n: {c: float(np.linalg.norm(by[c] - by["noon"], axis=-1).mean()) for c in CONDITIONS}
              for n, by in waypoints.items()}
+    reach = {n: float(np.linalg.norm(by["noon"], axis=-1).mean()) for n, by in waypoints.items()}
+    relative = {n: {c: v / reach[n] for c, v in by.items()} for n, by in shift.items()}
     shares = {c: [float(s) for s in np.mean(v, axis=0)] for c, v in attention.items() if v}
-    return LightShift(len(luma["noon"]), shift, shares, {c: float(np.mean(v)) for c, v in luma.items()},
-                      waypoints)
+    luminance = {c: float(np.mean(v)) for c, v in luma.items()}
+    return LightShift(len(luma["noon"]), shift, relative, shares, luminance, waypoints)
 
 
 def _predict(agent, image, scan, rp1, rp2, wheel_speeds) -> tuple[np.ndarray, list[float] | None]:
