@@ -82,9 +82,9 @@ def reference(fake_epochs, synthetic_root, tmp_path) -> Path:
 
 
 def _killed_run(monkeypatch, data: Path, run: Path, n: int, when: str, epochs: int = EPOCHS) -> None:
-    """Train into ``run`` and die in the middle of the n-th atomic write of the run (ipclab.train's log and
-    ipclab.checkpoint's checkpoints and repairs), or just after it."""
-    real, calls = train_mod.atomic_write, {"n": 0}
+    """Train into ``run`` and die in the middle of the n-th atomic write of the run (all of them
+    ipclab.checkpoint's: the epoch's checkpoints and log, and the repairs), or just after it."""
+    real, calls = checkpoint_mod.atomic_write, {"n": 0}
 
     @contextlib.contextmanager
     def dying(path, mode="wb"):
@@ -98,14 +98,12 @@ def _killed_run(monkeypatch, data: Path, run: Path, n: int, when: str, epochs: i
         if calls["n"] == n and when == "after":
             raise Killed
 
-    for module in (train_mod, checkpoint_mod):
-        monkeypatch.setattr(module, "atomic_write", dying)
+    monkeypatch.setattr(checkpoint_mod, "atomic_write", dying)
     try:
         with pytest.raises(Killed):
             train(data, run, TrainConfig(max_epochs=epochs), progress=False)
     finally:
-        for module in (train_mod, checkpoint_mod):
-            monkeypatch.setattr(module, "atomic_write", real)
+        monkeypatch.setattr(checkpoint_mod, "atomic_write", real)
     assert _no_temporary_files(run)  # an interrupted atomic write leaves nothing behind
 
 
