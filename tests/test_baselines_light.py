@@ -35,7 +35,8 @@ def test_shift_is_the_mean_waypoint_distance_from_noon(scene):
     assert again.shift == study.shift  # deterministic
     reach = np.sqrt((wp["noon"] ** 2).sum(-1)).mean()  # mean distance of noon's waypoints
     assert study.relative["tf"]["night"] == pytest.approx(study.shift["tf"]["night"] / reach, rel=1e-12)
-    assert "| tf | 0.0 (0.0%) |" in study.markdown()
+    assert "| tf | 0.0 (0.0%) |" in study.markdown() and set(study.blind) == {"tf"}
+    assert study.blind["tf"] > 0  # a black frame moves an untrained network's waypoints too
 
 
 def test_bad_drivers(scene):

@@ -11,7 +11,9 @@ points and wheel speeds, and the shift is how far they move from noon's:
 
 Nothing else differs between the conditions, so a shift is the network's sensitivity to the light alone. The
 relative shift divides it by the mean distance of noon's waypoints from the vehicle, so that drivers with
-different horizons compare (TransFuser predicts 4 waypoints, 1-4 s ahead; DeepIPCv2 3). For a
+different horizons compare (TransFuser predicts 4 waypoints, 1-4 s ahead; DeepIPCv2 3). How far a camera
+baseline leans on its camera at all is measured the same way: its shift when noon's frame is replaced by a
+black one (``blind``), the limit of a night without light. For a
 TransFuser the camera-to-LiDAR attention share of each fusion stage is kept too (the mean, over the camera's
 32 anchor tokens, of the attention weight the last block of each fusion transformer gives the 32 LiDAR
 tokens; 0.5 for uniform attention).
@@ -45,6 +47,8 @@ class LightShift:
         Driver name -> condition -> mean waypoint shift from noon's prediction [m] (noon: 0).
     relative : dict
         Driver name -> condition -> ``shift`` over the mean distance of noon's waypoints from the vehicle.
+    blind : dict
+        Camera driver name -> its relative shift from noon when the camera frame is black (LiDAR as at noon).
     attention : dict
         Condition -> camera-to-LiDAR attention share per fusion stage, for a TransFuser (else empty).
     luminance : dict
@@ -56,18 +60,20 @@ class LightShift:
     frames: int
     shift: dict[str, dict[str, float]]
     relative: dict[str, dict[str, float]]
+    blind: dict[str, float]
     attention: dict[str, list[float]]
     luminance: dict[str, float]
     waypoints: dict[str, dict[str, np.ndarray]] = field(repr=False)
 
     def markdown(self) -> str:
         """One row per driver: its waypoint shift from noon per condition, in centimetres and relative."""
-        lines = ["| driver | " + " | ".join(f"{c} [cm] (relative)" for c in CONDITIONS) + " |",
-                 "|---|" + "---|" * len(CONDITIONS)]
+        lines = ["| driver | " + " | ".join(f"{c} [cm] (relative)" for c in CONDITIONS) + " | camera black |",
+                 "|---|" + "---|" * (len(CONDITIONS) + 1)]
         for name, by_condition in self.shift.items():
             rel = self.relative[name]
             cells = " | ".join(f"{100 * by_condition[c]:.1f} ({rel[c]:.1%})" for c in CONDITIONS)
-            lines.append(f"| {name} | {cells} |")
+            blind = f"({self.blind[name]:.1%})" if name in self.blind else "–"
+            lines.append(f"| {name} | {cells} | {blind} |")
         return "\n".join(lines)
 
 
@@ -120,6 +126,7 @@ def light_shift(drivers: dict[str, BaselineAgent | DrivingAgent], route, world, 
     expert, tracker = ExpertDriver(), RouteTracker(lat, lon)
     expert.reset(lat, lon, env, seed=traffic_seed)
     predicted = {name: {c: [] for c in CONDITIONS} for name in drivers}
+    dark = {name: [] for name, agent in drivers.items() if isinstance(agent, BaselineAgent)}
     attention = {c: [] for c in CONDITIONS}
     luma = {c: [] for c in CONDITIONS}
     for frame in range(1, frames + 1):
@@ -138,14 +145,19 @@ def light_shift(drivers: dict[str, BaselineAgent | DrivingAgent], route, world, 
                 predicted[name][c].append(wp)
                 if shares is not None:
                     attention[c].append(shares)
+                if c == "noon" and name in dark:
+                    black = np.zeros_like(image)
+                    dark[name].append(_predict(agent, black, scan, rp1, rp2, obs.wheel_speeds)[0])
     waypoints = {n: {c: np.stack(v) for c, v in by.items()} for n, by in predicted.items()}
     shift = {n: {c: float(np.linalg.norm(by[c] - by["noon"], axis=-1).mean()) for c in CONDITIONS}
              for n, by in waypoints.items()}
     reach = {n: float(np.linalg.norm(by["noon"], axis=-1).mean()) for n, by in waypoints.items()}
     relative = {n: {c: v / reach[n] for c, v in by.items()} for n, by in shift.items()}
+    blind = {n: float(np.linalg.norm(np.stack(v) - waypoints[n]["noon"], axis=-1).mean()) / reach[n]
+             for n, v in dark.items()}
     shares = {c: [float(s) for s in np.mean(v, axis=0)] for c, v in attention.items() if v}
     luminance = {c: float(np.mean(v)) for c, v in luma.items()}
-    return LightShift(len(luma["noon"]), shift, relative, shares, luminance, waypoints)
+    return LightShift(len(luma["noon"]), shift, relative, blind, shares, luminance, waypoints)
 
 
 def _predict(agent, image, scan, rp1, rp2, wheel_speeds) -> tuple[np.ndarray, list[float] | None]:
