@@ -219,7 +219,8 @@ def parameters_markdown(rows: list[dict]) -> str:
             f" + {r['segmenter_M']:.0f}M PolarNet" if r["segmenter_M"] else "")
         lines.append(f"| {r['variant']} | {r['paper_preset']:,} | {r['lite_preset']:,} | {ck} | {paper} |")
     note = ", ".join(f"{k} {v:.2f}M" for k, v in TRANSFUSER_PARAMETERS.items())
-    return "\n".join(lines) + f"\n\nThe paper's TransFuser baselines (not reproduced): {note}.\n"
+    return "\n".join(lines) + (f"\n\nThe paper's TransFuser baselines (Table 2): {note}; the `paper` "
+                                "presets of `ipclab.baselines` have exactly 32,644,482 and 66,233,922.\n")
 
 
 
@@ -283,6 +284,7 @@ def caveat(repro, short: bool = False) -> str:
               else "a data set ipclab did not simulate")
     presets = "/".join(sorted({r.checkpoint.train_config.preset for r in repro.runs}))
     params = sorted(r.parameters for r in repro.runs)
+    counts = f"{params[0]:,}" if params[0] == params[-1] else f"{params[0]:,} to {params[-1]:,}"
     trained = sorted(r.checkpoint.epoch for r in repro.runs)  # completed epochs of each checkpoint
     epochs = f"{trained[0]}" if trained[0] == trained[-1] else f"{trained[0]} to {trained[-1]}"
     first = next(iter(repro.results.values()))
@@ -293,6 +295,6 @@ def caveat(repro, short: bool = False) -> str:
         return (f"Caveat: {kind} data, {presets} networks trained {epochs} epochs, {frames:,} scored "
                 "frames (see the tables' caveat).")
     return (f"Caveat: ipclab's numbers, not the paper's experiment: {source}; {presets} networks "
-            f"({params[0]:,} to {params[-1]:,} trainable parameters, the paper's 5.91M to 5.96M in Table 1) "
+            f"({counts} trainable parameters, the paper's 5.91M to 5.96M in Table 1) "
             f"trained for {epochs} epochs; {frames:,} scored frames ({per_condition}; the paper "
             f"scores {PAPER_TEST_SAMPLES:,} test samples, Table 2).")
