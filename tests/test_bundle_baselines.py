@@ -55,3 +55,12 @@ def test_the_readme_noon_tm_scores_again():
     row = next(line for line in (ROOT / "README.md").read_text().splitlines()
                if line.startswith("| noon | TransFuser (lite) |"))
     assert f"{noon.mean['tm']:.3f}" == re.split(r"\s*\|\s*", row)[3].split(" ")[0]
+
+
+def test_the_bundled_split_says_in_one_line_why_it_has_no_baseline_rows():
+    from ipclab.baselines.evaluate import camera_note
+
+    note = camera_note(ROOT / "data_samples" / "campus_test")
+    assert note is not None and "\n" not in note
+    assert "cut of windows from preset 'campus'" in note
+    assert "ipclab simulate --preset campus --camera" in note

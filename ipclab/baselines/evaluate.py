@@ -33,6 +33,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
+import yaml
 from torch import nn
 from torch.utils.data import DataLoader
 from tqdm.auto import tqdm
@@ -48,7 +49,7 @@ from ipclab.baselines.train import (
     sync_run,
 )
 from ipclab.checkpoint import BEST
-from ipclab.layout import list_recordings
+from ipclab.layout import SIMULATION_MANIFEST, list_recordings
 from ipclab.metrics import METRICS, PAPER_TABLE3, EvaluationResult, summarize
 from ipclab.projection import HistogramConfig
 from ipclab.samples import resolve_split
@@ -310,6 +311,13 @@ def camera_note(data_root: str | Path, split: str = "test") -> str | None:
     missing = [r for r in recordings if not (r.path / RGB_FOLDER).is_dir()]
     if not missing:
         return None
+    manifest = Path(data_root) / SIMULATION_MANIFEST
+    preset = (yaml.safe_load(manifest.read_text()) or {}).get("preset") or {} if manifest.is_file() else {}
+    source = (preset.get("windows") or {}).get("source")
+    if source:  # a cut of windows (the bundled split): it cannot be recorded again with the camera
+        return (f"TransFuser rows not scored: {data_root} is a cut of windows from preset {source!r} without "
+                f"camera images; score the baselines on a full split recorded with `ipclab simulate --preset "
+                f"{source} --camera` (the bundled baselines' rows: README.md).")
     return (f"TransFuser rows not scored: {len(missing)} of {len(recordings)} recordings of {data_root} "
             f"have no {RGB_FOLDER.as_posix()} (first: {missing[0]}); the baselines need the front camera: "
             "record with `ipclab simulate --camera`.")
