@@ -22,6 +22,7 @@ tokens; 0.5 for uniform attention).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
@@ -31,6 +32,10 @@ from ipclab.baselines.transfuser import TransFuser
 from ipclab.geo import RouteTracker, route_command
 from ipclab.policy import DrivingAgent
 from ipclab.sim.camera import CONDITIONS, Camera
+
+if TYPE_CHECKING:
+    from ipclab.sim.env import CampusEnv
+    from ipclab.sim.roads import Route
 
 LIDAR_TOKENS = slice(32, 64)  # a fusion transformer's tokens: 0-31 the camera's anchors, 32-63 the LiDAR's
 
@@ -77,8 +82,9 @@ class LightShift:
         return "\n".join(lines)
 
 
-def light_shift(drivers: dict[str, BaselineAgent | DrivingAgent], route, world, traffic_seed: int = 0,
-                frames: int = 80, every: int = 4, camera: Camera | None = None, env=None) -> LightShift:
+def light_shift(drivers: dict[str, BaselineAgent | DrivingAgent], route: Route, world: str = "test",
+                traffic_seed: int = 0, frames: int = 80, every: int = 4, camera: Camera | None = None,
+                env: CampusEnv | None = None) -> LightShift:
     """Waypoint shift from noon of each driver when only the light changes (module docstring).
 
     Parameters
@@ -160,7 +166,8 @@ def light_shift(drivers: dict[str, BaselineAgent | DrivingAgent], route, world, 
     return LightShift(len(luma["noon"]), shift, relative, blind, shares, luminance, waypoints)
 
 
-def _predict(agent, image, scan, rp1, rp2, wheel_speeds) -> tuple[np.ndarray, list[float] | None]:
+def _predict(agent: BaselineAgent | DrivingAgent, image: np.ndarray, scan, rp1: np.ndarray, rp2: np.ndarray,
+             wheel_speeds: np.ndarray) -> tuple[np.ndarray, list[float] | None]:
     """One network call: (waypoints (n, 2), camera-to-LiDAR shares per stage or None)."""
     def tensor(x) -> torch.Tensor | None:
         return None if x is None else torch.as_tensor(np.asarray(x), dtype=torch.float32,
