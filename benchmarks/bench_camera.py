@@ -1,14 +1,16 @@
 """Render time of the simulated front camera, and what it adds to recording the ``campus`` preset, one core.
 
-Run: ``python benchmarks/bench_camera.py [--frames 24] [--record-frames 40]``.
+Run: ``python benchmarks/bench_camera.py [--frames 24] [--record-frames 0]``.
 
 Prints (1) milliseconds a 256 x 128 frame per condition along a campus route with that condition's traffic
 (cast, shading with the sun's shadow rays or the lamps, sensor), the best of ``--repeat`` runs, and mean
 luminance of the frames; (2) the CPU time a frame of ``ipclab simulate`` takes with and without
-``--camera`` on a cut of the ``campus`` preset (its first training route in all three conditions, each cut to
-``--record-frames`` frames, PNG writing included) and, from it, the estimated time of the whole ``campus``
-preset both ways. The issue's target: with images under twice the time without. CPU time (not wall time) is
-reported because the machine may be shared; numpy runs single-threaded.
+``--camera`` on a cut of the ``campus`` preset (its whole val split, about 5,100 frames, PNG writing included;
+``--record-frames N`` cuts each recording to N frames instead) and, from it, the estimated time of the whole
+``campus`` preset both ways. The issue's target: with images under twice the time without. A short cut
+misleads: its per-recording costs (world, traffic, routes) weigh on the frames without the camera, and 40
+frames a recording gave 1.5x where whole recordings give 2.7x. CPU time (not wall time) is reported because
+the machine may be shared; numpy runs single-threaded.
 """
 
 from __future__ import annotations
@@ -62,7 +64,7 @@ def _render_times(frames: int, repeat: int) -> None:
 
 
 def _record_times(frames: int) -> None:
-    cut = replace(PRESETS["campus"], train_routes=1, val_routes=0, test_routes=0, max_frames=frames)
+    cut = replace(PRESETS["campus"], train_routes=0, test_routes=0, max_frames=frames or None)
     per_frame = {}
     with tempfile.TemporaryDirectory() as tmp:
         for camera in (False, True):
@@ -73,7 +75,8 @@ def _record_times(frames: int) -> None:
     campus = PRESETS["campus"]
     n_campus = sum(campus.estimated_frames().values())
     ratio = per_frame[True] / per_frame[False]
-    print(f"recording (campus cut: 1 training route x 3 conditions x {frames} frames, PNG writing included):")
+    n_cut = sum(report.frames.values())
+    print(f"recording (the campus val split, {n_cut:,} frames, PNG writing included):")
     for camera, name in ((False, "without camera"), (True, "with camera   ")):
         t = per_frame[camera]
         print(f"  {name}: {1e3 * t:6.1f} ms CPU a frame -> campus ({n_campus:,} frames) ~ "
@@ -88,7 +91,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--frames", type=int, default=24, help="poses rendered per condition")
     ap.add_argument("--repeat", type=int, default=3, help="report the best of this many runs")
-    ap.add_argument("--record-frames", type=int, default=40, help="frames per recording of the campus cut")
+    ap.add_argument("--record-frames", type=int, default=0,
+                    help="frames per recording of the campus cut (default 0: whole recordings)")
     args = ap.parse_args()
     _render_times(args.frames, args.repeat)
     _record_times(args.record_frames)
