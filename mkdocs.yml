@@ -120,6 +120,7 @@ nav:
           - ipclab.sim.lidar: api/sim.lidar.md
           - ipclab.sim.camera: api/sim.camera.md
           - ipclab.sim.camera_light: api/sim.camera_light.md
+          - ipclab.sim.png: api/sim.png.md
           - ipclab.sim.sensors: api/sim.sensors.md
           - ipclab.sim.gnss: api/sim.gnss.md
           - ipclab.sim.expert: api/sim.expert.md

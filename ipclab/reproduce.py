@@ -76,7 +76,7 @@ EVAL_CODE = ("metrics", "policy", "blend", "pid", "model", "model_config", "chec
              "polarnet.presets", "polarnet.voxel")
 BASELINE_CODE = EVAL_CODE + tuple(f"baselines.{m}" for m in (  # keys the cached TransFuser evaluations
     "evaluate", "controller", "dataset", "train", "transfuser", "latefusion", "gpt", "parts", "resnet",
-    "config")) + ("sim.camera",)
+    "config")) + ("sim.camera", "sim.png")
 
 
 def check_defaults(checkpoints: Path, data: Path) -> None:

@@ -31,8 +31,8 @@ from ipclab.online.drive import DriveLog, drive_route
 from ipclab.online.drivers import BaselineDriver, ModelDriver
 from ipclab.online.routes import online_routes
 from ipclab.projection import HistogramConfig, histogram_bev
-from ipclab.sim.camera import read_png
 from ipclab.sim.env import CampusEnv
+from ipclab.sim.png import read_png
 from ipclab.sim.world import World
 
 FRAMES = 20  # per recording: 4 samples after the 16 frames (4 s) of future

@@ -13,9 +13,10 @@ import pytest
 
 from ipclab.layout import Recording
 from ipclab.sim import record
-from ipclab.sim.camera import Camera, CameraConfig, read_png, write_png
+from ipclab.sim.camera import Camera, CameraConfig
 from ipclab.sim.camera_light import sun_visibility
 from ipclab.sim.geometry import BOX, CYLINDER, MATERIAL_INDEX, Primitives
+from ipclab.sim.png import read_png, write_png
 from ipclab.sim.presets import PRESETS
 from ipclab.sim.traffic import Traffic
 from ipclab.sim.world import World

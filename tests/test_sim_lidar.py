@@ -206,3 +206,50 @@ def test_traffic_actors_carry_moving_labels_and_instances():
     # the person (radius 0.25 at 4 m to the left, azimuth 270 deg) is met at 3.75 m
     side = on_person & (scan.ring == 15) & (scan.azimuth == 675)
     assert np.allclose(scan.points[side, :2], [[-3.75, 0.0]], atol=1e-4)
+
+
+def test_the_one_shape_footprint_paths_give_the_mixed_paths_bits():
+    from ipclab.sim.lidar import _ray_footprint
+
+    rng = np.random.default_rng(7)
+    n = 2_000
+    psi = rng.uniform(-np.pi, np.pi, n)
+    sa, ca = np.sin(psi), np.cos(psi)
+    cx, cy = rng.uniform(-20, 20, n), rng.uniform(-20, 20, n)
+    h = rng.uniform(-np.pi, np.pi, n)
+    ux, uy, hl, hw = -np.sin(h), np.cos(h), rng.uniform(0.1, 5, n), rng.uniform(0.0, 3, n)
+    cyl = rng.random(n) < 0.5
+    mixed = _ray_footprint(sa, ca, cx, cy, ux, uy, hl, hw, cyl)
+    assert np.isfinite(mixed[0]).sum() > 100  # some rays meet their footprint
+    for shape in (True, False):
+        k = cyl == shape
+        one = _ray_footprint(sa[k], ca[k], cx[k], cy[k], ux[k], uy[k], hl[k], hw[k], shape)
+        for a, b in zip(one, mixed):
+            assert np.array_equal(a, b[k])
+        d_in, d_out, cos = _ray_footprint(sa[k], ca[k], cx[k], cy[k], ux[k], uy[k], hl[k], hw[k], shape,
+                                          cos=False)
+        assert cos is None and np.array_equal(d_in, mixed[0][k]) and np.array_equal(d_out, mixed[1][k])
+    # by hand: a ray north meets a unit circle at (0, 5) from 4 m to 6 m, a 2 x 1 m box there from 4.5 m
+    assert [float(v) for v in _ray_footprint(0.0, 1.0, 0.0, 5.0, 0.0, 1.0, 1.0, 0.5, True)[:2]] == [4.0, 6.0]
+    assert [float(v) for v in _ray_footprint(0.0, 1.0, 0.0, 5.0, 1.0, 0.0, 1.0, 0.5, False)[:2]] == [4.5, 5.5]
+
+
+def test_traffic_shapes_are_shared_until_an_actor_moves():
+    from ipclab.sim.actors import shapes
+    from ipclab.sim.traffic import Traffic
+
+    world = World.generate("train_val", 0)
+    route = world.make_routes(1, 60.0, seed=0)[0]
+    ego = (*route.xy[0], route.headings[0])
+    traffic = Traffic(world, "noon", 0, ego=ego)
+    first = traffic.primitives()
+    assert traffic.primitives() is first  # the camera's call after the LiDAR's costs nothing
+    assert not first.cx.flags.writeable
+    fresh = shapes(traffic.actors)
+    assert all(np.array_equal(getattr(first, f), getattr(fresh, f)) for f in ("cx", "cy", "hl", "z1"))
+    traffic.step(0.25, ego)
+    moved = traffic.primitives()
+    assert moved is not first and np.array_equal(moved.cx, shapes(traffic.actors).cx)
+    traffic.actors[0].x += 1.0  # a change made from outside counts too
+    assert np.array_equal(traffic.primitives().cx, shapes(traffic.actors).cx)
+    assert not np.array_equal(traffic.primitives().cx, moved.cx)

@@ -38,7 +38,7 @@ from ipclab.io import load_scan
 from ipclab.layout import list_recordings
 from ipclab.projection import HistogramConfig, histogram_bev
 from ipclab.samples import Sample, resolve_split
-from ipclab.sim.camera import read_png
+from ipclab.sim.png import read_png
 
 BASELINE_OFFSETS = (4, 8, 12, 16)  # frames ahead of the 4 waypoints: 1, 2, 3, 4 s at 4 frames/s
 IMAGE_SIZE = (128, 256)  # (H, W) of the camera input: the ZED frame resized to 256 x 128, no crop

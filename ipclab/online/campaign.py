@@ -64,8 +64,9 @@ ONLINE_CODE = ("online.safety", "online.drive", "online.drivers", "online.routes
                "baselines", "baselines.agent", "baselines.config", "baselines.controller",
                "baselines.dataset", "baselines.gpt", "baselines.latefusion", "baselines.parts",
                "baselines.resnet", "baselines.train", "baselines.transfuser", "sim.camera",
-               "sim.camera_light", "checkpoint", "dataset", "samples", "synthetic", "mgn", "distributed",
-               "train", "train_config", "train_rng", "_config", "baselines.evaluate", "metrics")
+               "sim.camera_light", "sim.png", "checkpoint", "dataset", "samples", "synthetic", "mgn",
+               "distributed", "train", "train_config", "train_rng", "_config", "baselines.evaluate",
+               "metrics")
 
 
 @dataclass

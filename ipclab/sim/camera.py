@@ -36,12 +36,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
-from ipclab._atomic import atomic_write
-from ipclab.sim.camera_light import CONDITIONS, sensor_image, shade
+from ipclab.sim.camera_light import CONDITIONS, sensor_image, shade, sky_gradient
 from ipclab.sim.geometry import CYLINDER, MATERIAL_POROSITY, Primitives
 from ipclab.sim.lidar import _KEY_BITS, _KEY_SCALE, _NO_HIT, _ray_footprint
 
@@ -107,7 +105,7 @@ class CameraHits:
     Attributes
     ----------
     depth : depth Y along the optical axis (inf: sky).  point : (H, W, 3) hit point.
-    normal : (H, W, 3) unit surface normal.  material : material index (-1: sky).
+    normal : (H, W, 3) unit surface normal (float32).  material : material index (-1: sky).
     prim : index into ``prims`` (-1: ground or sky).  prims : Primitives in the camera frame's axes
         (centre and axis rotated, heights above the ground kept).
     """
@@ -131,6 +129,9 @@ class Camera:
         self._z = np.where(self._z == 0.0, 1e-12, self._z)  # a level row counts as rising, barely
         rays = np.stack(np.broadcast_arrays(self._x[None, :], 1.0, self._z[:, None]), axis=-1)
         self._rays = (rays / np.linalg.norm(rays, axis=-1, keepdims=True)).astype(np.float32)  # (H, W, 3)
+        self._sky = {group: sky_gradient(group, self._rays) for group in CONDITIONS}  # (H, W, 3) each
+        z = self._z[:, None]
+        self._t_ground = np.where(z < 0, -c.mount_height / z, np.inf)  # (H, 1) depth of the ground per row
 
     def pose(self, pose) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """World (x, y) of the camera and its right and forward unit vectors, for a vehicle ``pose``."""
@@ -184,7 +185,7 @@ class Camera:
         rows = np.broadcast_to(np.arange(h)[:, None], (h, w))
         depth = np.where(got, t_hit[pair, rows] if col.size else np.inf, np.inf)
         z = self._z[:, None]
-        t_ground = np.where(z < 0, -c.mount_height / z, np.inf)
+        t_ground = self._t_ground
         ground = ~got & np.isfinite(t_ground)
         depth = np.where(ground, t_ground, depth)
         point = np.stack(np.broadcast_arrays(self._x[None, :] * depth, depth, z * depth), axis=-1)
@@ -195,7 +196,7 @@ class Camera:
         gx = sx + point[..., 0] * right[0] + point[..., 1] * fwd[0]
         gy = sy + point[..., 0] * right[1] + point[..., 1] * fwd[1]
         material[ground] = world.ground_material(gx[ground], gy[ground])
-        normal = np.zeros((h, w, 3))
+        normal = np.zeros((h, w, 3), np.float32)
         normal[..., 2] = np.where(got | ground, 1.0, 0.0)
         if col.size:
             side = got & (depth <= t_in[pair] + 1e-9)
@@ -226,7 +227,7 @@ class Camera:
         norm = np.hypot(self._x[col], 1.0)
         d_in, d_out, _ = _ray_footprint(self._x[col] / norm, 1.0 / norm, local.cx[p], local.cy[p],
                                         local.ux[p], local.uy[p], local.hl[p], local.hw[p],
-                                        local.kind[p] == CYLINDER)
+                                        local.kind[p] == CYLINDER, cos=False)
         ok = (d_out >= 0) & (d_in <= d_out) & (d_in <= c.max_range)
         p, col = p[ok], col[ok]
         t_in, t_out = np.maximum(d_in[ok], 0.0) / norm[ok], d_out[ok] / norm[ok]
@@ -235,18 +236,17 @@ class Camera:
         t_hit = np.maximum(t_in[:, None], np.minimum(q0, q1))
         miss = t_hit > np.minimum(t_out[:, None], np.maximum(q0, q1))
         porous = MATERIAL_POROSITY[local.material[p]] ** 2  # a pixel sees through porosity^2 of a surface
-        if np.any(porous > 0):  # a pattern of holes fixed on the surface, not noise
-            sel = np.flatnonzero(porous > 0)
-            ps = p[sel, None]
+        i, j = np.nonzero(~miss & (porous > 0)[:, None])  # a pattern of holes fixed on the surface, not noise
+        if i.size:  # only where a porous surface is met: most (pair, row) entries miss anyway
+            ps, t = p[i], t_hit[i, j]
             with np.errstate(invalid="ignore", over="ignore"):
-                rx = self._x[col[sel], None] * t_hit[sel] - local.cx[ps]
-                ry = t_hit[sel] - local.cy[ps]
+                rx, ry = self._x[col[i]] * t - local.cx[ps], t - local.cy[ps]
                 along = np.floor(HOLE_CELLS * (rx * local.ux[ps] + ry * local.uy[ps]))
                 across = np.floor(HOLE_CELLS * (ry * local.ux[ps] - rx * local.uy[ps]))
-                up = np.floor(HOLE_CELLS * (self._z[None, :] * t_hit[sel]))
+                up = np.floor(HOLE_CELLS * (self._z[j] * t))
                 cell = (along * 73856093 + across * 19349663 + up * 83492791
                         + np.floor(HOLE_CELLS * local.z1[ps]))
-            miss[sel] |= _hash01(np.nan_to_num(cell)) < porous[sel, None]
+            miss[i, j] = _hash01(np.nan_to_num(cell)) < porous[i]
         t_hit = np.where(miss, np.inf, t_hit)
         return col, p, t_in, t_hit
 
@@ -267,26 +267,30 @@ class Camera:
         hits = self.cast(world, pose, traffic)
         (sx, sy), right, fwd = self.pose(pose)
         radiance = shade(hits, world, group, (sx, sy), right, fwd, self.config.mount_height,
-                         self.config.mount_forward, self._rays)
+                         self.config.mount_forward, self._rays, self._sky[group])
         rng = np.random.default_rng([self.seed, CAMERA_STREAM, 0 if frame is None else int(frame)])
         return sensor_image(radiance, group, rng)
 
 
 def _side_normal(local: Primitives, prim: np.ndarray, point: np.ndarray) -> np.ndarray:
     """Outward normals (N, 3) of side-face hits ``point`` (N, 3) on prisms ``prim`` (camera frame)."""
-    rx, ry = point[:, 0] - local.cx[prim], point[:, 1] - local.cy[prim]
-    ux, uy = local.ux[prim], local.uy[prim]
+    out = np.zeros((len(prim), 3))
+    cyl = local.kind[prim] == CYLINDER
+    k = np.flatnonzero(cyl)  # a cylinder's normal points away from its axis
+    rx, ry = point[k, 0] - local.cx[prim[k]], point[k, 1] - local.cy[prim[k]]
+    r = np.maximum(np.hypot(rx, ry), 1e-12)
+    out[k, 0], out[k, 1] = rx / r, ry / r
+    k = np.flatnonzero(~cyl)  # a box's is that of the face nearest the point
+    q = prim[k]
+    rx, ry = point[k, 0] - local.cx[q], point[k, 1] - local.cy[q]
+    ux, uy = local.ux[q], local.uy[q]
     a, b = rx * ux + ry * uy, rx * -uy + ry * ux  # along the long axis and across it
-    hl, hw = local.hl[prim], local.hw[prim]
-    across = np.abs(a) - hl < np.abs(b) - hw  # nearer a long face than an end face
-    cx, cy = local.cx[prim], local.cy[prim]  # the camera (origin) lies outside the face it sees
+    across = np.abs(a) - local.hl[q] < np.abs(b) - local.hw[q]  # nearer a long face than an end face
+    cx, cy = local.cx[q], local.cy[q]  # the camera (origin) lies outside the face it sees
     sa = np.where(across, 0.0, np.sign(-(cx * ux + cy * uy)))
     sb = np.where(across, np.sign(cx * uy - cy * ux), 0.0)
-    nx, ny = sa * ux - sb * uy, sa * uy + sb * ux
-    cyl = local.kind[prim] == CYLINDER
-    r = np.maximum(np.hypot(rx, ry), 1e-12)
-    nx, ny = np.where(cyl, rx / r, nx), np.where(cyl, ry / r, ny)
-    return np.stack([nx, ny, np.zeros_like(nx)], axis=1)
+    out[k, 0], out[k, 1] = sa * ux - sb * uy, sa * uy + sb * ux
+    return out
 
 
 def _hash01(cell: np.ndarray) -> np.ndarray:
@@ -295,26 +299,3 @@ def _hash01(cell: np.ndarray) -> np.ndarray:
     k = (k ^ (k >> np.uint64(33))) * np.uint64(0xFF51AFD7ED558CCD)
     k = (k ^ (k >> np.uint64(33))) * np.uint64(0xC4CEB9FE1A85EC53)
     return ((k ^ (k >> np.uint64(33))) >> np.uint64(11)).astype(np.float64) / float(1 << 53)
-
-
-def write_png(path: str | Path, image: np.ndarray) -> None:
-    """Write a uint8 RGB image (H, W, 3) as a PNG, atomically (a camera frame: ``stereolabs/rgb``)."""
-    from PIL import Image  # Pillow comes with matplotlib
-
-    image = np.asarray(image)
-    if image.dtype != np.uint8 or image.ndim != 3 or image.shape[2] != 3:
-        raise ValueError(f"image must be uint8 of shape (H, W, 3), got {image.dtype} {image.shape}")
-    with atomic_write(Path(path), "wb") as f:
-        Image.fromarray(image, "RGB").save(f, format="PNG", compress_level=6)
-
-
-def read_png(path: str | Path, bgr: bool = False) -> np.ndarray:
-    """Read a camera frame as uint8 (H, W, 3): RGB, or BGR (OpenCV's order, which the authors' code reads)."""
-    from PIL import Image
-
-    path = Path(path)
-    if not path.is_file():
-        raise FileNotFoundError(f"camera image not found: {path}")
-    with Image.open(path) as im:
-        rgb = np.asarray(im.convert("RGB"))
-    return np.ascontiguousarray(rgb[..., ::-1]) if bgr else rgb

@@ -36,6 +36,7 @@ from ipclab.sim.lidar import _ray_footprint
 
 GAMMA = 2.2  # sRGB approximated by a pure power law
 ALBEDO = (MATERIAL_COLOR / 255.0) ** GAMMA  # (M, 3) linear albedo per material
+ALBEDO32 = ALBEDO.astype(np.float32)
 LAMP_MIN_HEIGHT = 3.5  # [m] metal poles at least this tall carry a lamp (street and parking lights)
 LAMP_RANGE = 70.0  # [m] lamps farther from the camera are left out
 LAMP_COUNT = 12  # the nearest this many lamps light the scene
@@ -105,26 +106,30 @@ READ_NOISE = 1e-3  # [-] sigma of the read noise at gain 1
 
 
 def shade(hits, world, condition: str, camera_xy, right, fwd, mount_height: float, mount_forward: float,
-          rays: np.ndarray) -> np.ndarray:
+          rays: np.ndarray, sky: np.ndarray | None = None) -> np.ndarray:
     """Linear radiance (H, W, 3), float32, of a cast image ([CameraHits][ipclab.sim.camera.CameraHits]).
 
     ``camera_xy``, ``right`` and ``fwd`` are the camera's world position and axes (2-D unit vectors);
-    ``rays`` (H, W, 3) the unit ray of each pixel in the camera frame, for the sky.
+    ``rays`` (H, W, 3) the unit ray of each pixel in the camera frame, for the sky; ``sky`` the
+    condition's [sky_gradient][ipclab.sim.camera_light.sky_gradient] of ``rays`` if the caller keeps it.
     """
     light = LIGHTING[condition]
-    solid = np.isfinite(hits.depth)
-    n = hits.normal[solid].astype(np.float32)
-    p = hits.point[solid].astype(np.float32)
-    mat, prim = hits.material[solid], hits.prim[solid]
+    h, w = hits.depth.shape
+    depth = hits.depth.reshape(-1)
+    solid = np.flatnonzero(np.isfinite(depth))  # flat pixel indices: a take is cheaper than a mask
+    n = hits.normal.reshape(-1, 3).take(solid, axis=0).astype(np.float32, copy=False)
+    p64 = hits.point.reshape(-1, 3).take(solid, axis=0)
+    p = p64.astype(np.float32)
+    mat, prim, depth = hits.material.reshape(-1)[solid], hits.prim.reshape(-1)[solid], depth[solid]
     irr = _rgb(light.sky) * (0.5 + 0.5 * n[:, 2:])
     l_cam = np.zeros(3, np.float32)
     if max(light.sun) > 0:
         s = light.sun_direction()
         l_cam = np.array([s[0] * right[0] + s[1] * right[1], s[0] * fwd[0] + s[1] * fwd[1], s[2]], np.float32)
         cos = n @ l_cam
-        test = np.flatnonzero((cos > 0) & (hits.depth[solid] <= SHADOW_RANGE))
+        test = np.flatnonzero((cos > 0) & (depth <= SHADOW_RANGE))
         lit = np.zeros(len(n), np.float32)
-        lit[test] = sun_visibility(hits.point[solid][test], prim[test], hits.prims, l_cam, mount_height)
+        lit[test] = sun_visibility(p64[test], prim[test], hits.prims, l_cam, mount_height)
         irr += _rgb(light.sun) * (np.maximum(cos, 0.0) * lit)[:, None]
     emit = None
     if max(light.lamp) > 0:
@@ -142,17 +147,26 @@ def shade(hits, world, condition: str, camera_xy, right, fwd, mount_height: floa
         cos_axis = (d @ HEADLIGHT_AXIS) / np.maximum(dist, 1e-6)
         spot = np.clip((cos_axis - SPOT_COS[1]) / (SPOT_COS[0] - SPOT_COS[1]), 0.0, 1.0)
         irr += _rgb(light.headlight) * (spot * _point_lights(p, n, src, 0.5))[:, None]
-    colour = ALBEDO[mat].astype(np.float32) * irr
+    colour = ALBEDO32[mat] * irr
     if emit is not None:
         colour += emit
-    horizon, zenith = _rgb(light.horizon), _rgb(light.zenith)
-    out = horizon + (zenith - horizon) * np.sqrt(np.clip(rays[..., 2:], 0.0, 1.0)).astype(np.float32)
-    if max(light.sun) > 0:  # the sky glows around a low sun
-        glow = SUN_GLOW * np.maximum(rays @ l_cam, 0.0) ** 16
-        out += _rgb(light.sun) * glow[..., None].astype(np.float32)
-    fade = np.exp(-hits.depth[solid] / light.fog).astype(np.float32)[:, None]
+    horizon = _rgb(light.horizon)
+    out = (sky_gradient(condition, rays) if sky is None else sky).reshape(-1, 3).copy()
+    if max(light.sun) > 0:  # the sky glows around a low sun (only the sky's pixels keep it)
+        sky = np.flatnonzero(~np.isfinite(hits.depth.reshape(-1)))
+        glow = SUN_GLOW * np.maximum(rays.reshape(-1, 3)[sky] @ l_cam, 0.0) ** 16
+        out[sky] += _rgb(light.sun) * glow[:, None].astype(np.float32)
+    fade = np.exp(-depth / light.fog).astype(np.float32)[:, None]
     out[solid] = colour * fade + horizon * (1.0 - fade)
-    return out
+    return out.reshape(h, w, 3)
+
+
+def sky_gradient(condition: str, rays: np.ndarray) -> np.ndarray:
+    """Radiance (H, W, 3), float32, of the sky without the sun's glow: from the horizon colour to the
+    zenith's with the square root of each unit ray's (``rays``, (H, W, 3)) elevation sine."""
+    light = LIGHTING[condition]
+    horizon, zenith = _rgb(light.horizon), _rgb(light.zenith)
+    return horizon + (zenith - horizon) * np.sqrt(np.clip(rays[..., 2:], 0.0, 1.0)).astype(np.float32)
 
 
 def _rgb(c) -> np.ndarray:
@@ -214,12 +228,15 @@ def sun_visibility(points: np.ndarray, own: np.ndarray, prims: Primitives, sun: 
     ii = order[np.repeat(first, count) + np.arange(jj.size) - np.repeat(np.cumsum(count) - count, count)]
     keep = jj != own[ii]
     jj, ii = jj[keep], ii[keep]
-    d_in, d_out, _ = _ray_footprint(ex, ey, prims.cx[jj] - px[ii], prims.cy[jj] - py[ii], prims.ux[jj],
-                                    prims.uy[jj], prims.hl[jj], prims.hw[jj], prims.kind[jj] == CYLINDER)
-    lo = np.maximum(np.maximum(d_in, SHADOW_BIAS), (prims.z0[jj] - ph[ii]) * cot)
-    hit = lo <= np.minimum(d_out, (prims.z1[jj] - ph[ii]) * cot)
     shadow = np.zeros(n_pts)
-    np.maximum.at(shadow, ii[hit], 1.0 - MATERIAL_POROSITY[prims.material[jj[hit]]])
+    cyl = prims.kind[jj] == CYLINDER
+    for shape in (True, False):  # one footprint test per shape: most candidates are trees' cylinders
+        j, i = jj[cyl == shape], ii[cyl == shape]
+        d_in, d_out, _ = _ray_footprint(ex, ey, prims.cx[j] - px[i], prims.cy[j] - py[i], prims.ux[j],
+                                        prims.uy[j], prims.hl[j], prims.hw[j], shape, cos=False)
+        lo = np.maximum(np.maximum(d_in, SHADOW_BIAS), (prims.z0[j] - ph[i]) * cot)
+        hit = lo <= np.minimum(d_out, (prims.z1[j] - ph[i]) * cot)
+        np.maximum.at(shadow, i[hit], 1.0 - MATERIAL_POROSITY[prims.material[j[hit]]])
     return out - shadow
 
 
@@ -267,14 +284,4 @@ def _blur(img: np.ndarray, sigma: float) -> np.ndarray:
         for i in range(1, 2 * r + 1):
             acc += k[i] * p[i:i + n]
         img = np.moveaxis(acc, 0, axis)
-    return img
-    r = max(int(np.ceil(2.5 * sigma)), 1)
-    k = np.exp(-0.5 * (np.arange(-r, r + 1) / sigma) ** 2)
-    k /= k.sum()
-    for axis in (0, 1):
-        pad = [(0, 0)] * img.ndim
-        pad[axis] = (r, r)
-        p = np.pad(img, pad, mode="edge")
-        n = img.shape[axis]
-        img = sum(k[i] * np.take(p, np.arange(i, i + n), axis=axis) for i in range(2 * r + 1))
     return img

@@ -275,16 +275,29 @@ class Lidar:
         return d_best, pidx[pair], cos2d[pair], top
 
 
-def _ray_footprint(sa, ca, cx, cy, ux, uy, hl, hw, is_cyl):
+def _ray_footprint(sa, ca, cx, cy, ux, uy, hl, hw, is_cyl, cos: bool = True):
     """Horizontal ray from the origin along (sa, ca) against footprints; returns d_in, d_out (d_out < d_in or
-    d_out < 0 = miss) and |cos| of the 2-D incidence angle on the entry face."""
-    # cylinders
+    d_out < 0 = miss) and |cos| of the 2-D incidence angle on the entry face (None when ``cos`` is False).
+    ``is_cyl`` is per footprint, or one bool when all share a shape (the other shape's work is skipped)."""
+    if np.ndim(is_cyl) == 0:
+        return (_ray_cylinder(sa, ca, cx, cy, hl, cos) if is_cyl
+                else _ray_box(sa, ca, cx, cy, ux, uy, hl, hw, cos))
+    c_in, c_out, c_cos = _ray_cylinder(sa, ca, cx, cy, hl, cos)
+    b_in, b_out, b_cos = _ray_box(sa, ca, cx, cy, ux, uy, hl, hw, cos)
+    return (np.where(is_cyl, c_in, b_in), np.where(is_cyl, c_out, b_out),
+            np.where(is_cyl, c_cos, b_cos) if cos else None)
+
+
+def _ray_cylinder(sa, ca, cx, cy, r, cos: bool):
     b = cx * sa + cy * ca  # distance along the ray to the closest approach
-    disc = b * b - (cx * cx + cy * cy - hl * hl)
+    disc = b * b - (cx * cx + cy * cy - r * r)
     root = np.sqrt(np.maximum(disc, 0.0))
     c_in, c_out = np.where(disc >= 0, b - root, np.inf), np.where(disc >= 0, b + root, -np.inf)
-    c_cos = np.where(disc >= 0, root / np.maximum(hl, 1e-12), 0.0)
-    # boxes (slab method in box coordinates; a segment is a box of zero width)
+    return c_in, c_out, (np.where(disc >= 0, root / np.maximum(r, 1e-12), 0.0) if cos else None)
+
+
+def _ray_box(sa, ca, cx, cy, ux, uy, hl, hw, cos: bool):
+    # slab method in box coordinates; a segment is a box of zero width
     vx, vy = -uy, ux
     ou, ov = -(cx * ux + cy * uy), -(cx * vx + cy * vy)
     du, dv = sa * ux + ca * uy, sa * vx + ca * vy
@@ -295,8 +308,7 @@ def _ray_footprint(sa, ca, cx, cy, ux, uy, hl, hw, is_cyl):
     u_in, v_in = np.minimum(tu0, tu1), np.minimum(tv0, tv1)
     b_in = np.maximum(u_in, v_in)
     b_out = np.minimum(np.maximum(tu0, tu1), np.maximum(tv0, tv1))
-    b_cos = np.where(u_in >= v_in, np.abs(du), np.abs(dv))
-    return (np.where(is_cyl, c_in, b_in), np.where(is_cyl, c_out, b_out), np.where(is_cyl, c_cos, b_cos))
+    return b_in, b_out, (np.where(u_in >= v_in, np.abs(du), np.abs(dv)) if cos else None)
 
 
 def _raw_to_class(labels: np.ndarray) -> np.ndarray:

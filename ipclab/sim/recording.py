@@ -20,10 +20,11 @@ import numpy as np
 
 from ipclab import io
 from ipclab.layout import Recording, frame_name, write_meta
-from ipclab.sim.camera import CAMERA_STREAM, Camera, write_png
+from ipclab.sim.camera import CAMERA_STREAM, Camera
 from ipclab.sim.env import CampusEnv, Observation
 from ipclab.sim.expert import ExpertAction
 from ipclab.sim.lidar import LidarConfig
+from ipclab.sim.png import write_png
 from ipclab.sim.recovery import Perturbation, RecoveryConfig, drive_recovering, perturbation_seed
 from ipclab.sim.world import World
 

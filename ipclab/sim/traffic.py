@@ -23,7 +23,7 @@ Shapes and labels of the actors live in [ipclab.sim.actors][] (moving labels whi
 from __future__ import annotations
 
 import copy
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -63,6 +63,7 @@ class Traffic:
         dens, rng = DENSITY[group], self._rng
         km = world.road_length / 1000.0
         self.actors: list[Actor] = []
+        self._shapes: tuple | None = None  # (actors' state, their Primitives): the LiDAR and camera share it
         ego_xy = None if ego is None else np.asarray(ego, float)[:2]
         for x, y, h in world.parking_slots:
             if rng.random() < dens.parking_occupancy:
@@ -299,8 +300,17 @@ class Traffic:
         return out
 
     def primitives(self) -> Primitives:
-        """Current footprints of every actor for the LiDAR (cars: body + cabin; trucks: cab + box)."""
-        return shapes(self.actors)
+        """Current footprints of every actor for the LiDAR and the camera (cars: body + cabin; trucks: cab +
+        box). The same read-only arrays come back until an actor moves, is added or changes."""
+        state = tuple((a.kind, a.x, a.y, a.heading, a.length, a.width, a.height, a.material, a.instance,
+                       a.label) for a in self.actors)
+        cached = getattr(self, "_shapes", None)  # None also for a Traffic made without __init__
+        if cached is None or cached[0] != state:
+            prims = shapes(self.actors)
+            for f in fields(prims):
+                getattr(prims, f.name).setflags(write=False)
+            self._shapes = (state, prims)
+        return self._shapes[1]
 
     def collides(self, x: float, y: float, heading: float, length: float, width: float) -> bool:
         """Whether an oriented rectangle (centre x, y [m]) touches any actor."""
