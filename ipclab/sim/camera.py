@@ -174,10 +174,8 @@ class Camera:
         local.ux, local.uy = prims.ux * right[0] + prims.uy * right[1], prims.ux * fwd[0] + prims.uy * fwd[1]
         h, w = c.height, c.width
         key = np.full((w, h), _NO_HIT, dtype=np.int64)
-        col, pidx, t_in, t_hit = self._pairs(local)
+        col, pidx, t_in, t_hit, pair_key = self._pairs(local)
         if col.size:
-            pair_key = np.where(np.isfinite(t_hit), (np.minimum(t_hit, 1e5) * _KEY_SCALE).astype(np.int64)
-                                << _KEY_BITS | np.arange(col.size)[:, None], _NO_HIT)
             starts = np.flatnonzero(np.r_[True, col[1:] != col[:-1]])
             key[col[starts]] = np.minimum.reduceat(pair_key, starts, axis=0)
         got = (key != _NO_HIT).T  # (H, W)
@@ -188,8 +186,8 @@ class Camera:
         t_ground = self._t_ground
         ground = ~got & np.isfinite(t_ground)
         depth = np.where(ground, t_ground, depth)
-        point = np.stack(np.broadcast_arrays(self._x[None, :] * depth, depth, z * depth), axis=-1)
-        point = np.where(np.isfinite(depth)[..., None], point, 0.0)
+        d0 = np.where(np.isfinite(depth), depth, 0.0)  # the sky's point is the origin
+        point = np.stack(np.broadcast_arrays(self._x[None, :] * d0, d0, z * d0), axis=-1)
         prim = np.where(got, pidx[pair] if col.size else 0, -1)
         material = np.full((h, w), -1, dtype=np.int64)
         material[got] = local.material[prim[got]]
@@ -200,13 +198,14 @@ class Camera:
         normal[..., 2] = np.where(got | ground, 1.0, 0.0)
         if col.size:
             side = got & (depth <= t_in[pair] + 1e-9)
-            normal[side] = _side_normal(local, prim[side], point[side])
+            k = np.flatnonzero(side)
+            normal.reshape(-1, 3)[k] = _side_normal(local, prim.reshape(-1)[k], point.reshape(-1, 3)[k])
             normal[got & ~side & (z > 0)] = (0.0, 0.0, -1.0)
         return CameraHits(depth, point, normal, material, prim, local)
 
     def _pairs(self, local: Primitives):
         """(column, prism) pairs whose ray meets the footprint, column-sorted: column, prism index, entry
-        depth and the (pairs, H) hit depth per row (inf: miss)."""
+        depth, the (pairs, H) hit depth per row (inf: miss) and its sort key (``_NO_HIT``: miss)."""
         c = self.config
         half_fov = math.radians(0.5 * c.hfov_deg)
         dist, radius = np.hypot(local.cx, local.cy), local.radius
@@ -231,24 +230,39 @@ class Camera:
         ok = (d_out >= 0) & (d_in <= d_out) & (d_in <= c.max_range)
         p, col = p[ok], col[ok]
         t_in, t_out = np.maximum(d_in[ok], 0.0) / norm[ok], d_out[ok] / norm[ok]
-        q0 = (local.z0[p] - c.mount_height)[:, None] / self._z[None, :]
-        q1 = (local.z1[p] - c.mount_height)[:, None] / self._z[None, :]
-        t_hit = np.maximum(t_in[:, None], np.minimum(q0, q1))
-        miss = t_hit > np.minimum(t_out[:, None], np.maximum(q0, q1))
+        a0, a1 = local.z0[p] - c.mount_height, local.z1[p] - c.mount_height  # the prism's heights, camera
+        # only rows whose slope z = a / t can meet a height a in [a0, a1] at a depth t in [t_in, t_out] are
+        # tested, a row of margin either side (t_in = 0, inside the footprint: every row of one side)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            z_lo, z_hi = np.minimum(a0 / t_in, a0 / t_out), np.maximum(a1 / t_in, a1 / t_out)
+        z_lo[np.isnan(z_lo)], z_hi[np.isnan(z_hi)] = -np.inf, np.inf  # 0 / 0: a height at the camera's
+        h = c.height
+        v_top = np.clip(np.floor(0.5 * h - 0.5 - c.fy * z_hi) - 1, 0, h).astype(np.int64)
+        v_bot = np.clip(np.ceil(0.5 * h - 0.5 - c.fy * z_lo) + 1, -1, h - 1).astype(np.int64)
+        e, v = _runs(np.maximum(v_bot - v_top + 1, 0))  # (pair, row) entries of the bands
+        v += v_top[e]
+        z = self._z[v]
+        q0, q1 = a0[e] / z, a1[e] / z
+        t = np.maximum(t_in[e], np.minimum(q0, q1))
+        hit = ~(t > np.minimum(t_out[e], np.maximum(q0, q1)))
         porous = MATERIAL_POROSITY[local.material[p]] ** 2  # a pixel sees through porosity^2 of a surface
-        i, j = np.nonzero(~miss & (porous > 0)[:, None])  # a pattern of holes fixed on the surface, not noise
-        if i.size:  # only where a porous surface is met: most (pair, row) entries miss anyway
-            ps, t = p[i], t_hit[i, j]
+        k = np.flatnonzero(hit & (porous[e] > 0))  # a pattern of holes fixed on the surface, not noise
+        if k.size:
+            i, ps, tk = e[k], p[e[k]], t[k]
             with np.errstate(invalid="ignore", over="ignore"):
-                rx, ry = self._x[col[i]] * t - local.cx[ps], t - local.cy[ps]
+                rx, ry = self._x[col[i]] * tk - local.cx[ps], tk - local.cy[ps]
                 along = np.floor(HOLE_CELLS * (rx * local.ux[ps] + ry * local.uy[ps]))
                 across = np.floor(HOLE_CELLS * (ry * local.ux[ps] - rx * local.uy[ps]))
-                up = np.floor(HOLE_CELLS * (self._z[j] * t))
+                up = np.floor(HOLE_CELLS * (z[k] * tk))
                 cell = (along * 73856093 + across * 19349663 + up * 83492791
                         + np.floor(HOLE_CELLS * local.z1[ps]))
-            miss[i, j] = _hash01(np.nan_to_num(cell)) < porous[i]
-        t_hit = np.where(miss, np.inf, t_hit)
-        return col, p, t_in, t_hit
+            hit[k] = _hash01(np.nan_to_num(cell)) >= porous[i]
+        e, v, t = e[hit], v[hit], t[hit]
+        t_hit = np.full((p.size, h), np.inf)
+        t_hit[e, v] = t
+        pair_key = np.full((p.size, h), _NO_HIT)  # depth, then pair: the nearest hit wins, ties by pair
+        pair_key[e, v] = (np.minimum(t, 1e5) * _KEY_SCALE).astype(np.int64) << _KEY_BITS | e
+        return col, p, t_in, t_hit, pair_key
 
     def render(self, world, pose, traffic=None, condition: str = "noon",
                frame: int | None = None) -> np.ndarray:
@@ -291,6 +305,12 @@ def _side_normal(local: Primitives, prim: np.ndarray, point: np.ndarray) -> np.n
     sb = np.where(across, np.sign(cx * uy - cy * ux), 0.0)
     out[k, 0], out[k, 1] = sa * ux - sb * uy, sa * uy + sb * ux
     return out
+
+
+def _runs(count: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Owner and index within its run of every entry of runs of lengths ``count`` (N,): both (sum(count),)."""
+    owner = np.repeat(np.arange(len(count)), count)
+    return owner, np.arange(owner.size) - np.repeat(np.cumsum(count) - count, count)
 
 
 def _hash01(cell: np.ndarray) -> np.ndarray:

@@ -214,7 +214,7 @@ def sun_visibility(points: np.ndarray, own: np.ndarray, prims: Primitives, sun: 
     s0 = strip.min()
     span = 8.0 * (np.abs(a).max() + prims.radius.max() + prims.z1.max() * cot + 1.0)
     key = (strip - s0) * span + a + 0.5 * span
-    order = np.argsort(key, kind="stable")
+    order = np.argsort(key)  # ties may fall in any order: which prisms shade a point does not depend on it
     key = key[order]
     pa, pb, radius = prims.cx * ex + prims.cy * ey, prims.cy * ex - prims.cx * ey, prims.radius
     b_lo = np.floor((pb - radius) / SHADOW_BIN).astype(np.int64)
