@@ -282,6 +282,42 @@ class DrivingAgent(RouteFollowing):
             return project_front(points, classes, inputs, self.projection), None
         return None, project_bev(points, classes, inputs, self.projection)
 
+    def predict(self, points: np.ndarray, classes: np.ndarray | None, rp1: np.ndarray, rp2: np.ndarray,
+                wheel_speeds: Any) -> np.ndarray:
+        """The network's waypoints for one frame and given route points, without the tracker or the
+        controller (what [step][ipclab.policy.DrivingAgent.step] does in between; the same backend and
+        precision).
+
+        Parameters
+        ----------
+        points, classes, wheel_speeds : as for [step][ipclab.policy.DrivingAgent.step].
+        rp1, rp2 : ndarray, shape (2,)
+            The next two route points in the ego frame [m] (the command follows from them, Algorithm 1).
+
+        Returns
+        -------
+        ndarray, shape (3, 2)
+            Waypoints in the ego frame [m].
+        """
+        wheels = np.asarray(wheel_speeds, dtype=np.float64)
+        if wheels.shape != (2,) or not np.all(np.isfinite(wheels)):
+            raise ValueError(f"wheel_speeds must be 2 finite numbers (w_l, w_r) rad/s, got {wheel_speeds!r}")
+        front, bev = self.project(points, classes)
+        return self.predict_views(front, bev, rp1, rp2, wheels).waypoints[0].double().cpu().numpy()
+
+    def predict_views(self, front: np.ndarray | None, bev: np.ndarray | None, rp1: np.ndarray,
+                      rp2: np.ndarray, wheels: np.ndarray):
+        """One forward pass from the projected views ([project][ipclab.policy.DrivingAgent.project]):
+        the model's output for a batch of one (waypoints, steering, throttle)."""
+        def tensor(x: np.ndarray | None) -> torch.Tensor | None:
+            return None if x is None else torch.as_tensor(x, dtype=torch.float32, device=self.device)[None]
+
+        command = route_command(rp1, rp2)
+        bf16 = self.precision == "bf16"
+        with torch.inference_mode(), torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=bf16):
+            return self.model(tensor(front), tensor(bev), tensor(rp1), tensor(rp2), tensor(wheels),
+                              torch.tensor([command], device=self.device))
+
     def step(self, points: np.ndarray, classes: np.ndarray | None, lat: float, lon: float, heading: float,
              wheel_speeds: Any) -> AgentOutput:
         """Drive one frame.
@@ -308,14 +344,7 @@ class DrivingAgent(RouteFollowing):
         rp1, rp2 = self.tracker.update(lat, lon, heading)
         command = route_command(rp1, rp2)
         front, bev = self.project(points, classes)
-
-        def tensor(x: np.ndarray | None) -> torch.Tensor | None:
-            return None if x is None else torch.as_tensor(x, dtype=torch.float32, device=self.device)[None]
-
-        bf16 = self.precision == "bf16"
-        with torch.inference_mode(), torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=bf16):
-            out = self.model(tensor(front), tensor(bev), tensor(rp1), tensor(rp2), tensor(wheels),
-                             torch.tensor([command], device=self.device))
+        out = self.predict_views(front, bev, rp1, rp2, wheels)
         waypoints = out.waypoints[0].double().cpu().numpy()
         act = self.policy.act(waypoints, float(out.steering[0]), float(out.throttle[0]), wheels)
         return AgentOutput(act.steering, act.throttle, waypoints, command, rp1, rp2, self.tracker.index,

@@ -161,6 +161,10 @@ def test_agent_step_matches_the_pipeline_by_hand(lite_model, east, command):
     assert out.throttle == pytest.approx(act.throttle, abs=1e-5)
     assert out.front.shape == (20, 64, 512) and out.bev.shape == (20, 128, 256)
     assert -1.0 <= out.steering <= 1.0 and 0.0 <= out.throttle <= 1.0
+    # predict: the same network call from the route points alone, no tracker or controller
+    np.testing.assert_array_equal(agent.predict(points, classes, out.rp1, out.rp2, [5.0, 5.0]), out.waypoints)
+    with pytest.raises(ValueError, match="wheel_speeds must be 2 finite numbers"):
+        agent.predict(points, classes, out.rp1, out.rp2, [5.0])
 
 
 def test_agent_single_view_and_depth_only():

@@ -196,6 +196,35 @@ class BaselineAgent(RouteFollowing):
         return (image_input(image, tuple(self.config.image_size)), histogram_bev(points, self.histogram),
                 np.abs(wheels))
 
+    def predict(self, image: np.ndarray, points: np.ndarray, rp1: np.ndarray, rp2: np.ndarray,
+                wheel_speeds: Any) -> np.ndarray:
+        """The network's waypoints for one frame and given route points, without the tracker or the
+        controller (what [step][ipclab.baselines.agent.BaselineAgent.step] does in between).
+
+        Parameters
+        ----------
+        image, points, wheel_speeds : as for [step][ipclab.baselines.agent.BaselineAgent.step].
+        rp1, rp2 : ndarray, shape (2,)
+            The next two route points in the ego frame [m].
+
+        Returns
+        -------
+        ndarray, shape (n, 2)
+            Waypoints in the ego frame [m] (n = 4 for the authors' networks).
+        """
+        return self.predict_inputs(*self.inputs(image, points, wheel_speeds), rp1, rp2)
+
+    def predict_inputs(self, camera: np.ndarray, lidar: np.ndarray, velocity: np.ndarray, rp1: np.ndarray,
+                       rp2: np.ndarray) -> np.ndarray:
+        """[predict][ipclab.baselines.agent.BaselineAgent.predict] from the network's inputs
+        ([inputs][ipclab.baselines.agent.BaselineAgent.inputs]): waypoints (n, 2) [m]."""
+        def tensor(x: np.ndarray) -> torch.Tensor:
+            return torch.as_tensor(np.asarray(x), dtype=torch.float32, device=self.device)[None]
+
+        with torch.inference_mode():
+            out = self.model(tensor(camera), tensor(lidar), tensor(velocity), tensor(rp1), tensor(rp2))
+        return out[0].double().cpu().numpy()
+
     def step(self, image: np.ndarray, points: np.ndarray, lat: float, lon: float, heading: float,
              wheel_speeds: Any) -> BaselineOutput:
         """Drive one frame.
@@ -215,15 +244,9 @@ class BaselineAgent(RouteFollowing):
         """
         if self.tracker is None:
             raise RuntimeError("no route: call set_route(lat, lon) before step()")
-        camera, lidar, velocity = self.inputs(image, points, wheel_speeds)
+        camera, lidar, velocity = self.inputs(image, points, wheel_speeds)  # checked before the tracker moves
         rp1, rp2 = self.tracker.update(lat, lon, heading)
-
-        def tensor(x: np.ndarray) -> torch.Tensor:
-            return torch.as_tensor(x, dtype=torch.float32, device=self.device)[None]
-
-        with torch.inference_mode():
-            out = self.model(tensor(camera), tensor(lidar), tensor(velocity), tensor(rp1), tensor(rp2))
-        waypoints = out[0].double().cpu().numpy()
+        waypoints = self.predict_inputs(camera, lidar, velocity, rp1, rp2)
         control = self.controller.step(waypoints, velocity)
         return BaselineOutput(control.steering, control.throttle, waypoints, -1, rp1, rp2, self.tracker.index,
                               self.tracker.finished, None, None, control.steering, control.throttle,

@@ -25,11 +25,10 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
-import torch
 
 from ipclab.baselines.agent import BaselineAgent
 from ipclab.baselines.transfuser import TransFuser
-from ipclab.geo import RouteTracker, route_command
+from ipclab.geo import RouteTracker
 from ipclab.policy import DrivingAgent
 from ipclab.sim.camera import CONDITIONS, Camera
 
@@ -169,27 +168,17 @@ def light_shift(drivers: dict[str, BaselineAgent | DrivingAgent], route: Route, 
 def _predict(agent: BaselineAgent | DrivingAgent, image: np.ndarray, scan, rp1: np.ndarray, rp2: np.ndarray,
              wheel_speeds: np.ndarray) -> tuple[np.ndarray, list[float] | None]:
     """One network call: (waypoints (n, 2), camera-to-LiDAR shares per stage or None)."""
-    def tensor(x) -> torch.Tensor | None:
-        return None if x is None else torch.as_tensor(np.asarray(x), dtype=torch.float32,
-                                                      device=agent.device)[None]
-
-    if isinstance(agent, BaselineAgent):
-        camera, lidar, velocity = agent.inputs(image, scan.points[:, :3], wheel_speeds)
-        fusion = isinstance(agent.model, TransFuser)
-        if fusion:
-            agent.model.keep_attention()
-        with torch.inference_mode():
-            out = agent.model(tensor(camera), tensor(lidar), tensor(velocity), tensor(rp1), tensor(rp2))
-        shares = None
-        if fusion:
-            shares = [float(blocks[-1][0].mean(0)[:32, LIDAR_TOKENS].sum(-1).mean())
-                      for blocks in agent.model.attention_maps()]
-            agent.model.keep_attention(False)
-        return out[0].double().cpu().numpy(), shares
     if isinstance(agent, DrivingAgent):
-        front, bev = agent.project(scan.points[:, :3], scan.classes)
-        with torch.inference_mode():
-            out = agent.model(tensor(front), tensor(bev), tensor(rp1), tensor(rp2), tensor(wheel_speeds),
-                              torch.tensor([route_command(rp1, rp2)], device=agent.device))
-        return out.waypoints[0].double().cpu().numpy(), None
-    raise TypeError(f"a driver must be a BaselineAgent or DrivingAgent, got {type(agent).__name__}")
+        return agent.predict(scan.points[:, :3], scan.classes, rp1, rp2, wheel_speeds), None
+    if not isinstance(agent, BaselineAgent):
+        raise TypeError(f"a driver must be a BaselineAgent or DrivingAgent, got {type(agent).__name__}")
+    if not isinstance(agent.model, TransFuser):
+        return agent.predict(image, scan.points[:, :3], rp1, rp2, wheel_speeds), None
+    agent.model.keep_attention()
+    try:
+        waypoints = agent.predict(image, scan.points[:, :3], rp1, rp2, wheel_speeds)
+        shares = [float(blocks[-1][0].mean(0)[:32, LIDAR_TOKENS].sum(-1).mean())
+                  for blocks in agent.model.attention_maps()]
+    finally:
+        agent.model.keep_attention(False)
+    return waypoints, shares
