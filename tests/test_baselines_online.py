@@ -91,7 +91,7 @@ def test_step_equals_the_network_and_the_authors_pids_by_hand(transfuser):
             wp = agent.model(bgr, lidar, torch.tensor([[2.0, 3.0]]), *rp)[0].double().numpy()
         control = controller.step(wp, np.array([2.0, 3.0]))
         np.testing.assert_array_equal(out.waypoints, wp)
-        np.testing.assert_array_equal(agent.predict(image, points, rp1, rp2, wheels), wp)  # no tracker, no PID
+        np.testing.assert_array_equal(agent.predict(image, points, rp1, rp2, wheels), wp)  # no tracker or PID
         assert (out.steering, out.throttle) == (control.steering, control.throttle)
         assert (out.pid_steering, out.pid_throttle) == (control.steering, control.throttle)
         assert out.mlp_steering is None and out.command == -1 and out.front is None

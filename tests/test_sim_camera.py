@@ -14,7 +14,7 @@ import pytest
 from ipclab.layout import Recording
 from ipclab.sim import record
 from ipclab.sim.camera import Camera, CameraConfig
-from ipclab.sim.camera_light import sun_visibility
+from ipclab.sim.camera_light import luma, sun_visibility
 from ipclab.sim.geometry import BOX, CYLINDER, MATERIAL_INDEX, Primitives
 from ipclab.sim.png import read_png, write_png
 from ipclab.sim.presets import PRESETS
@@ -159,3 +159,10 @@ def test_the_recorder_adds_images_and_changes_no_other_file(tmp_path):
     night = read_png(tmp_path / "rgb" / next(k for k in sorted(images) if "/night" in k))
     noon = read_png(tmp_path / "rgb" / next(k for k in sorted(images) if "/noon" in k))
     assert _luminance(night) < 0.4 * _luminance(noon)
+
+
+def test_luma_weighs_the_channels_as_bt601():
+    image = np.array([[[255, 255, 255], [100, 0, 0], [0, 100, 0], [0, 0, 100]]], np.uint8)  # (1, 4, 3)
+    np.testing.assert_allclose(luma(image), [[255.0, 29.9, 58.7, 11.4]])  # ITU-R BT.601: 0.299, 0.587, 0.114
+    with pytest.raises(ValueError, match=r"shape \(H, W, 3\)"):
+        luma(image[..., :2])

@@ -31,6 +31,7 @@ from ipclab.baselines.transfuser import TransFuser
 from ipclab.geo import RouteTracker
 from ipclab.policy import DrivingAgent
 from ipclab.sim.camera import CONDITIONS, Camera
+from ipclab.sim.camera_light import luma as image_luma
 
 if TYPE_CHECKING:
     from ipclab.sim.env import CampusEnv
@@ -144,7 +145,7 @@ def light_shift(drivers: dict[str, BaselineAgent | DrivingAgent], route: Route, 
         for c in CONDITIONS:
             image = camera.render(env.world, pose, env.traffic, c, obs.frame)
             scan = env.lidar.scan(env.world, pose, env.traffic, frame=obs.frame, condition=c)
-            luma[c].append(float((image @ np.array([0.299, 0.587, 0.114])).mean()))
+            luma[c].append(float(image_luma(image).mean()))
             for name, agent in drivers.items():
                 wp, shares = _predict(agent, image, scan, rp1, rp2, obs.wheel_speeds)
                 predicted[name][c].append(wp)

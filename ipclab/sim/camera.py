@@ -35,7 +35,7 @@ exposure, noise, blur and black level. Same seed and frame, same bytes.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -169,9 +169,9 @@ class Camera:
         if traffic is not None:
             prims = Primitives.concat(prims, traffic.primitives().near(sx, sy, c.max_range))
         dx, dy = prims.cx - sx, prims.cy - sy
-        local = prims.select(slice(None))
-        local.cx, local.cy = dx * right[0] + dy * right[1], dx * fwd[0] + dy * fwd[1]
-        local.ux, local.uy = prims.ux * right[0] + prims.uy * right[1], prims.ux * fwd[0] + prims.uy * fwd[1]
+        ux, uy = prims.ux, prims.uy
+        local = replace(prims, cx=dx * right[0] + dy * right[1], cy=dx * fwd[0] + dy * fwd[1],
+                        ux=ux * right[0] + uy * right[1], uy=ux * fwd[0] + uy * fwd[1])
         h, w = c.height, c.width
         key = np.full((w, h), _NO_HIT, dtype=np.int64)
         col, pidx, t_in, t_hit, pair_key = self._pairs(local)
@@ -187,13 +187,17 @@ class Camera:
         ground = ~got & np.isfinite(t_ground)
         depth = np.where(ground, t_ground, depth)
         d0 = np.where(np.isfinite(depth), depth, 0.0)  # the sky's point is the origin
-        point = np.stack(np.broadcast_arrays(self._x[None, :] * d0, d0, z * d0), axis=-1)
+        point = np.empty((h, w, 3))
+        np.multiply(self._x[None, :], d0, out=point[..., 0])
+        point[..., 1] = d0
+        np.multiply(z, d0, out=point[..., 2])
         prim = np.where(got, pidx[pair] if col.size else 0, -1)
         material = np.full((h, w), -1, dtype=np.int64)
         material[got] = local.material[prim[got]]
-        gx = sx + point[..., 0] * right[0] + point[..., 1] * fwd[0]
-        gy = sy + point[..., 0] * right[1] + point[..., 1] * fwd[1]
-        material[ground] = world.ground_material(gx[ground], gy[ground])
+        g = np.flatnonzero(ground)
+        pg = point.reshape(-1, 3)[g]  # the ground's points, to world coordinates for its material
+        material.reshape(-1)[g] = world.ground_material(sx + pg[:, 0] * right[0] + pg[:, 1] * fwd[0],
+                                                        sy + pg[:, 0] * right[1] + pg[:, 1] * fwd[1])
         normal = np.zeros((h, w, 3), np.float32)
         normal[..., 2] = np.where(got | ground, 1.0, 0.0)
         if col.size:

@@ -101,6 +101,7 @@ LIGHTING: dict[str, Lighting] = {
                       headlight=(5.0, 5.0, 4.6), fog=250.0, exposure=2.0, gain=8.0, blur_px=1.0, black=0.003),
 }
 CONDITIONS = tuple(LIGHTING)
+LUMA = np.array([0.299, 0.587, 0.114])  # ITU-R BT.601 weights of R', G', B' in luma
 SHOT_NOISE = 4e-4  # [-] variance of the shot noise per unit signal at gain 1
 READ_NOISE = 1e-3  # [-] sigma of the read noise at gain 1
 
@@ -157,7 +158,9 @@ def shade(hits, world, condition: str, camera_xy, right, fwd, mount_height: floa
         glow = SUN_GLOW * np.maximum(rays.reshape(-1, 3)[sky] @ l_cam, 0.0) ** 16
         out[sky] += _rgb(light.sun) * glow[:, None].astype(np.float32)
     fade = np.exp(-depth / light.fog).astype(np.float32)[:, None]
-    out[solid] = colour * fade + horizon * (1.0 - fade)
+    colour *= fade
+    colour += horizon * (1.0 - fade)
+    out[solid] = colour
     return out.reshape(h, w, 3)
 
 
@@ -167,6 +170,15 @@ def sky_gradient(condition: str, rays: np.ndarray) -> np.ndarray:
     light = LIGHTING[condition]
     horizon, zenith = _rgb(light.horizon), _rgb(light.zenith)
     return horizon + (zenith - horizon) * np.sqrt(np.clip(rays[..., 2:], 0.0, 1.0)).astype(np.float32)
+
+
+def luma(image: np.ndarray) -> np.ndarray:
+    """Luma of an RGB image (H, W, 3) -> (H, W), float64, in the image's units (0-255 for uint8): the
+    ITU-R BT.601 weighting ``LUMA`` of its gamma-encoded channels."""
+    image = np.asarray(image)
+    if image.ndim != 3 or image.shape[2] != 3:
+        raise ValueError(f"image must have shape (H, W, 3) (RGB), got {image.shape}")
+    return image @ LUMA
 
 
 def _rgb(c) -> np.ndarray:

@@ -76,7 +76,7 @@ POINTS_PER_DEGREE = 9_070  # [points x deg] measured: a campus scan holds about 
 BYTES_PER_POINT = 17  # [B] 16 in the PCD (4 float32, LZF finds little to compress) + 1 of lidseg (uint8)
 LABEL_BYTES_PER_POINT = 4  # [B] of a SemanticKITTI .label (uint32)
 META_BYTES = 1_200  # [B] one meta YAML
-IMAGE_BYTES = 68_500  # [B] measured: one 256 x 128 camera PNG (noise compresses badly: 60-82 kB)
+IMAGE_BYTES = 70_400  # [B] a 256 x 128 camera PNG, the campus preset's mean (noise compresses badly)
 PAPER_SAMPLES = {"train_routes": 19_781, "val_routes": 9_695, "test_routes": 29_123}  # Table 2
 
 
