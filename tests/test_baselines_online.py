@@ -203,7 +203,40 @@ def test_cli_refuses_deepipcv2_options_for_a_baseline(transfuser, tmp_path, caps
     assert "--mode and --segmenter" in error("--mode", "blend", "--segmenter", "oracle")
     assert "is a transfuser baseline" in error("--mode", "pid")
     assert "drives with window PIDs" in error("--gains", "classic_pid")  # a Ziegler-Nichols rule: not these
+    assert "--speed-input must be a finite wheel speed >= 0" in error("--speed-input", "-1")
     assert not (tmp_path / "x").exists()  # refused before anything was written
+    code = main(["online", "--checkpoint", SEG_BOTH, "--quick", "--out", str(tmp_path / "y"), "--quiet",
+                 "--speed-input", "8"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1 and "--speed-input: for a camera-LiDAR baseline" in err[0]
+    assert not (tmp_path / "y").exists()
+
+
+def test_a_fixed_speed_input_reaches_the_network_and_not_the_controller(transfuser):
+    fixed = BaselineAgent.from_checkpoint(transfuser, speed_input=8.0)
+    plain = BaselineAgent.from_checkpoint(transfuser)
+    rng = np.random.default_rng(1)
+    image = rng.integers(0, 256, (128, 256, 3), dtype=np.uint8)
+    points = np.array([[0.0, 5.0, -0.5], [1.0, 6.0, 0.3]])
+    rp1, rp2 = np.array([0.0, 12.0]), np.array([0.0, 24.0])
+    camera, lidar, _ = plain.inputs(image, points, [2.0, 3.0])
+    np.testing.assert_array_equal(fixed.predict(image, points, rp1, rp2, [2.0, 3.0]),
+                                  plain.predict_inputs(camera, lidar, np.array([8.0, 8.0]), rp1, rp2))
+    lat0, lon0 = 35.0, 137.0
+    lat, lon = local_to_gnss(np.zeros(3), np.array([12.0, 24.0, 36.0]), lat0, lon0, 0.0)
+    fixed.set_route(lat, lon)
+    out = fixed.step(image, points, lat0, lon0, 0.0, [2.0, 3.0])
+    assert out.pid.speed == pytest.approx(2.5 * 0.15)  # the PIDs read the measured |w|, 2.5 rad/s mean
+    with pytest.raises(ValueError, match="speed_input must be a finite wheel speed"):
+        BaselineAgent.from_checkpoint(transfuser, speed_input=-1.0)
+    spec = DriverSpec("checkpoint", str(transfuser), gains="reference", speed_input=8.0)
+    assert spec.label.endswith(" (speed input 8 rad/s)")
+    with pytest.raises(ValueError, match="speed_input must be a finite wheel speed"):
+        DriverSpec("expert", speed_input=8.0)
+    driver, _ = load_driver(spec)
+    assert driver.agent.speed_input == 8.0
+    with pytest.raises(ValueError, match="speed_input is for a camera-LiDAR baseline"):
+        load_driver(DriverSpec("checkpoint", SEG_BOTH, speed_input=8.0))
 
 
 def test_every_module_a_baseline_drive_imports_keys_the_online_fingerprint(transfuser):

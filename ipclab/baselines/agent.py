@@ -143,13 +143,22 @@ class BaselineAgent(RouteFollowing):
         Where the network runs.
     clip_angle : bool
         The authors' aim-angle clip ([BaselineController][ipclab.baselines.controller.BaselineController]).
+    speed_input : float, optional
+        A wheel speed [rad/s] the network reads on both wheels instead of the measured ones (None, the
+        default: the measured ones, as trained). The controllers always read the measured speed. Holding it
+        fixed cuts the loop from the network's own speed back into its waypoints (README, "The camera and
+        the camera-LiDAR baselines").
     """
 
     def __init__(self, model: nn.Module, histogram: HistogramConfig | None = None,
                  gains: str | ControllerGains = AUTHORS_GAINS, device: str = "cpu",
-                 clip_angle: bool = True) -> None:
+                 clip_angle: bool = True, speed_input: float | None = None) -> None:
         if not isinstance(model, (TransFuser, LateFusion)):
             raise TypeError(f"model must be a TransFuser or LateFusion, got {type(model).__name__}")
+        if speed_input is not None and not (np.isfinite(speed_input) and speed_input >= 0):
+            raise ValueError(f"speed_input must be a finite wheel speed >= 0 rad/s or None, got "
+                             f"{speed_input!r}")
+        self.speed_input = None if speed_input is None else float(speed_input)
         self.histogram = histogram if histogram is not None else HistogramConfig.authors()
         grid = histogram_bev(np.zeros((0, 3)), self.histogram).shape[1:]
         if grid != tuple(model.config.lidar_size):
@@ -165,12 +174,12 @@ class BaselineAgent(RouteFollowing):
 
     @classmethod
     def from_checkpoint(cls, path: str | Path, gains: str | ControllerGains = AUTHORS_GAINS,
-                        device: str = "cpu") -> BaselineAgent:
+                        device: str = "cpu", speed_input: float | None = None) -> BaselineAgent:
         """Build an agent from an ``ipclab train --model transfuser|latefusion`` checkpoint."""
         from ipclab.baselines.train import load_baseline_checkpoint  # deferred: train loads the data pipeline
 
         ckpt = load_baseline_checkpoint(path, device=device)
-        agent = cls(ckpt.model, gains=gains, device=device)
+        agent = cls(ckpt.model, gains=gains, device=device, speed_input=speed_input)
         agent.sensor = ckpt.state.get("sensor")
         return agent
 
@@ -217,9 +226,13 @@ class BaselineAgent(RouteFollowing):
     def predict_inputs(self, camera: np.ndarray, lidar: np.ndarray, velocity: np.ndarray, rp1: np.ndarray,
                        rp2: np.ndarray) -> np.ndarray:
         """[predict][ipclab.baselines.agent.BaselineAgent.predict] from the network's inputs
-        ([inputs][ipclab.baselines.agent.BaselineAgent.inputs]): waypoints (n, 2) [m]."""
+        ([inputs][ipclab.baselines.agent.BaselineAgent.inputs]; ``velocity`` replaced by ``speed_input`` when
+        set): waypoints (n, 2) [m]."""
         def tensor(x: np.ndarray) -> torch.Tensor:
             return torch.as_tensor(np.asarray(x), dtype=torch.float32, device=self.device)[None]
+
+        if self.speed_input is not None:
+            velocity = np.full(2, self.speed_input)
 
         with torch.inference_mode():
             out = self.model(tensor(camera), tensor(lidar), tensor(velocity), tensor(rp1), tensor(rp2))

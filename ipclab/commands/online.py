@@ -68,6 +68,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--segmenter", metavar="CKPT",
                    help="a DeepIPCv2 checkpoint's per-point classes: oracle (the simulator's exact ones, "
                    "default) or a PolarNet checkpoint that labels every scan in closed loop, as in the paper")
+    p.add_argument("--speed-input", type=float, metavar="RAD_S",
+                   help="a camera-LiDAR baseline's network reads this wheel speed instead of the measured "
+                        "one (its PIDs still read the measured one)")
     p.add_argument("--no-figures", action="store_true", help="no route figures and no animation")
     p.add_argument("--overwrite", action="store_true", help="replace an online test with other settings")
     p.add_argument("--device", default="cpu", help="cpu, cuda, cuda:N or mps (default cpu)")
@@ -120,15 +123,23 @@ def run(args: argparse.Namespace) -> int:
             given = " and ".join(o for o, v in (("--mode", args.mode), ("--segmenter", args.segmenter)) if v)
             raise UserError(f"{given}: for a DeepIPCv2 checkpoint only; {args.checkpoint} is a {baseline} "
                             "baseline, driven by its authors' PIDs alone and reading no per-point classes")
+        if args.speed_input is not None and baseline is None:
+            raise UserError(f"--speed-input: for a camera-LiDAR baseline checkpoint; {args.checkpoint} is a "
+                            "DeepIPCv2 one")
+        if args.speed_input is not None and not 0 <= args.speed_input < float("inf"):
+            raise UserError(f"--speed-input must be a finite wheel speed >= 0 rad/s, got {args.speed_input}")
         segmenter = args.segmenter or ORACLE
         resolve_labels(segmenter)  # a missing or foreign segmenter: one line, before the network loads
         gains = args.gains or (AUTHORS_GAINS if baseline else "paper")
         spec = DriverSpec("checkpoint", str(args.checkpoint), mode=args.mode or "blend", gains=gains,
-                          segmenter=segmenter)
+                          segmenter=segmenter, speed_input=args.speed_input)
         load_driver(spec, args.device)  # a foreign or broken file fails here, before anything is written
     else:
         if args.segmenter not in (None, ORACLE):
             raise UserError(f"--segmenter applies to a --checkpoint driver; the {args.driver} sees no scan")
+        if args.speed_input is not None:
+            raise UserError(f"--speed-input applies to a camera-LiDAR baseline checkpoint, not the "
+                            f"{args.driver}")
         spec = DriverSpec(args.driver, gains=args.gains or "paper")
     out = args.out or DEFAULT_OUT / spec.label.replace(" ", "_").replace("(", "").replace(")", "")
     if out.exists() and not out.is_dir():

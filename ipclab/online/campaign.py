@@ -184,6 +184,8 @@ def run_online(spec: DriverSpec, out: str | Path, seed: int = 0,
     driver, sensor = load_driver(spec, device)
     lidar, notes = sensor_setup(sensor, azimuth_step_deg)
     driver_info = asdict(spec)
+    if spec.speed_input is None:
+        del driver_info["speed_input"]  # manifests written before the option existed stay valid
     if spec.kind == "checkpoint":
         driver_info["sha256"] = sha256_file(spec.checkpoint)
     if isinstance(driver, BaselineDriver):

@@ -43,6 +43,9 @@ class DriverSpec:
     segmenter : str
         Where a checkpoint driver's per-point classes come from: ``"oracle"`` (the simulator's, exact) or a
         PolarNet checkpoint that labels every scan ([resolve_labels][ipclab.labels.resolve_labels]).
+    speed_input : float or None
+        A camera-LiDAR baseline only: the wheel speed [rad/s] its network reads instead of the measured one
+        ([BaselineAgent][ipclab.baselines.agent.BaselineAgent]); None (default) for the measured one.
     """
 
     kind: str = "checkpoint"
@@ -51,6 +54,7 @@ class DriverSpec:
     gains: str = "paper"
     name: str = ""
     segmenter: str = ORACLE
+    speed_input: float | None = None
 
     def __post_init__(self) -> None:
         if self.kind not in DRIVER_KINDS:
@@ -59,6 +63,10 @@ class DriverSpec:
             raise ValueError("a checkpoint driver needs the checkpoint's path")
         if self.kind != "checkpoint" and self.segmenter != ORACLE:
             raise ValueError(f"the {self.kind} driver sees no scan: a segmenter applies to a checkpoint only")
+        if self.speed_input is not None and (self.kind != "checkpoint" or not self.speed_input >= 0
+                                             or self.speed_input == float("inf")):
+            raise ValueError(f"speed_input must be a finite wheel speed >= 0 rad/s of a checkpoint driver, "
+                             f"got {self.speed_input!r} for a {self.kind} driver")
 
     @property
     def label(self) -> str:
@@ -67,7 +75,8 @@ class DriverSpec:
         if self.kind == "checkpoint":
             stem = Path(self.checkpoint).parent.name or Path(self.checkpoint).stem
             notes = ([] if self.mode == "blend" else [f"{self.mode} only"]) + (
-                [] if self.segmenter == ORACLE else ["PolarNet labels"])
+                [] if self.segmenter == ORACLE else ["PolarNet labels"]) + (
+                [] if self.speed_input is None else [f"speed input {self.speed_input:g} rad/s"])
             return f"{stem} ({', '.join(notes)})" if notes else stem
         return self.kind
 
@@ -91,6 +100,9 @@ def load_driver(spec: DriverSpec, device: str = "cpu", keep_bev: bool = False):
 
     if checkpoint_model(spec.checkpoint) is not None:
         return _baseline_driver(spec, device, keep_bev)
+    if spec.speed_input is not None:
+        raise ValueError(f"speed_input is for a camera-LiDAR baseline; {spec.checkpoint} is a DeepIPCv2 "
+                         "checkpoint")
     ckpt = load_checkpoint(spec.checkpoint, device=device)
     agent = DrivingAgent(ckpt.model, ckpt.loss_weights, ckpt.projection, gains=spec.gains, device=device,
                          mode=spec.mode, segmenter=spec.segmenter)
@@ -108,7 +120,8 @@ def _baseline_driver(spec: DriverSpec, device: str, keep_bev: bool):
     if spec.gains not in GAIN_PRESETS:
         raise ValueError(f"a camera-LiDAR baseline drives with window PIDs: gains must be one of "
                          f"{sorted(GAIN_PRESETS)} (its authors': 'reference'), got {spec.gains!r}")
-    agent = BaselineAgent.from_checkpoint(spec.checkpoint, gains=spec.gains, device=device)
+    agent = BaselineAgent.from_checkpoint(spec.checkpoint, gains=spec.gains, device=device,
+                                          speed_input=spec.speed_input)
     return BaselineDriver(agent, spec.label, keep_bev=keep_bev), agent.sensor
 
 
