@@ -173,15 +173,17 @@ class Camera:
         local = replace(prims, cx=dx * right[0] + dy * right[1], cy=dx * fwd[0] + dy * fwd[1],
                         ux=ux * right[0] + uy * right[1], uy=ux * fwd[0] + uy * fwd[1])
         h, w = c.height, c.width
-        key = np.full((w, h), _NO_HIT, dtype=np.int64)
-        col, pidx, t_in, t_hit, pair_key = self._pairs(local)
-        if col.size:
-            starts = np.flatnonzero(np.r_[True, col[1:] != col[:-1]])
-            key[col[starts]] = np.minimum.reduceat(pair_key, starts, axis=0)
-        got = (key != _NO_HIT).T  # (H, W)
-        pair = np.where(got, key.T & ((1 << _KEY_BITS) - 1), 0)
-        rows = np.broadcast_to(np.arange(h)[:, None], (h, w))
-        depth = np.where(got, t_hit[pair, rows] if col.size else np.inf, np.inf)
+        col, pidx, t_in, e, v, t = self._pairs(local)
+        # the nearest hit per pixel: the least (depth, entry) key; entries run in pair order, so a tie goes to
+        # the earlier pair
+        key = np.full(h * w, _NO_HIT)
+        np.minimum.at(key, v * w + col[e], (np.minimum(t, 1e5) * _KEY_SCALE).astype(np.int64) << _KEY_BITS
+                      | np.arange(e.size))
+        got = key != _NO_HIT
+        win = key[got] & ((1 << _KEY_BITS) - 1)
+        pair, depth = np.zeros(h * w, np.int64), np.full(h * w, np.inf)
+        pair[got], depth[got] = e[win], t[win]
+        got, pair, depth = got.reshape(h, w), pair.reshape(h, w), depth.reshape(h, w)
         z = self._z[:, None]
         t_ground = self._t_ground
         ground = ~got & np.isfinite(t_ground)
@@ -208,8 +210,8 @@ class Camera:
         return CameraHits(depth, point, normal, material, prim, local)
 
     def _pairs(self, local: Primitives):
-        """(column, prism) pairs whose ray meets the footprint, column-sorted: column, prism index, entry
-        depth, the (pairs, H) hit depth per row (inf: miss) and its sort key (``_NO_HIT``: miss)."""
+        """(column, prism) pairs whose ray meets the footprint, column-sorted (column, prism index, entry
+        depth), and their hits in pair order: pair, row and depth of each."""
         c = self.config
         half_fov = math.radians(0.5 * c.hfov_deg)
         dist, radius = np.hypot(local.cx, local.cy), local.radius
@@ -261,12 +263,7 @@ class Camera:
                 cell = (along * 73856093 + across * 19349663 + up * 83492791
                         + np.floor(HOLE_CELLS * local.z1[ps]))
             hit[k] = _hash01(np.nan_to_num(cell)) >= porous[i]
-        e, v, t = e[hit], v[hit], t[hit]
-        t_hit = np.full((p.size, h), np.inf)
-        t_hit[e, v] = t
-        pair_key = np.full((p.size, h), _NO_HIT)  # depth, then pair: the nearest hit wins, ties by pair
-        pair_key[e, v] = (np.minimum(t, 1e5) * _KEY_SCALE).astype(np.int64) << _KEY_BITS | e
-        return col, p, t_in, t_hit, pair_key
+        return col, p, t_in, e[hit], v[hit], t[hit]
 
     def render(self, world, pose, traffic=None, condition: str = "noon",
                frame: int | None = None) -> np.ndarray:
