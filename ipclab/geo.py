@@ -248,3 +248,11 @@ class RouteFollowing:
         if self.tracker is not None:
             self.tracker.reset()
         self._restart_controllers()
+
+    @staticmethod
+    def wheel_speeds(wheel_speeds: ArrayLike) -> np.ndarray:
+        """The measured (w_l, w_r) [rad/s] a learned driver reads, checked: shape (2,), float64, finite."""
+        wheels = np.asarray(wheel_speeds, dtype=np.float64)
+        if wheels.shape != (2,) or not np.all(np.isfinite(wheels)):
+            raise ValueError(f"wheel_speeds must be 2 finite numbers (w_l, w_r) rad/s, got {wheel_speeds!r}")
+        return wheels

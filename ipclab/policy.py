@@ -299,9 +299,7 @@ class DrivingAgent(RouteFollowing):
         ndarray, shape (3, 2)
             Waypoints in the ego frame [m].
         """
-        wheels = np.asarray(wheel_speeds, dtype=np.float64)
-        if wheels.shape != (2,) or not np.all(np.isfinite(wheels)):
-            raise ValueError(f"wheel_speeds must be 2 finite numbers (w_l, w_r) rad/s, got {wheel_speeds!r}")
+        wheels = self.wheel_speeds(wheel_speeds)
         front, bev = self.project(points, classes)
         return self.predict_views(front, bev, rp1, rp2, wheels).waypoints[0].double().cpu().numpy()
 
@@ -338,9 +336,7 @@ class DrivingAgent(RouteFollowing):
         """
         if self.tracker is None:
             raise RuntimeError("no route: call set_route(lat, lon) before step()")
-        wheels = np.asarray(wheel_speeds, dtype=np.float64)
-        if wheels.shape != (2,) or not np.all(np.isfinite(wheels)):
-            raise ValueError(f"wheel_speeds must be 2 finite numbers (w_l, w_r) rad/s, got {wheel_speeds!r}")
+        wheels = self.wheel_speeds(wheel_speeds)
         rp1, rp2 = self.tracker.update(lat, lon, heading)
         command = route_command(rp1, rp2)
         front, bev = self.project(points, classes)

@@ -199,9 +199,7 @@ class BaselineAgent(RouteFollowing):
         velocity : ndarray, shape (2,)
             |w_l|, |w_r| [rad/s].
         """
-        wheels = np.asarray(wheel_speeds, dtype=np.float64)
-        if wheels.shape != (2,) or not np.all(np.isfinite(wheels)):
-            raise ValueError(f"wheel_speeds must be 2 finite numbers (w_l, w_r) rad/s, got {wheel_speeds!r}")
+        wheels = self.wheel_speeds(wheel_speeds)
         return (image_input(image, tuple(self.config.image_size)), histogram_bev(points, self.histogram),
                 np.abs(wheels))
 
