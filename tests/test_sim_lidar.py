@@ -253,3 +253,12 @@ def test_traffic_shapes_are_shared_until_an_actor_moves():
     traffic.actors[0].x += 1.0  # a change made from outside counts too
     assert np.array_equal(traffic.primitives().cx, shapes(traffic.actors).cx)
     assert not np.array_equal(traffic.primitives().cx, moved.cx)
+
+
+def test_expand_runs_by_hand():
+    from ipclab.sim.geometry import expand_runs
+
+    owner, place = expand_runs(np.array([2, 0, 3, 1]))
+    assert owner.tolist() == [0, 0, 2, 2, 2, 3] and place.tolist() == [0, 1, 0, 1, 2, 0]
+    owner, place = expand_runs(np.zeros(3, np.int64))
+    assert owner.size == 0 and place.size == 0

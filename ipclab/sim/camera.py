@@ -40,7 +40,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ipclab.sim.camera_light import CONDITIONS, sensor_image, shade, sky_gradient
-from ipclab.sim.geometry import CYLINDER, MATERIAL_POROSITY, Primitives
+from ipclab.sim.geometry import CYLINDER, MATERIAL_POROSITY, Primitives, expand_runs
 from ipclab.sim.lidar import _KEY_BITS, _KEY_SCALE, _NO_HIT, _ray_footprint
 
 CAMERA_STREAM = 7_003  # spawn-key word of a recording's camera noise stream (situations' is 7_002)
@@ -225,8 +225,8 @@ class Camera:
         seen = inside | ((psi + half > -half_fov) & (psi - half < half_fov))
         count = np.where(seen, np.clip(u_hi, -1, c.width - 1) - np.clip(u_lo, 0, c.width) + 1, 0)
         count = np.maximum(count, 0)
-        p = np.repeat(np.arange(len(local)), count)
-        col = np.clip(u_lo, 0, c.width)[p] + np.arange(p.size) - np.repeat(np.cumsum(count) - count, count)
+        p, k = expand_runs(count)
+        col = np.clip(u_lo, 0, c.width)[p] + k
         order = np.argsort(col, kind="stable")
         p, col = p[order], col[order]
         norm = np.hypot(self._x[col], 1.0)
@@ -245,7 +245,7 @@ class Camera:
         h = c.height
         v_top = np.clip(np.floor(0.5 * h - 0.5 - c.fy * z_hi) - 1, 0, h).astype(np.int64)
         v_bot = np.clip(np.ceil(0.5 * h - 0.5 - c.fy * z_lo) + 1, -1, h - 1).astype(np.int64)
-        e, v = _runs(np.maximum(v_bot - v_top + 1, 0))  # (pair, row) entries of the bands
+        e, v = expand_runs(np.maximum(v_bot - v_top + 1, 0))  # (pair, row) entries of the bands
         v += v_top[e]
         z = self._z[v]
         q0, q1 = a0[e] / z, a1[e] / z
@@ -306,12 +306,6 @@ def _side_normal(local: Primitives, prim: np.ndarray, point: np.ndarray) -> np.n
     sb = np.where(across, np.sign(cx * uy - cy * ux), 0.0)
     out[k, 0], out[k, 1] = sa * ux - sb * uy, sa * uy + sb * ux
     return out
-
-
-def _runs(count: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Owner and index within its run of every entry of runs of lengths ``count`` (N,): both (sum(count),)."""
-    owner = np.repeat(np.arange(len(count)), count)
-    return owner, np.arange(owner.size) - np.repeat(np.cumsum(count) - count, count)
 
 
 def _hash01(cell: np.ndarray) -> np.ndarray:

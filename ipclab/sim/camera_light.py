@@ -31,7 +31,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ipclab.sim.geometry import CYLINDER, MATERIAL_COLOR, MATERIAL_INDEX, MATERIAL_POROSITY, Primitives
+from ipclab.sim.geometry import (
+    CYLINDER,
+    MATERIAL_COLOR,
+    MATERIAL_INDEX,
+    MATERIAL_POROSITY,
+    Primitives,
+    expand_runs,
+)
 from ipclab.sim.lidar import _ray_footprint
 
 GAMMA = 2.2  # sRGB approximated by a pure power law
@@ -231,13 +238,13 @@ def sun_visibility(points: np.ndarray, own: np.ndarray, prims: Primitives, sun: 
     pa, pb, radius = prims.cx * ex + prims.cy * ey, prims.cy * ex - prims.cx * ey, prims.radius
     b_lo = np.floor((pb - radius) / SHADOW_BIN).astype(np.int64)
     n_strip = np.floor((pb + radius) / SHADOW_BIN).astype(np.int64) - b_lo + 1
-    jp = np.repeat(np.arange(len(prims)), n_strip)
-    js = b_lo[jp] + np.arange(jp.size) - np.repeat(np.cumsum(n_strip) - n_strip, n_strip) - s0
+    jp, k = expand_runs(n_strip)  # (prism, strip) candidates
+    js = b_lo[jp] + k - s0
     first = np.searchsorted(key, js * span + (pa - radius - prims.z1 * cot)[jp] + 0.5 * span, "left")
     last = np.searchsorted(key, js * span + (pa + radius)[jp] + 0.5 * span, "right")
     count = np.maximum(last - first, 0)
-    jj = np.repeat(jp, count)
-    ii = order[np.repeat(first, count) + np.arange(jj.size) - np.repeat(np.cumsum(count) - count, count)]
+    run, k = expand_runs(count)  # (prism, point) candidates: the points of each strip's key range
+    jj, ii = jp[run], order[first[run] + k]
     keep = jj != own[ii]
     jj, ii = jj[keep], ii[keep]
     shadow = np.zeros(n_pts)

@@ -214,6 +214,14 @@ class Primitives:
         return np.where(self.kind == CYLINDER, hit_circle, ~sep)
 
 
+def expand_runs(count: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Unroll runs of lengths ``count`` (N,) into their entries: each entry's run (its owner, 0..N-1) and its
+    place within the run (0..count-1), both (sum(count),). The sensors use it to pair every primitive with
+    the azimuths, columns or rows it spans."""
+    owner = np.repeat(np.arange(len(count)), count)
+    return owner, np.arange(owner.size) - np.repeat(np.cumsum(count) - count, count)
+
+
 def rectangle_corners(x: float, y: float, heading: float, length: float, width: float) -> np.ndarray:
     """(4, 2) corners of an oriented rectangle, counter-clockwise from front-left, world frame [m]."""
     f = np.array([-np.sin(heading), np.cos(heading)])

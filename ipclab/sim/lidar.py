@@ -25,7 +25,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from ipclab.projection import HDL32E_ELEVATIONS_DEG as _HDL32E_ELEVATIONS_DEG
-from ipclab.sim.geometry import CYLINDER, MATERIAL_LABEL, MATERIAL_POROSITY, MATERIAL_REFLECTIVITY, Primitives
+from ipclab.sim.geometry import (
+    CYLINDER,
+    MATERIAL_LABEL,
+    MATERIAL_POROSITY,
+    MATERIAL_REFLECTIVITY,
+    Primitives,
+    expand_runs,
+)
 
 # Elevations of the 32 lasers in firing order [deg] (docs: Conventions, sensors); one home: ipclab.projection.
 HDL32E_ELEVATIONS_DEG = np.asarray(_HDL32E_ELEVATIONS_DEG)
@@ -235,8 +242,8 @@ class Lidar:
         k_lo = np.where(full, 0, np.ceil((psi_c + lo) / step)).astype(np.int64)
         k_hi = np.where(full, n_az - 1, np.floor((psi_c + hi) / step)).astype(np.int64)
         count = np.maximum(k_hi - k_lo + 1, 0)
-        pidx = np.repeat(np.arange(len(prims)), count)
-        k = (k_lo[pidx] + np.arange(pidx.size) - np.repeat(np.cumsum(count) - count, count)) % n_az
+        pidx, k = expand_runs(count)
+        k = (k_lo[pidx] + k) % n_az
         # 2-D ray vs footprint for every pair
         sa, ca = np.sin(k * step), np.cos(k * step)
         d_in, d_out, cos2d = _ray_footprint(sa, ca, cx[pidx], cy[pidx], ux[pidx], uy[pidx], prims.hl[pidx],
