@@ -251,6 +251,19 @@ LABELS_ORACLE = "oracle"  # the lidseg files hold the simulator's exact classes 
 SEGMENTER_MANIFEST = Path(".ipclab") / "segmenter.yml"  # written by ipclab segment beside its labels
 
 
+def simulation_manifest(root: str | Path) -> dict | None:
+    """What ``ipclab simulate`` was asked for when it wrote the data set at ``root`` (its
+    ``.ipclab/simulation.yml``: preset, seed, options), or None for data it did not write.
+
+    Raises
+    ------
+    ValueError
+        If the manifest is not readable YAML.
+    """
+    path = Path(root) / SIMULATION_MANIFEST
+    return _read_yaml(path) if path.is_file() else None
+
+
 def sensor_settings(root: str | Path) -> dict:
     """The sensor settings a data set was recorded with, as a plain mapping stored in checkpoints.
 
@@ -268,8 +281,8 @@ def sensor_settings(root: str | Path) -> dict:
     """
     path = Path(root) / SIMULATION_MANIFEST
     settings: dict = {"source": "external"}
-    if path.is_file():
-        data = _read_yaml(path)
+    data = simulation_manifest(root)
+    if data is not None:
         preset = data.get("preset") if isinstance(data, dict) else None
         if not isinstance(preset, dict) or "azimuth_step_deg" not in preset:
             raise ValueError(f"{path}: expected a simulation manifest with a preset mapping, got "

@@ -29,7 +29,6 @@ import os
 import shutil
 from pathlib import Path
 
-import yaml
 from tqdm.auto import tqdm
 
 import ipclab
@@ -37,7 +36,7 @@ from ipclab._hash import code_digest
 from ipclab.baselines.evaluate import camera_note, evaluate_baselines, find_baselines
 from ipclab.dataset import resolve_split
 from ipclab.labels import resolve_labels
-from ipclab.layout import list_recordings
+from ipclab.layout import list_recordings, simulation_manifest
 from ipclab.metrics import EvaluationResult, evaluate_checkpoint
 from ipclab.replay import evaluate_agent, replay_agent, scanned_frames  # noqa: F401  (re-exported)
 from ipclab.scratch import (  # noqa: F401  (re-exported)
@@ -154,10 +153,9 @@ def data_fingerprint(data_root: str | Path, split: str = "test") -> dict:
         h.update(f"{p.relative_to(root).as_posix()}:{len(content)};".encode())
         h.update(content)
     recordings = list_recordings(root, [name])
-    manifest = root / ".ipclab" / "simulation.yml"  # written by ipclab.sim.record
     return {"root": str(root.resolve()), "split": name, "recordings": len(recordings),
             "frames": sum(len(r.frames()) for r in recordings), "files": len(files), "sha256": h.hexdigest(),
-            "simulation": yaml.safe_load(manifest.read_text()) if manifest.is_file() else None}
+            "simulation": simulation_manifest(root)}
 
 
 # ------------------------------------------------------------------------------------------- evaluation

@@ -17,7 +17,7 @@ from tqdm.auto import tqdm
 
 import ipclab
 from ipclab._atomic import atomic_write
-from ipclab.layout import SPLITS, list_recordings
+from ipclab.layout import SIMULATION_MANIFEST, SPLITS, list_recordings
 from ipclab.train import BEST, LAST, TrainConfig, load_checkpoint, sync_run, train
 from ipclab.variants import COMMAND_FILE, VARIANTS, variant_spec
 
@@ -42,7 +42,7 @@ def prepare_data(data: str | Path, preset: str = SCRATCH_PRESET, seed: int = 0,
         Whether the data is an ipclab simulation of ``preset``.
     """
     root = Path(data)
-    simulated = (root / ".ipclab" / "simulation.yml").is_file()
+    simulated = (root / SIMULATION_MANIFEST).is_file()
     if root.is_dir() and not simulated and any(not p.name.startswith(".") for p in root.iterdir()):
         missing = [s for s in SPLITS if not list_recordings(root, [s])]
         if missing:

@@ -33,7 +33,6 @@ from pathlib import Path
 
 import numpy as np
 import torch
-import yaml
 from torch import nn
 from torch.utils.data import DataLoader
 from tqdm.auto import tqdm
@@ -49,7 +48,7 @@ from ipclab.baselines.train import (
     sync_run,
 )
 from ipclab.checkpoint import BEST
-from ipclab.layout import SIMULATION_MANIFEST, list_recordings
+from ipclab.layout import list_recordings, simulation_manifest
 from ipclab.metrics import METRICS, PAPER_TABLE3, EvaluationResult, summarize
 from ipclab.projection import HistogramConfig
 from ipclab.samples import resolve_split
@@ -311,8 +310,7 @@ def camera_note(data_root: str | Path, split: str = "test") -> str | None:
     missing = [r for r in recordings if not (r.path / RGB_FOLDER).is_dir()]
     if not missing:
         return None
-    manifest = Path(data_root) / SIMULATION_MANIFEST
-    preset = (yaml.safe_load(manifest.read_text()) or {}).get("preset") or {} if manifest.is_file() else {}
+    preset = (simulation_manifest(data_root) or {}).get("preset") or {}
     source = (preset.get("windows") or {}).get("source")
     if source:  # a cut of windows (the bundled split): it cannot be recorded again with the camera
         return (f"TransFuser rows not scored: {data_root} is a cut of windows from preset {source!r} without "
