@@ -13,6 +13,7 @@ ipclab online --driver route-follower                            # GNSS route po
 from __future__ import annotations
 
 import argparse
+import math
 from pathlib import Path
 
 from ipclab.cli import UserError
@@ -126,7 +127,7 @@ def run(args: argparse.Namespace) -> int:
         if args.speed_input is not None and baseline is None:
             raise UserError(f"--speed-input: for a camera-LiDAR baseline checkpoint; {args.checkpoint} is a "
                             "DeepIPCv2 one")
-        if args.speed_input is not None and not 0 <= args.speed_input < float("inf"):
+        if args.speed_input is not None and not (math.isfinite(args.speed_input) and args.speed_input >= 0):
             raise UserError(f"--speed-input must be a finite wheel speed >= 0 rad/s, got {args.speed_input}")
         segmenter = args.segmenter or ORACLE
         resolve_labels(segmenter)  # a missing or foreign segmenter: one line, before the network loads

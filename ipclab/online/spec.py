@@ -10,6 +10,7 @@ and [`sensor_setup`][ipclab.online.spec.sensor_setup] chooses the LiDAR a checkp
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -63,8 +64,8 @@ class DriverSpec:
             raise ValueError("a checkpoint driver needs the checkpoint's path")
         if self.kind != "checkpoint" and self.segmenter != ORACLE:
             raise ValueError(f"the {self.kind} driver sees no scan: a segmenter applies to a checkpoint only")
-        if self.speed_input is not None and (self.kind != "checkpoint" or not self.speed_input >= 0
-                                             or self.speed_input == float("inf")):
+        if self.speed_input is not None and (self.kind != "checkpoint" or not math.isfinite(self.speed_input)
+                                             or self.speed_input < 0):
             raise ValueError(f"speed_input must be a finite wheel speed >= 0 rad/s of a checkpoint driver, "
                              f"got {self.speed_input!r} for a {self.kind} driver")
 
