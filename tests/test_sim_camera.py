@@ -166,3 +166,35 @@ def test_luma_weighs_the_channels_as_bt601():
     np.testing.assert_allclose(luma(image), [[255.0, 29.9, 58.7, 11.4]])  # ITU-R BT.601: 0.299, 0.587, 0.114
     with pytest.raises(ValueError, match=r"shape \(H, W, 3\)"):
         luma(image[..., :2])
+
+
+def test_sensor_noise_is_standard_normal_and_fixed_by_seed_and_frame():
+    cam = Camera(seed=2)
+    noise = cam.noise(7)
+    assert noise.shape == (128, 256, 3) and noise.dtype == np.float32
+    # 98,304 deviates: the mean's standard error is 0.0032 and the variance's 0.0045 (2 / n)^0.5
+    assert abs(float(noise.mean())) < 0.016 and abs(float(noise.var()) - 1.0) < 0.023
+    assert np.array_equal(noise, Camera(seed=2).noise(7))
+    other = cam.noise(8)
+    assert not np.array_equal(noise, other) and abs(float(np.corrcoef(noise.ravel(), other.ravel())[0, 1])) < 0.02
+    assert not np.array_equal(noise, Camera(seed=3).noise(7))
+
+
+def test_shadow_rays_are_cast_once_per_block_of_one_surface():
+    from ipclab.sim.camera_light import _shadow_rays
+
+    # a 4 x 4 image; sunward pixels (flat indices) and their surfaces' prisms (-1: ground)
+    pixels = np.array([0, 1, 4, 5, 2, 3, 6, 7, 9, 13])
+    prim = np.array([-1, -1, -1, -1, 3, -1, 3, 3, 5, 5])
+    ray, leader = _shadow_rays(pixels, prim, 4, 4)
+    # block (0, 0) is all ground: pixel 0's ray; block (0, 2): 2, 6, 7 on prism 3 take 2's, 3 (ground) its
+    # own; block (2, 0): its first pixel 8 is not sunward, so 9 casts and 13 (same block, same prism) too
+    assert pixels[ray].tolist() == [0, 2, 3, 9, 13]
+    assert pixels[leader].tolist() == [0, 0, 0, 0, 2, 3, 2, 2, 9, 13]
+
+
+def test_sensor_image_refuses_noise_of_another_shape():
+    from ipclab.sim.camera_light import sensor_image
+
+    with pytest.raises(ValueError, match="noise must have the radiance's shape"):
+        sensor_image(np.zeros((4, 4, 3), np.float32), "noon", np.zeros((4, 4), np.float32))

@@ -44,6 +44,7 @@ from ipclab.sim.geometry import CYLINDER, MATERIAL_POROSITY, Primitives, expand_
 from ipclab.sim.lidar import _KEY_BITS, _KEY_SCALE, _NO_HIT, _ray_footprint
 
 CAMERA_STREAM = 7_003  # spawn-key word of a recording's camera noise stream (situations' is 7_002)
+NOISE_BANK = 1 << 20  # standard normal deviates a camera's sensor noise is read from (Camera.noise)
 HOLE_CELLS = 12.0  # [1/m] cells a metre of the see-through pattern on porous surfaces
 ZED_ASPECT = 1280 / 720  # the recorded frame the baselines resize to 256 x 128
 
@@ -132,6 +133,7 @@ class Camera:
         self._sky = {group: sky_gradient(group, self._rays) for group in CONDITIONS}  # (H, W, 3) each
         z = self._z[:, None]
         self._t_ground = np.where(z < 0, -c.mount_height / z, np.inf)  # (H, 1) depth of the ground per row
+        self._bank: np.ndarray | None = None  # the sensor noise's deviates, drawn on first use
 
     def pose(self, pose) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """World (x, y) of the camera and its right and forward unit vectors, for a vehicle ``pose``."""
@@ -283,8 +285,23 @@ class Camera:
         (sx, sy), right, fwd = self.pose(pose)
         radiance = shade(hits, world, group, (sx, sy), right, fwd, self.config.mount_height,
                          self.config.mount_forward, self._rays, self._sky[group])
-        rng = np.random.default_rng([self.seed, CAMERA_STREAM, 0 if frame is None else int(frame)])
-        return sensor_image(radiance, group, rng)
+        return sensor_image(radiance, group, self.noise(0 if frame is None else frame))
+
+    def noise(self, frame: int) -> np.ndarray:
+        """Standard normal deviates (H, W, 3), float32, of the sensor noise of ``frame``.
+
+        They are ``NOISE_BANK`` deviates drawn once from the camera's seed, read from an offset drawn from
+        (seed, frame): each pixel's noise has the statistics of fresh noise, and two frames' patterns are
+        the same sequence shifted (drawing 98,304 fresh deviates a frame took a tenth of the render).
+        """
+        c = self.config
+        n = c.height * c.width * 3
+        if self._bank is None:
+            seq = np.random.SeedSequence([self.seed, CAMERA_STREAM], spawn_key=(1,))
+            self._bank = np.random.default_rng(seq).standard_normal(max(NOISE_BANK, 2 * n), dtype=np.float32)
+        rng = np.random.default_rng([self.seed, CAMERA_STREAM, int(frame)])
+        start = int(rng.integers(len(self._bank) - n + 1))
+        return self._bank[start:start + n].reshape(c.height, c.width, 3)
 
 
 def _side_normal(local: Primitives, prim: np.ndarray, point: np.ndarray) -> np.ndarray:

@@ -8,10 +8,12 @@ decoded with gamma 2.2): a surface's radiance is its albedo times the irradiance
 
 Lambert's law for the sun (direction l, colour and strength per condition), a sky dome for the ambient term
 and point lights falling off with the square of the distance. ``lit`` is a shadow ray toward the sun from
-every lit pixel ([sun_visibility][ipclab.sim.camera_light.sun_visibility]): the world is made of vertical
+lit pixel ([sun_visibility][ipclab.sim.camera_light.sun_visibility]): the world is made of vertical
 prisms, so the ray's horizontal path is a 2-D ray (the LiDAR's footprint test) along which its height rises
-by tan(sun elevation); foliage and mesh let part of the light through. Distance fades everything toward the
-horizon sky (aerial perspective).
+by tan(sun elevation); foliage and mesh let part of the light through. Shadows are cast at half resolution
+(``SHADOW_BLOCK``): one ray per 2 x 2 block of pixels on the same surface, its own ray for a pixel whose
+block's first pixel lies on another, so a shadow's edge on the ground moves in steps of 2 px and an object's
+outline stays sharp. Distance fades everything toward the horizon sky (aerial perspective).
 
 Conditions (``LIGHTING``): noon has a high sun (60 deg) and a blue sky; evening a low warm sun (7 deg, from
 the west-north-west) whose shadows run ten times the height of what casts them, and an orange horizon; night
@@ -22,11 +24,13 @@ shadows.
 The sensor ([sensor_image][ipclab.sim.camera_light.sensor_image]): a fixed exposure per condition (a camera
 at night opens up and raises its gain, and cannot make up all of the missing light), optical blur (Gaussian,
 wider at night), shot and read noise amplified by the gain, a black level that lifts the darkest pixels,
-gamma 2.2 and 8-bit quantisation. The noise comes from the generator it is given.
+gamma 2.2 and 8-bit quantisation. The noise is the standard normal deviates it is given (the camera takes
+them from a bank, [Camera.noise][ipclab.sim.camera.Camera.noise]).
 """
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -53,6 +57,7 @@ SHADOW_BIAS = 0.02  # [m] a shadow ray starts this far from its surface
 SUN_GLOW = 0.25  # [-] sky radiance toward the sun, per unit of the sun's irradiance
 SHADOW_BIN = 0.5  # [m] width of the sun-aligned strips that pair points with the prisms that may shade them
 SHADOW_RANGE = 150.0  # [m] farther points are not tested for shadow (the fog hides them)
+SHADOW_BLOCK = 2  # [px] shadow rays are cast once per SHADOW_BLOCK x SHADOW_BLOCK block of one surface
 HEADLIGHT_AXIS = np.array([0.0, np.cos(np.radians(5.0)), -np.sin(np.radians(5.0))], np.float32)  # 5 deg down
 SPOT_COS = (np.cos(np.radians(15.0)), np.cos(np.radians(35.0)))  # full light inside 15 deg, none beyond 35
 
@@ -136,8 +141,11 @@ def shade(hits, world, condition: str, camera_xy, right, fwd, mount_height: floa
         l_cam = np.array([s[0] * right[0] + s[1] * right[1], s[0] * fwd[0] + s[1] * fwd[1], s[2]], np.float32)
         cos = n @ l_cam
         test = np.flatnonzero((cos > 0) & (depth <= SHADOW_RANGE))
+        ray, leader = _shadow_rays(solid[test], prim[test], h, w)
         lit = np.zeros(len(n), np.float32)
-        lit[test] = sun_visibility(p64[test], prim[test], hits.prims, l_cam, mount_height)
+        vis = np.empty(len(test))
+        vis[ray] = sun_visibility(p64[test[ray]], prim[test[ray]], hits.prims, l_cam, mount_height)
+        lit[test] = vis[leader]
         irr += _rgb(light.sun) * (np.maximum(cos, 0.0) * lit)[:, None]
     emit = None
     if max(light.lamp) > 0:
@@ -160,10 +168,11 @@ def shade(hits, world, condition: str, camera_xy, right, fwd, mount_height: floa
         colour += emit
     horizon = _rgb(light.horizon)
     out = (sky_gradient(condition, rays) if sky is None else sky).reshape(-1, 3).copy()
-    if max(light.sun) > 0:  # the sky glows around a low sun (only the sky's pixels keep it)
-        sky = np.flatnonzero(~np.isfinite(hits.depth.reshape(-1)))
-        glow = SUN_GLOW * np.maximum(rays.reshape(-1, 3)[sky] @ l_cam, 0.0) ** 16
-        out[sky] += _rgb(light.sun) * glow[:, None].astype(np.float32)
+    if max(light.sun) > 0:  # the sky glows around a low sun (the surfaces written below cover it)
+        glow = np.maximum(rays.reshape(-1, 3) @ l_cam, np.float32(0.0))
+        for _ in range(4):  # cos^16, by squaring
+            glow *= glow
+        out += (np.float32(SUN_GLOW) * _rgb(light.sun)) * glow[:, None]
     fade = np.exp(-depth / light.fog).astype(np.float32)[:, None]
     colour *= fade
     colour += horizon * (1.0 - fade)
@@ -259,6 +268,32 @@ def sun_visibility(points: np.ndarray, own: np.ndarray, prims: Primitives, sun: 
     return out - shadow
 
 
+def _shadow_rays(pixels: np.ndarray, prim: np.ndarray, h: int, w: int) -> tuple[np.ndarray, np.ndarray]:
+    """Which of the sunward pixels cast a shadow ray (``SHADOW_BLOCK``), and whose ray each one takes.
+
+    ``pixels`` (N,) are flat indices into the (``h``, ``w``) image, ``prim`` (N,) their surfaces' prisms
+    (-1: ground). Returns the indices into ``pixels`` of the pixels that cast a ray, and (N,) for every
+    pixel the index of the pixel whose ray it takes: its block's first pixel where that one is sunward and on
+    the same surface, itself otherwise.
+    """
+    first = _block_first(h, w)[pixels]
+    where = np.full(h * w, -1)
+    where[pixels] = np.arange(len(pixels))
+    leader = where[first]
+    own = (leader < 0) | (prim[np.maximum(leader, 0)] != prim)
+    leader[own] = np.flatnonzero(own)
+    return np.flatnonzero(leader == np.arange(len(pixels))), leader
+
+
+@functools.lru_cache(maxsize=8)
+def _block_first(h: int, w: int) -> np.ndarray:
+    """(h * w,) flat index of the first pixel of each pixel's ``SHADOW_BLOCK`` block (read-only)."""
+    rows, cols = np.divmod(np.arange(h * w), w)
+    first = (rows - rows % SHADOW_BLOCK) * w + cols - cols % SHADOW_BLOCK
+    first.flags.writeable = False
+    return first
+
+
 def _lamps(world, camera_xy, right, fwd, mount_height: float) -> np.ndarray:
     """(K, 3) camera-frame positions of the lamps (tops of tall metal poles) within ``LAMP_RANGE``."""
     prims = world.static_primitives
@@ -273,14 +308,20 @@ def _lamps(world, camera_xy, right, fwd, mount_height: float) -> np.ndarray:
                     axis=1)
 
 
-def sensor_image(radiance: np.ndarray, condition: str, rng: np.random.Generator) -> np.ndarray:
+def sensor_image(radiance: np.ndarray, condition: str, noise: np.ndarray) -> np.ndarray:
     """The 8-bit RGB image (H, W, 3) a camera makes of linear ``radiance`` (H, W, 3) under ``condition``:
-    exposure, blur, shot and read noise times the gain, black level, gamma 2.2, rounding."""
+    exposure, blur, shot and read noise times the gain, black level, gamma 2.2, rounding.
+
+    ``noise`` (H, W, 3) holds standard normal deviates, one per pixel and channel, scaled here by the
+    signal's shot noise and the read noise.
+    """
     light = LIGHTING[condition]
+    if np.shape(noise) != np.shape(radiance):
+        raise ValueError(f"noise must have the radiance's shape {np.shape(radiance)}, got {np.shape(noise)}")
     x = _blur(np.asarray(radiance, np.float32) * np.float32(light.exposure), light.blur_px)
     np.clip(x, 0.0, 4.0, out=x)
     sigma = np.sqrt(np.float32(SHOT_NOISE * light.gain) * x) + np.float32(READ_NOISE * light.gain)
-    x += np.float32(light.black) + sigma * rng.standard_normal(x.shape, dtype=np.float32)
+    x += np.float32(light.black) + sigma * noise
     np.clip(x, 0.0, 1.0, out=x)
     return _ENCODE[(x * np.float32(len(_ENCODE) - 1) + np.float32(0.5)).astype(np.intp)]
 
