@@ -299,6 +299,7 @@ class Camera:
         if self._bank is None:
             seq = np.random.SeedSequence([self.seed, CAMERA_STREAM], spawn_key=(1,))
             self._bank = np.random.default_rng(seq).standard_normal(max(NOISE_BANK, 2 * n), dtype=np.float32)
+            self._bank.flags.writeable = False  # frames are views into it
         rng = np.random.default_rng([self.seed, CAMERA_STREAM, int(frame)])
         start = int(rng.integers(len(self._bank) - n + 1))
         return self._bank[start:start + n].reshape(c.height, c.width, 3)

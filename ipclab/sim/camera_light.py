@@ -7,13 +7,13 @@ decoded with gamma 2.2): a surface's radiance is its albedo times the irradiance
         +  headlight spot(angle) max(0, n . l_h) / (d_h^2 + 0.5),
 
 Lambert's law for the sun (direction l, colour and strength per condition), a sky dome for the ambient term
-and point lights falling off with the square of the distance. ``lit`` is a shadow ray toward the sun from
-lit pixel ([sun_visibility][ipclab.sim.camera_light.sun_visibility]): the world is made of vertical
-prisms, so the ray's horizontal path is a 2-D ray (the LiDAR's footprint test) along which its height rises
-by tan(sun elevation); foliage and mesh let part of the light through. Shadows are cast at half resolution
-(``SHADOW_BLOCK``): one ray per 2 x 2 block of pixels on the same surface, its own ray for a pixel whose
-block's first pixel lies on another, so a shadow's edge on the ground moves in steps of 2 px and an object's
-outline stays sharp. Distance fades everything toward the horizon sky (aerial perspective).
+and point lights falling off with the square of the distance. ``lit`` comes from shadow rays toward the sun
+from the sunward pixels ([sun_visibility][ipclab.sim.camera_light.sun_visibility]): the world is made of
+vertical prisms, so the ray's horizontal path is a 2-D ray (the LiDAR's footprint test) along which its
+height rises by tan(sun elevation); foliage and mesh let part of the light through. Shadows are cast at half
+resolution (``SHADOW_BLOCK``): one ray per 2 x 2 block of pixels on the same surface, its own ray for a pixel
+whose block's first pixel lies on another, so a shadow's edge on the ground moves in steps of 2 px and an
+object's outline stays sharp. Distance fades everything toward the horizon sky (aerial perspective).
 
 Conditions (``LIGHTING``): noon has a high sun (60 deg) and a blue sky; evening a low warm sun (7 deg, from
 the west-north-west) whose shadows run ten times the height of what casts them, and an orange horizon; night
