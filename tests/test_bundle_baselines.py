@@ -21,7 +21,7 @@ ROOT = Path(__file__).resolve().parents[1]
 CHECKPOINTS = ROOT / "checkpoints"
 FULL_CAMERA_DATA = os.environ.get("IPCLAB_FULL_CAMERA_DATA")
 # folder -> (README driver name, trainable parameters, epoch of best.pt, epochs trained)
-BUNDLED = {"transfuser": ("TransFuser (lite)", 913_170, 11, 12),
+BUNDLED = {"transfuser": ("TransFuser (lite)", 913_170, 9, 12),
            "latefusion": ("late fusion (lite)", 632_370, 9, 12)}
 
 
