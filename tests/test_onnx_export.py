@@ -126,7 +126,8 @@ def test_runner_rejects_bad_inputs_and_foreign_files(tmp_path):
     identity = onnx.helper.make_model(onnx.helper.make_graph(
         [onnx.helper.make_node("Identity", ["x"], ["y"])], "g",
         [onnx.helper.make_tensor_value_info("x", onnx.TensorProto.FLOAT, [1])],
-        [onnx.helper.make_tensor_value_info("y", onnx.TensorProto.FLOAT, [1])]))
+        [onnx.helper.make_tensor_value_info("y", onnx.TensorProto.FLOAT, [1])]),
+        opset_imports=[onnx.helper.make_opsetid("", 17)], ir_version=8)  # one any onnxruntime loads
     with pytest.raises(ValueError, match="not an ipclab DeepIPCv2 export"):
         OnnxRunner(identity.SerializeToString())
     (tmp_path / "junk.onnx").write_bytes(b"not a model")

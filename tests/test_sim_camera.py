@@ -176,7 +176,8 @@ def test_sensor_noise_is_standard_normal_and_fixed_by_seed_and_frame():
     assert abs(float(noise.mean())) < 0.016 and abs(float(noise.var()) - 1.0) < 0.023
     assert np.array_equal(noise, Camera(seed=2).noise(7))
     other = cam.noise(8)
-    assert not np.array_equal(noise, other) and abs(float(np.corrcoef(noise.ravel(), other.ravel())[0, 1])) < 0.02
+    assert not np.array_equal(noise, other)
+    assert abs(float(np.corrcoef(noise.ravel(), other.ravel())[0, 1])) < 0.02
     assert not np.array_equal(noise, Camera(seed=3).noise(7))
 
 
