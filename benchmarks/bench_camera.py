@@ -35,7 +35,7 @@ from ipclab.sim.camera import Camera  # noqa: E402
 from ipclab.sim.camera_light import luma  # noqa: E402
 from ipclab.sim.lidar import LidarConfig  # noqa: E402
 from ipclab.sim.png import encode_png  # noqa: E402
-from ipclab.sim.presets import PRESETS  # noqa: E402
+from ipclab.sim.presets import SIM_PRESETS  # noqa: E402
 from ipclab.sim.record import plan_recordings, record_one  # noqa: E402
 from ipclab.sim.traffic import Traffic  # noqa: E402
 from ipclab.sim.world import World  # noqa: E402
@@ -108,7 +108,7 @@ def _png_times(frames: int, repeat: int) -> None:
 def _record_times(frames: int) -> None:
     """CPU time of recording the campus preset's val split without and with the camera, recording by
     recording in alternating order (a shared machine's drift falls on both alike)."""
-    campus = replace(PRESETS["campus"], max_frames=frames or None)
+    campus = replace(SIM_PRESETS["campus"], max_frames=frames or None)
     modes = {False: campus, True: replace(campus, camera=True)}
     lidar = LidarConfig(azimuth_step_deg=campus.azimuth_step_deg)
     plans = [plan for plan in plan_recordings(campus, 0) if plan.split == "val_routes"]
@@ -124,7 +124,7 @@ def _record_times(frames: int) -> None:
             n += result.frames
             ratios.append(t[True] / t[False])
     per_frame = {camera: spent[camera] / n for camera in spent}
-    n_campus = sum(PRESETS["campus"].estimated_frames().values())
+    n_campus = sum(SIM_PRESETS["campus"].estimated_frames().values())
     ratio = per_frame[True] / per_frame[False]
     print(f"recording (the campus preset's val split: {len(plans)} recordings, {n:,} frames, PNG writing "
           "included):")
@@ -133,8 +133,8 @@ def _record_times(frames: int) -> None:
         print(f"  {name}: {1e3 * t:6.1f} ms CPU a frame -> campus ({n_campus:,} frames) ~ "
               f"{n_campus * t / 60:5.1f} min on one core")
     verdict = "meets" if ratio < TARGET_RATIO else "misses"
-    with_images = replace(PRESETS["campus"], camera=True).estimated_bytes()
-    size = PRESETS["campus"].estimated_bytes()
+    with_images = replace(SIM_PRESETS["campus"], camera=True).estimated_bytes()
+    size = SIM_PRESETS["campus"].estimated_bytes()
     print(f"  ratio {ratio:.2f} ({verdict} the target < {TARGET_RATIO:.0f}x; per recording "
           f"{min(ratios):.2f}-{max(ratios):.2f}); campus size ~ {size / 1e9:.1f} GB, with images ~ "
           f"{with_images / 1e9:.1f} GB")

@@ -5,14 +5,15 @@ Run from the repository root::
 
     python benchmarks/bench_distributed.py [--preset lite|paper] [--procs 2] [--frames 60] [--device cpu]
 
-It writes a synthetic data set (:func:`ipclab.dataset.write_synthetic_dataset`; 2 train recordings of
-``--frames`` frames), then trains 2 epochs with ``ipclab train`` on one process and on ``--procs`` processes
-(``torchrun --standalone``) at the same global batch (10, the paper's), one thread each, and reads epoch 2's
-time from ``log.csv`` (epoch 1 also builds the projection cache). It prints the times, the speed-up and the
-parallel efficiency, the gradient volume every step all-reduces, and the resulting estimate for N GPUs at 10
-samples per GPU (global batch 10 N): an epoch takes S / (10 N) steps of t_step + t_allreduce(N), where the
-ring all-reduce moves 2 (N - 1) / N of the gradient per GPU. t_step and t_allreduce are measured here on this
-device only; the load average is printed because other processes on a shared machine slow everything down.
+It writes a synthetic data set (:func:`ipclab.dataset.synthetic.write_synthetic_dataset`; 2 train recordings
+of ``--frames`` frames), then trains 2 epochs with ``ipclab train`` on one process and on ``--procs``
+processes (``torchrun --standalone``) at the same global batch (10, the paper's), one thread each, and reads
+epoch 2's time from ``log.csv`` (epoch 1 also builds the projection cache). It prints the times, the speed-up
+and the parallel efficiency, the gradient volume every step all-reduces, and the resulting estimate for N GPUs
+at 10 samples per GPU (global batch 10 N): an epoch takes S / (10 N) steps of t_step + t_allreduce(N), where
+the ring all-reduce moves 2 (N - 1) / N of the gradient per GPU. t_step and t_allreduce are measured here on
+this device only; the load average is printed because other processes on a shared machine slow everything
+down.
 """
 
 from __future__ import annotations
@@ -26,8 +27,9 @@ import sys
 import tempfile
 from pathlib import Path
 
-from ipclab.dataset import write_synthetic_dataset
-from ipclab.model import DeepIPCv2, DeepIPCv2Config, count_parameters
+from ipclab.dataset.synthetic import write_synthetic_dataset
+from ipclab.deepipcv2.network import DeepIPCv2, DeepIPCv2Config
+from ipclab.runs import count_parameters
 
 BATCH = 10
 

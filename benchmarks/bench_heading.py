@@ -4,7 +4,7 @@ Run from the repository root::
 
     python benchmarks/bench_heading.py [--seeds 0 1 2 3 4 5] [--no-peers] [--repeats 5]
 
-For each world of :mod:`ipclab.heading_sim` (``matched``: the filter's noise model is the simulated
+For each world of :mod:`ipclab.heading.trace` (``matched``: the filter's noise model is the simulated
 sensor's; ``mis-specified``: gyro, accelerometer and magnetometer noise x2, the steel structures 1.0 m from
 the path instead of 1.5 m and a third one, a soft iron that changed after the calibration and leaves a
 1.5 deg heading error of two cycles per turn) and each seed, one 5-minute 50 Hz drive is simulated and
@@ -43,12 +43,14 @@ import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from ipclab.ekf import HeadingEKFConfig  # noqa: E402
-from ipclab.heading_batch import run_heading_ekf  # noqa: E402
-from ipclab.heading_drive import MATCHED_WORLD, MISSPECIFIED_WORLD, filter_drive, simulate_imu_drive  # noqa: E402
-from ipclab.heading_math import CAMPUS_DECLINATION  # noqa: E402
-from ipclab.imu import CAMPUS_INCLINATION_DEG, STANDARD_GRAVITY, Imu9Axis, ImuConfig  # noqa: E402
-from ipclab.vehicle import wrap_angle  # noqa: E402
+from ipclab.heading.batch import run_heading_ekf  # noqa: E402
+from ipclab.heading.ekf import HeadingEKFConfig  # noqa: E402
+from ipclab.heading.evaluation import evaluate_filters  # noqa: E402
+from ipclab.heading.field import CAMPUS_INCLINATION_DEG  # noqa: E402
+from ipclab.heading.imu import STANDARD_GRAVITY, Imu9Axis, ImuConfig  # noqa: E402
+from ipclab.heading.measurements import CAMPUS_DECLINATION  # noqa: E402
+from ipclab.heading.trace import MATCHED_WORLD, MISSPECIFIED_WORLD, simulate_imu_trace  # noqa: E402
+from ipclab.route.geodesy import wrap_angle  # noqa: E402
 
 RIGHT = math.pi / 2  # [rad] Mahony's yaw is counted from east
 VARIANTS = {  # name: (config, fuse GNSS course)
@@ -149,9 +151,9 @@ def evaluate(world, seeds, peers) -> tuple[dict, dict]:
     rmse: dict[str, list[float]] = {}
     nis: dict[str, list[float]] = {}
     for seed in seeds:
-        drive = simulate_imu_drive(seed, world=world)
+        drive = simulate_imu_trace(seed, world=world)
         for name, (cfg, gnss) in VARIANTS.items():
-            r = filter_drive(drive, cfg, gnss=gnss)
+            r = evaluate_filters(drive, cfg, gnss=gnss)
             rmse.setdefault(name, []).append(r.rmse()["ekf"])
             nis.setdefault(name, []).append(float(r.nis[~r.disturbed].mean()))
             if name == "ekf":
@@ -166,7 +168,7 @@ def evaluate(world, seeds, peers) -> tuple[dict, dict]:
 
 def time_filter(repeats: int) -> None:
     """Wall-clock and CPU time of run_heading_ekf on one 5-minute 50 Hz drive, default and full filter."""
-    drive = simulate_imu_drive(0, world=MATCHED_WORLD)
+    drive = simulate_imu_trace(0, world=MATCHED_WORLD)
     n = len(drive.t)
     for name in ("ekf", "ekf+residual+gnss"):
         cfg, gnss = VARIANTS[name]

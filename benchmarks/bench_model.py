@@ -6,10 +6,10 @@ threads:
 
 - eager: ``DeepIPCv2`` in eval mode, NCHW memory, under ``torch.no_grad`` (the baseline, ratio 1.00);
 - eager channels-last: the same with channels-last (NHWC) memory;
-- deployment: ``ipclab.model.fuse_for_inference`` (BatchNorm folded, channels-last) under
-  ``torch.inference_mode``, what ``DrivingAgent`` runs;
+- deployment: ``ipclab.deepipcv2.network.fuse_for_inference`` (BatchNorm folded, channels-last) under
+  ``torch.inference_mode``, what ``DeepIPCv2Driver`` runs;
 - compiled: ``torch.compile`` (inductor, C++ on the CPU) of the deployment copy;
-- ONNX Runtime: the deployment copy exported by ``ipclab.onnx_export`` (needs the extra ``onnx``);
+- ONNX Runtime: the deployment copy exported by ``ipclab.deepipcv2.export`` (needs the extra ``onnx``);
 - bf16 autocast: the deployment copy under ``torch.autocast("cpu", torch.bfloat16)`` (oneDNN runs the convs
   on AMX/AVX-512 bf16 where the CPU has them). Not exact: its largest output difference from the float32
   deployment path is printed beside it.
@@ -17,7 +17,7 @@ threads:
 The variants are timed round-robin (one call of each per round, medians over the rounds), so that the load of
 other processes on a shared machine falls on all of them alike; the load average is printed at the start and
 the end. A training step is what ``ipclab train`` does: forward, the three L1 losses, MGN's backward
-(``ipclab.mgn.MGN``) and an AdamW step.
+(``ipclab.deepipcv2.mgn.MGN``) and an AdamW step.
 
     python benchmarks/bench_model.py                   # about 3 minutes on a 2-core CPU
     python benchmarks/bench_model.py --no-training     # the inference table only
@@ -37,8 +37,9 @@ from collections.abc import Callable
 
 import torch
 
-from ipclab.mgn import MGN, multitask_losses
-from ipclab.model import DeepIPCv2, DeepIPCv2Config, count_parameters, fuse_for_inference
+from ipclab.deepipcv2.mgn import MGN, multitask_losses
+from ipclab.deepipcv2.network import DeepIPCv2, DeepIPCv2Config, fuse_for_inference
+from ipclab.runs import count_parameters
 
 BASELINE = "eager"
 
@@ -128,7 +129,7 @@ def inference_variants(config: DeepIPCv2Config, device: torch.device,
         notes["compiled"] = f"skipped: {str(exc).strip().splitlines()[0][:80]}"
     if device.type == "cpu":
         try:
-            from ipclab.onnx_export import OnnxRunner, max_deviation
+            from ipclab.deepipcv2.export import OnnxRunner, max_deviation
 
             runner = OnnxRunner.from_model(fused, threads=threads)
             fns["ONNX Runtime"] = lambda: runner(*args)

@@ -1,10 +1,10 @@
-"""Closed-loop speed of the online test: frames per second of a lite DeepIPCv2 agent driving on one core.
+"""Closed-loop speed of the online test: frames per second of a lite DeepIPCv2 driver driving on one core.
 
 One closed-loop frame is everything the online test does per 0.25 s of simulated driving: the environment
-step (vehicle, IMU and EKF, traffic, the simulated HDL-32E scan, GNSS), the agent (route tracking, both
+step (vehicle, IMU and EKF, traffic, the simulated HDL-32E scan, GNSS), the driver (route tracking, both
 projections, the network, the PIDs and Algorithm 1's blend) and the safety driver (a one-frame prediction and
 its clearance, road and lane checks, plus the shadow expert). The issue's target is at least 10 frames per
-second on one core. Side by side: the agent's deployment path (BatchNorm folded, channels-last,
+second on one core. Side by side: the driver's deployment path (BatchNorm folded, channels-last,
 ``inference_mode``) against the plain eager network (``fuse=False``) in the same loop.
 
     python benchmarks/bench_online.py                 # about a minute on a 2-core CPU
@@ -22,16 +22,15 @@ import time
 
 import torch
 
+from ipclab.deepipcv2.policy import DeepIPCv2Driver
+from ipclab.deepipcv2.training import load_checkpoint
 from ipclab.online.drive import drive_route
-from ipclab.online.drivers import ModelDriver
 from ipclab.online.routes import drive_seed, online_routes
-from ipclab.policy import DrivingAgent
 from ipclab.sim.env import CampusEnv
 from ipclab.sim.lidar import LidarConfig
 from ipclab.sim.world import World
-from ipclab.train import load_checkpoint
 
-TARGET_FPS = 10.0  # [frames/s] the issue's floor for a lite agent on one core
+TARGET_FPS = 10.0  # [frames/s] the issue's floor for a lite driver on one core
 TEST_FRAMES = 54 * 540  # [frames] about the full online test: 54 drives of ~540 frames
 
 
@@ -51,8 +50,7 @@ class _Timed:
 
 def run(checkpoint: str, frames: int, fuse: bool) -> dict:
     ckpt = load_checkpoint(checkpoint)
-    agent = DrivingAgent(ckpt.model, ckpt.loss_weights, ckpt.projection, fuse=fuse)
-    driver = ModelDriver(agent, "bench")
+    driver = DeepIPCv2Driver(ckpt.model, ckpt.loss_weights, ckpt.projection, fuse=fuse, name="bench")
     step = (ckpt.sensor or {}).get("azimuth_step_deg", 1.0)
     env = CampusEnv(World.generate("test", 0), lidar_config=LidarConfig(azimuth_step_deg=step))
     route = online_routes(0)[0]
@@ -63,7 +61,7 @@ def run(checkpoint: str, frames: int, fuse: bool) -> dict:
                             max_frames=frames)
     total = time.perf_counter() - start
     n = result.frames
-    return {"frames": n, "fps": n / total, "agent_ms": 1e3 * act.seconds / n,
+    return {"frames": n, "fps": n / total, "driver_ms": 1e3 * act.seconds / n,
             "env_ms": 1e3 * env_step.seconds / n,
             "rest_ms": 1e3 * (total - act.seconds - env_step.seconds) / n}
 
@@ -78,9 +76,9 @@ def main() -> None:
           f"{args.frames} frames of route00 at noon")
     rows = {"deployment path": run(args.checkpoint, args.frames, True),
             "plain eager": run(args.checkpoint, args.frames, False)}
-    print(f"{'agent':16s} {'frames/s':>9s} {'agent ms':>9s} {'env ms':>8s} {'safety+log ms':>14s}")
+    print(f"{'driver':16s} {'frames/s':>9s} {'driver ms':>9s} {'env ms':>8s} {'safety+log ms':>14s}")
     for name, r in rows.items():
-        print(f"{name:16s} {r['fps']:9.1f} {r['agent_ms']:9.2f} {r['env_ms']:8.2f} {r['rest_ms']:14.2f}")
+        print(f"{name:16s} {r['fps']:9.1f} {r['driver_ms']:9.2f} {r['env_ms']:8.2f} {r['rest_ms']:14.2f}")
     fast, plain = rows["deployment path"], rows["plain eager"]
     print(f"ratio deployment / plain frame time: {plain['fps'] / fast['fps']:.2f}; target {TARGET_FPS:.0f} "
           f"frames/s: {'met' if fast['fps'] >= TARGET_FPS else 'NOT met'}")

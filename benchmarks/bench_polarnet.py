@@ -32,9 +32,10 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from ipclab.io import read_pcd
+from ipclab.perception.scans import read_pcd
 from ipclab.polarnet import PolarNet, PolarNetConfig, Segmenter, polar_voxelize
-from ipclab.polarnet.network import collate, count_parameters
+from ipclab.polarnet.network import collate
+from ipclab.runs import count_parameters
 
 ROOT = Path(__file__).resolve().parents[1]
 HDL32E_POINTS = 69_400  # a real HDL-32E revolution at 10 Hz

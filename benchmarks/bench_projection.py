@@ -5,11 +5,11 @@ Run from the repository root::
 
     python benchmarks/bench_projection.py [--points 70000] [--repeats 300]
 
-The scan is the synthetic street of `ipclab.scenes` cast with a fine azimuth step and cut to exactly
-``--points`` returns (float32, ego frame, learning classes), in firing order as a LiDAR driver stores them,
-and the same points in a random order (what a shuffled or merged cloud looks like; it defeats the CPU's
-branch prediction and caches). numpy runs these operations on one thread; BLAS thread variables are pinned
-to 1 anyway, so all figures are single-core ones.
+The scan is the synthetic street of `ipclab.perception.synthetic_street` cast with a fine azimuth step and cut
+to exactly ``--points`` returns (float32, ego frame, learning classes), in firing order as a LiDAR driver
+stores them, and the same points in a random order (what a shuffled or merged cloud looks like; it defeats the
+CPU's branch prediction and caches). numpy runs these operations on one thread; BLAS thread variables are
+pinned to 1 anyway, so all figures are single-core ones.
 
 The comparison, `LaserScanRecreation`, is **a re-creation of the published algorithm, not the package**:
 semantic-kitti-api (github.com/PRBonn/semantic-kitti-api, ``auxiliary/laserscan.py``) is not on pip, so its
@@ -42,7 +42,7 @@ from collections.abc import Callable  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from ipclab import io, projection, scenes  # noqa: E402
+from ipclab.perception import projection, scans, synthetic_street  # noqa: E402
 
 FINE_STEP = math.radians(0.1)  # [rad] dense enough for the street to return > 70,000 points
 
@@ -136,7 +136,7 @@ class LaserScanRecreation:
 
 def make_scan(points: int) -> tuple[np.ndarray, np.ndarray]:
     """The street at a fine step, first ``points`` returns in firing order (as a driver writes a PCD)."""
-    sample = scenes.scan(azimuth_step=FINE_STEP, seed=0)
+    sample = synthetic_street.scan_street(azimuth_step=FINE_STEP, seed=0)
     if len(sample.points) < points:
         raise SystemExit(f"the synthetic street gives {len(sample.points)} points, fewer than {points}")
     return sample.xyzi[:points], sample.classes[:points]
@@ -165,7 +165,7 @@ def main() -> None:
     points, classes = make_scan(args.points)
     shuffle = np.random.default_rng(0).permutation(len(points))
     orders = {"firing order": (points, classes), "shuffled": (points[shuffle], classes[shuffle])}
-    kitti = {name: io.ego_to_kitti(xyzi) for name, (xyzi, _) in orders.items()}  # sensor frame, (N, 4)
+    kitti = {name: scans.ego_to_kitti(xyzi) for name, (xyzi, _) in orders.items()}  # sensor frame, (N, 4)
     laser = LaserScanRecreation()
     front = int(np.count_nonzero(points[:, 1] > 0))
     print(

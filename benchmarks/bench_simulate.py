@@ -21,7 +21,7 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
-from ipclab.sim.presets import PRESETS
+from ipclab.sim.presets import SIM_PRESETS
 from ipclab.sim.record import simulate
 
 TARGET_RATIO = 1.7  # the floor for --workers 2 on a 2-core machine
@@ -41,7 +41,7 @@ def main() -> None:
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--frames", type=int, default=120, help="frames per recording (default 120)")
     args = parser.parse_args()
-    preset = replace(PRESETS["campus"], name="bench", train_routes=2, val_routes=0, test_routes=0,
+    preset = replace(SIM_PRESETS["campus"], name="bench", train_routes=2, val_routes=0, test_routes=0,
                      max_frames=args.frames, situations=())
     print(f"load average before: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
     rates, digests = {}, {}

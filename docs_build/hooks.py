@@ -5,6 +5,8 @@
   notebook's outputs and figures while the committed notebooks stay output-free. ``IPCLAB_DOCS_EXECUTE=0``
   skips this for a quick draft build (the notebook pages then show code only); ``IPCLAB_DOCS_EXECUTE=latest``
   shows the most recent executed copy of each notebook even when the code has changed since (drafts only).
+- ``on_config`` and ``on_files``: the API reference, one page per public module, generated from the package
+  tree (``docs_build/api_pages.py``), its nav in the order of the stage table.
 - ``on_post_build``: MathJax 2.7 (the copy the ``jupyter-server-mathjax`` package ships) is copied to
   ``javascripts/mathjax/`` in the site with ipclab's configuration (``docs_build/mathjax-ipclab.js``), so math
   renders with no network.
@@ -20,12 +22,28 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
+import api_pages  # noqa: E402
 import notebook_cache  # noqa: E402
 
 log = logging.getLogger("mkdocs.hooks.ipclab")
 
 
+def on_config(config):
+    nav = config["nav"]
+    for i, entry in enumerate(nav):
+        if isinstance(entry, dict) and "API reference" in entry:
+            nav[i] = {"API reference": api_pages.nav()}
+            break
+    else:
+        nav.append({"API reference": api_pages.nav()})
+    return config
+
+
 def on_files(files, config):
+    from mkdocs.structure.files import File
+
+    for uri, text in api_pages.pages().items():
+        files.append(File.generated(config, uri, content=text))
     mode = os.environ.get("IPCLAB_DOCS_EXECUTE", "1")
     if mode == "0":
         log.info("IPCLAB_DOCS_EXECUTE=0: notebook pages show code only")

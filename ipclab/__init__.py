@@ -1,28 +1,27 @@
 """ipclab: learn and reproduce DeepIPCv2 (Natan and Miura, IEEE Access 2025) stage by stage.
 
-Stages, one small module each (``import ipclab.<module>``; nothing heavy is imported here):
+One package per stage of the pipeline, in the order the notebooks teach it. ``import ipclab`` imports
+nothing heavy; each package's face loads a name's module on first use (``from ipclab.perception import
+project_views``).
 
-Perception
-    [ipclab.io][] (PCD and SemanticKITTI files), [ipclab.classes][] (the 20 learning classes),
-    [ipclab.projection_grid][] and [ipclab.projection][] (bird's-eye and front views, Eq. 1-6),
-    [ipclab.scenes][] (a hand-made street for first experiments), ``ipclab.polarnet`` (the PolarNet
-    segmenter the paper runs before the network).
-Route and heading
-    [ipclab.geodesy][] (GNSS to local metres, Eq. 10-12), [ipclab.geo][] (route points and commands,
-    Algorithm 1), [ipclab.imu][], [ipclab.ekf][], [ipclab.heading_batch][] (heading theta_ro from a 9-axis
-    IMU, optionally with GNSS course) and [ipclab.heading_drive][] (a simulated drive to test them on).
-Vehicle and control
-    [ipclab.whill][] and [ipclab.vehicle][] (WHILL C2 unicycle), [ipclab.pid][] (both PID forms, Algorithm
-    1's PID branch), [ipclab.tuning][] and [ipclab.closed_loop][] (Ziegler-Nichols), [ipclab.drive][]
-    (closed-loop drives along a route).
-Data
-    ``ipclab.sim`` (a simulated campus recording the published layout), [ipclab.layout][],
-    [ipclab.check][], [ipclab.dataset][].
-Learning and evaluation
-    [ipclab.model_config][] and [ipclab.model][] (the network, Eq. 7), [ipclab.mgn][] (Eq. 8),
-    [ipclab.train][] with [ipclab.train_config][] and [ipclab.checkpoint][], [ipclab.policy][] (Algorithm
-    1's blending, the driving agent), [ipclab.metrics][] (Eq. 13-15), [ipclab.reproduce][] and
-    [ipclab.report][] (the offline study, Tables 1, 3 and 4), ``ipclab.online`` (the online test, Table 5).
+| stage | package | notebook | paper |
+|---|---|---|---|
+| LiDAR scans and their 20 classes, the bird's-eye and front views, a hand-made street | `ipclab.perception` | 01 | Eq. 1-6 |
+| GNSS to local metres, route points and driving commands, the GNSS receiver | `ipclab.route` | 02 | Eq. 10-12, Alg. 1 |
+| Heading from a 9-axis IMU: the EKF, the magnetometer residual, GNSS course, their evaluation | `ipclab.heading` | 03 | theta_ro of Eq. 12 |
+| The WHILL C2 unicycle, both PID forms, Ziegler-Nichols (python-control), route tracking | `ipclab.control` | 04 | Sec. III-A, Alg. 1 |
+| The published data layout, its checker, the training samples | `ipclab.dataset` | 05, 07 | Sec. III-B |
+| A simulated campus that records that layout | `ipclab.sim` | 05 | Sec. III-B |
+| The DeepIPCv2 network, MGN training, Algorithm 1's controller and the driver, offline metrics | `ipclab.deepipcv2` | 06, 07, 08 | Eq. 7-8, 13-15, Alg. 1 |
+| The paper's offline study and its report | `ipclab.study` | 08 | Tables 1, 3, 4 |
+| The online test: closed loop with a safety driver | `ipclab.online` | 09 | Table 5 |
+| PolarNet, the segmenter in front of the network | `ipclab.polarnet` | 10 | Sec. III-A |
+| The front camera's camera-LiDAR baselines, TransFuser and late fusion | `ipclab.baselines` | 11 | Tables 2, 3, 5 |
+
+Under every stage: [ipclab.runs][] (a training run's folder, seeds and devices, shared by the three
+trainers). Over them: the ``ipclab`` command ([ipclab.cli][], one module per subcommand in
+``ipclab.commands``). The layers are checked by import-linter (``pyproject.toml``): a package imports only
+from the stages below it.
 """
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"

@@ -1,4 +1,5 @@
-"""The plain-mapping round trip shared by ipclab's run configs (what a checkpoint stores of its run)."""
+"""What every run config of ipclab shares: the plain-mapping round trip a checkpoint stores, and the seed
+range."""
 
 from __future__ import annotations
 
@@ -6,6 +7,13 @@ import dataclasses
 from typing import Any, TypeVar
 
 T = TypeVar("T", bound="PlainConfig")
+
+SEED_LIMIT = 2**63  # seeds are integers 0 .. 2**63 - 1, the range every ipclab stage and command accepts
+
+
+def is_seed(value: Any) -> bool:
+    """Whether ``value`` is a seed every ipclab stage accepts: an integer (not a bool) 0 .. 2**63 - 1."""
+    return isinstance(value, int) and not isinstance(value, bool) and 0 <= value < SEED_LIMIT
 
 
 class PlainConfig:

@@ -5,55 +5,34 @@ Each subcommand lives in its own module under ``ipclab.commands`` and exposes
 arguments and returning an exit code. Errors a user can cause (bad files, bad options, bad values, a full
 disk) become one line on stderr and exit code 2, never a traceback; warnings become one line too
 (``ipclab <command>: warning: ...``, no source line). Every subcommand checks all its options before it
-starts any work, with the same rules: [`check_seed`][ipclab.cli.check_seed] and
-[`check_at_least`][ipclab.cli.check_at_least].
+starts any work, with the same rules ([ipclab.commands.options][]).
 """
 
 from __future__ import annotations
 
 import argparse
-import importlib
 import sys
 import warnings
 from collections.abc import Sequence
 
 import ipclab
+from ipclab.commands import (
+    check_dataset,
+    evaluate,
+    export,
+    online,
+    project,
+    reproduce,
+    segment,
+    simulate,
+    train,
+    train_segmenter,
+)
+from ipclab.commands.options import UserError
 
-# Order here is the order in ``ipclab --help``.
-COMMANDS = ("project", "simulate", "check-dataset", "train", "evaluate", "export", "online", "reproduce",
-            "train-segmenter", "segment")
-
-
-SEED_LIMIT = 2**63  # seeds of every subcommand are integers 0 .. 2**63 - 1 (numpy and torch take them)
-
-
-class UserError(Exception):
-    """An error caused by the user's input that the CLI reports in one line (exit code 2)."""
-
-
-def check_seed(value: int, option: str = "--seed") -> int:
-    """``value`` if it is a seed every ipclab stage accepts (0 .. 2**63 - 1), else a UserError."""
-    if not 0 <= value < SEED_LIMIT:
-        raise UserError(f"{option} must be from 0 to 2**63 - 1, got {value}")
-    return value
-
-
-def check_at_least(value: int | None, low: int, option: str) -> int | None:
-    """``value`` (None passes: the default applies) if it is at least ``low``, else a UserError."""
-    if value is not None and value < low:
-        raise UserError(f"{option} must be >= {low}, got {value}")
-    return value
-
-
-def check_gains(value: str, option: str = "--gains") -> str:
-    """``value`` if it names PID gains the policy knows (a ``GAIN_PRESETS`` name or a Ziegler-Nichols rule
-    of ``ipclab.tuning.ZN_RULES``), else a UserError."""
-    from ipclab.pid import GAIN_PRESETS
-    from ipclab.tuning import ZN_RULES
-
-    if value not in GAIN_PRESETS and value not in ZN_RULES:
-        raise UserError(f"{option} must be one of {', '.join([*GAIN_PRESETS, *ZN_RULES])}, got {value!r}")
-    return value
+# The subcommands, in the order of ``ipclab --help``: each module's ``register`` adds its parser.
+COMMANDS = (project, simulate, check_dataset, train, evaluate, export, online, reproduce, train_segmenter,
+            segment)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -63,13 +42,8 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"ipclab {ipclab.__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for name in COMMANDS:
-        module = f"ipclab.commands.{name.replace('-', '_')}"
-        try:
-            importlib.import_module(module).register(sub)
-        except ModuleNotFoundError as exc:  # a stage not built yet
-            if exc.name != module:
-                raise
+    for command in COMMANDS:
+        command.register(sub)
     return parser
 
 

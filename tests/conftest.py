@@ -1,10 +1,10 @@
 """Shared fixtures: a tiny synthetic data set in the published layout and a tiny trained checkpoint.
 
-``synthetic_root`` is written once per session by :func:`ipclab.dataset.write_synthetic_dataset` (through
-ipclab.layout and ipclab.io): 2 train, 1 val and 3 test recordings of 20 frames (8 samples each once the
-last 12 frames are skipped), 800 ground points a scan. ``trained_run`` trains the lite preset on it for two
-epochs through ``ipclab train`` and gives the run folder (``last.pt``, ``best.pt``, ``log.csv``).
-Tests that modify files must use ``synthetic_copy``, a private copy.
+``synthetic_root`` is written once per session by :func:`ipclab.dataset.synthetic.write_synthetic_dataset`
+(through ipclab.dataset.layout and ipclab.perception.scans): 2 train, 1 val and 3 test recordings of 20 frames
+(8 samples each once the last 12 frames are skipped), 800 ground points a scan. ``trained_run`` trains the
+lite preset on it for two epochs through ``ipclab train`` and gives the run folder (``last.pt``, ``best.pt``,
+``log.csv``). Tests that modify files must use ``synthetic_copy``, a private copy.
 """
 
 from __future__ import annotations
@@ -27,7 +27,7 @@ def _one_thread():
 
 @pytest.fixture(scope="session")
 def synthetic_root(tmp_path_factory) -> Path:
-    from ipclab.dataset import write_synthetic_dataset
+    from ipclab.dataset.synthetic import write_synthetic_dataset
 
     root = tmp_path_factory.mktemp("synthetic") / "data"
     write_synthetic_dataset(root, n_frames=SYNTH_FRAMES, points=SYNTH_POINTS, seed=0)

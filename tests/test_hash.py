@@ -25,8 +25,10 @@ def test_documentation_edits_keep_the_fingerprint():
 def test_code_edits_change_the_fingerprint():
     assert code_only(CODE.replace("2.0", "2.5")) != code_only(CODE)
     assert code_only(CODE.replace("x > LIMIT", "x >= LIMIT")) != code_only(CODE)
-    assert source_fingerprint(("geo",)) != source_fingerprint(("pid",))
-    assert source_fingerprint(("geo", "pid")) == source_fingerprint(("geo", "pid"))
+    assert source_fingerprint(("ipclab.route.route_points",)) != source_fingerprint(("ipclab.control.pid",))
+    assert source_fingerprint(("ipclab.route.route_points",
+                               "ipclab.control.pid")) == source_fingerprint(("ipclab.route.route_points",
+                                                                             "ipclab.control.pid"))
 
 
 def test_sha256_file_matches_hashlib(tmp_path):

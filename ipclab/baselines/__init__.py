@@ -15,13 +15,15 @@ The modules, in the order they depend on each other:
   waypoints) and their training (``ipclab train --model transfuser|latefusion``);
 - [ipclab.baselines.evaluate][]: their offline test (``ipclab evaluate``, Table 3's TransFuser rows of
   ``ipclab reproduce``);
-- [ipclab.baselines.agent][]: a trained one driving in closed loop (``ipclab online --checkpoint``);
-- [ipclab.baselines.light][]: how far the time of day moves a driver's waypoints at the same poses.
+- [ipclab.baselines.driver][]: a trained one driving in closed loop (``ipclab online --checkpoint``).
+
+How far the time of day moves their waypoints, beside DeepIPCv2's, is [ipclab.study.light][]. Names load on
+first use: ``import ipclab.baselines`` imports no torch.
 
 Inputs, for both: the front camera frame resized to (B, 3, 128, 256), BGR, 0-255; the authors' 2-bin LiDAR
-histogram (B, 2, 128, 256) ([HistogramConfig.authors][ipclab.projection.HistogramConfig.authors]); the wheel
-angular speeds (B, 2) [rad/s] (TransFuser only); the route points rp1, rp2 (B, 2) [m]. Output: 4 waypoints
-(B, 4, 2) in the ego frame, x right and y forward ([Conventions: frames][conventions-frames]).
+histogram (B, 2, 128, 256) ([HistogramConfig.authors][ipclab.perception.projection.HistogramConfig.authors]);
+the wheel angular speeds (B, 2) [rad/s] (TransFuser only); the route points rp1, rp2 (B, 2) [m]. Output: 4
+waypoints (B, 4, 2) in the ego frame, x right and y forward ([Conventions: frames][conventions-frames]).
 
 ```python
 import torch
@@ -35,38 +37,28 @@ waypoints = model(image, lidar, wheels, rp1, rp2)[0].detach().numpy()  # (4, 2)
 control = BaselineController().step(waypoints, wheels[0].numpy())
 ```
 
+Names load on first use: ``import ipclab.baselines`` imports no torch.
+
 The authors start the camera trunk from ImageNet weights; ipclab downloads none, so both trunks start from
 random weights. The counts do not change; what does is that the camera branch must learn its features from
 the driving data alone, which on a small data set favours the LiDAR branch.
 """
 
-from importlib import import_module
+from ipclab._lazy import lazy_face
 
-# Public name -> the submodule it lives in. The submodules load on first use (PEP 562), so a drive that only
-# needs the network and its controller does not import the trainer, the evaluation or the metrics.
-_HOMES = {
-    "BaselineAgent": "agent",
-    "NORMALIZATIONS": "config", "BaselineConfig": "config", "LateFusionConfig": "config",
+# name -> the module of this package that defines it (loaded on first use, PEP 562)
+__getattr__, __dir__, __all__ = lazy_face(__name__, {
+    "BaselineConfig": "config", "LateFusionConfig": "config", "NORMALIZATIONS": "config",
     "TransFuserConfig": "config",
     "BaselineControl": "controller", "BaselineController": "controller",
     "BaselineDataset": "dataset",
+    "BaselineDriver": "driver",
     "BaselineEvaluation": "evaluate", "evaluate_baseline": "evaluate",
     "evaluate_baseline_checkpoint": "evaluate",
     "FusionGPT": "gpt",
     "LateFusion": "latefusion",
-    "WaypointDecoder": "parts", "normalize_image": "parts",
+    "normalize_image": "parts", "WaypointDecoder": "parts",
     "ResNet": "resnet", "resnet18": "resnet", "resnet34": "resnet",
     "BaselineTrainConfig": "train", "load_baseline_checkpoint": "train", "train_baseline": "train",
     "TransFuser": "transfuser",
-}
-__all__ = sorted(_HOMES)
-
-
-def __getattr__(name: str):
-    if name in _HOMES:
-        return getattr(import_module(f"ipclab.baselines.{_HOMES[name]}"), name)
-    raise AttributeError(f"module 'ipclab.baselines' has no attribute {name!r}")
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_HOMES))
+})

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from typing import Any, ClassVar
 
 NORMALIZATIONS = ("authors", "imagenet")  # see ipclab.baselines.parts.normalize_image
-CONFIG_VERSION = 1  # bump when a field changes meaning; from_dict refuses newer versions
+BASELINE_CONFIG_VERSION = 1  # bump when a field changes meaning; from_dict refuses newer versions
 ROUTE_POINTS = 2  # rp1 and rp2 feed the GRU with the current waypoint: 2 + 2 x 2 = 6 inputs
 
 
@@ -95,7 +95,7 @@ class BaselineConfig:
             return [plain(x) for x in v] if isinstance(v, tuple) else v
 
         fields = {f.name: plain(getattr(self, f.name)) for f in dataclasses.fields(self)}
-        return {"version": CONFIG_VERSION, "model": self.model, **fields}
+        return {"version": BASELINE_CONFIG_VERSION, "model": self.model, **fields}
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> BaselineConfig:
@@ -104,9 +104,10 @@ class BaselineConfig:
         if not isinstance(data, Mapping):
             raise ValueError(f"config must be a mapping, got {type(data).__name__}")
         data = dict(data)
-        version = data.pop("version", CONFIG_VERSION)
-        if not isinstance(version, int) or version > CONFIG_VERSION:
-            raise ValueError(f"config version {version!r} is newer than this ipclab reads ({CONFIG_VERSION})")
+        version = data.pop("version", BASELINE_CONFIG_VERSION)
+        if not isinstance(version, int) or version > BASELINE_CONFIG_VERSION:
+            raise ValueError(f"config version {version!r} is newer than this ipclab reads "
+                             f"({BASELINE_CONFIG_VERSION})")
         model = data.pop("model", cls.model)
         if model != cls.model:
             raise ValueError(f"this is a {model!r} config, expected {cls.model!r}")

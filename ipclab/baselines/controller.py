@@ -2,9 +2,10 @@
 CVPR 2021, Sec. 3.4), as the DeepIPCv2 authors' code runs them.
 
 The baselines have no control heads: steering and throttle come only from two window PIDs
-([WindowPID][ipclab.pid.WindowPID]: the "integral" is the mean of the last 15 errors, the window starting
-as zeros, the "derivative" the last difference) on the predicted waypoints, with the gains of DeepIPCv2's
-own code (``ipclab.pid.GAIN_PRESETS["reference"]``; [Conventions: control][conventions-control]):
+([WindowPID][ipclab.control.pid.WindowPID]: the "integral" is the mean of the last 15 errors, the window
+starting as zeros, the "derivative" the last difference) on the predicted waypoints, with the gains of
+DeepIPCv2's own code (``ipclab.control.pid.GAIN_PRESETS["reference"]``;
+[Conventions: control][conventions-control]):
 
 - steering: aim = (wp1 + wp2) / 2, angle = atan2(aim_y, aim_x) in degrees clipped to [0, 180], error
   = (angle - 90) x 0.075; Kp 0.5, Ki 0.25, Kd 0.15; output clipped to [-1, 1], positive = left;
@@ -14,9 +15,9 @@ own code (``ipclab.pid.GAIN_PRESETS["reference"]``; [Conventions: control][conve
 
 The angle clip is the authors' quirk and is kept by default: an aim point behind the vehicle (angle below 0
 deg) counts as 0 deg, full right, even when it lies behind and to the left. ``clip_angle=False`` wraps the
-heading error to [-180, 180) deg instead, as [waypoints_to_control][ipclab.pid.waypoints_to_control] does.
-TransFuser's original controller used other gains (1.25/0.75/0.3 and 5/0.5/1, window 40; preset
-``"transfuser"`` of ``ipclab.pid.GAIN_PRESETS``).
+heading error to [-180, 180) deg instead, as [waypoints_to_control][ipclab.control.pid.waypoints_to_control]
+does. TransFuser's original controller used other gains (1.25/0.75/0.3 and 5/0.5/1, window 40; preset
+``"transfuser"`` of ``ipclab.control.pid.GAIN_PRESETS``).
 """
 
 from __future__ import annotations
@@ -26,9 +27,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ipclab.blend import THRESHOLD
-from ipclab.pid import DESIRED_SPEED_FACTOR, WHEEL_RADIUS, ControllerGains, control_inputs, make_controllers
+from ipclab.control.gains import check_gains, controllers
+from ipclab.control.pid import DESIRED_SPEED_FACTOR, WHEEL_RADIUS, ControllerGains, control_inputs
+from ipclab.deepipcv2.blend import THRESHOLD
 
+AUTHORS_GAINS = "reference"  # the PID gains of the authors' code, which drove their baselines (GAIN_PRESETS)
 STRAIGHT_AHEAD_DEG = 90.0  # atan2(y, x) of a point straight ahead (x right, y forward) [deg]
 
 
@@ -70,7 +73,7 @@ class BaselineController:
     Parameters
     ----------
     gains : str or ControllerGains
-        A ``ipclab.pid.GAIN_PRESETS`` name; the authors' baselines use ``"reference"``.
+        A ``ipclab.control.pid.GAIN_PRESETS`` name; the authors' baselines use ``"reference"``.
     clip_angle : bool
         Clip the aim angle to [0, 180] deg (the authors') or wrap the heading error (False).
     wheel_radius : float
@@ -84,7 +87,7 @@ class BaselineController:
     def __init__(self, gains: str | ControllerGains = "reference", clip_angle: bool = True,
                  wheel_radius: float = WHEEL_RADIUS, speed_factor: float = DESIRED_SPEED_FACTOR,
                  stop_below: float = THRESHOLD) -> None:
-        self.steer_pid, self.throttle_pid = make_controllers(gains)
+        self.steer_pid, self.throttle_pid = controllers(check_gains(gains, presets_only=True))
         self.clip_angle = clip_angle
         self.wheel_radius, self.speed_factor, self.stop_below = wheel_radius, speed_factor, stop_below
 

@@ -8,15 +8,15 @@ One sample per recorded frame that has 4 s of future:
   [normalize_image][ipclab.baselines.parts.normalize_image]). A frame of another size (the ZED's 1280 x 720)
   is resized to 256 x 128 by nearest neighbour with OpenCV's rule, as the authors do;
 - ``lidar``: the authors' 2-bin histogram of the scan, (2, 128, 256)
-  ([histogram_bev][ipclab.projection.histogram_bev] with
-  [HistogramConfig.authors][ipclab.projection.HistogramConfig.authors]);
+  ([histogram_bev][ipclab.perception.projection.histogram_bev] with
+  [HistogramConfig.authors][ipclab.perception.projection.HistogramConfig.authors]);
 - ``velocity``: |w_l|, |w_r|, the rear wheels' angular speeds [rad/s], unnormalised;
 - ``rp1``, ``rp2``: the next two route points in the ego frame [m], exactly as
-  [DrivingDataset][ipclab.dataset.DrivingDataset] computes them
-  ([index_recording][ipclab.dataset.index_recording]);
+  [DrivingDataset][ipclab.dataset.driving.DrivingDataset] computes them
+  ([index_recording][ipclab.dataset.driving.index_recording]);
 - ``waypoints``: the ground truth, the odometry positions 4, 8, 12 and 16 frames later (1, 2, 3 and 4 s at
-  4 Hz) in the current ego frame ([waypoint_targets][ipclab.samples.waypoint_targets]); the last 16 frames of
-  each recording have no sample and are counted in ``skipped``.
+  4 Hz) in the current ego frame ([waypoint_targets][ipclab.dataset.driving.waypoint_targets]); the last 16
+  frames of each recording have no sample and are counted in ``skipped``.
 
 Nothing is cached: a scan's histogram costs about 1 ms on one core (reading the PCD and binning it; a
 cached one would still cost a third of that to load), and a whole sample, PNG decode included, about 2 ms,
@@ -33,11 +33,10 @@ import torch
 from torch.utils.data import Dataset
 from tqdm.auto import tqdm
 
-from ipclab.dataset import index_recording
-from ipclab.io import load_scan
-from ipclab.layout import list_recordings
-from ipclab.projection import HistogramConfig, histogram_bev
-from ipclab.samples import Sample, resolve_split
+from ipclab.dataset.driving import Sample, index_recording, resolve_split
+from ipclab.dataset.layout import list_recordings
+from ipclab.perception.projection import HistogramConfig, histogram_bev
+from ipclab.perception.scans import load_scan
 from ipclab.sim.png import read_png
 
 BASELINE_OFFSETS = (4, 8, 12, 16)  # frames ahead of the 4 waypoints: 1, 2, 3, 4 s at 4 frames/s
@@ -75,7 +74,7 @@ def image_input(image: np.ndarray, size: tuple[int, int] = IMAGE_SIZE) -> np.nda
     """A camera frame as the baselines read it: BGR, (3, H, W) float32, 0-255.
 
     What [BaselineDataset.image][ipclab.baselines.dataset.BaselineDataset.image] makes of the frame's PNG
-    (which holds the RGB frame losslessly) and [BaselineAgent][ipclab.baselines.agent.BaselineAgent] of the
+    (which holds the RGB frame losslessly) and [BaselineDriver][ipclab.baselines.driver.BaselineDriver] of the
     rendered frame: channels reversed to OpenCV's BGR, resized by
     [resize_nearest][ipclab.baselines.dataset.resize_nearest] if it is not (H, W) already, channels first.
 
@@ -110,7 +109,8 @@ class BaselineDataset(Dataset):
     split : {"train", "val", "test"} or a split folder name
         Which split to read.
     histogram : HistogramConfig, optional
-        LiDAR grid; [HistogramConfig.authors][ipclab.projection.HistogramConfig.authors] when ``None``.
+        LiDAR grid; [HistogramConfig.authors][ipclab.perception.projection.HistogramConfig.authors] when
+        ``None``.
     progress : bool
         Show a tqdm bar while indexing.
 

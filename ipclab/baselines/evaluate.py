@@ -1,8 +1,8 @@
 """Offline test of the camera-LiDAR baselines, TransFuser and late fusion (the DeepIPCv2 paper's Table 3
 rows "TransFuser, Late Fusion" and "TransFuser, Transformer"; [Conventions: training][conventions-training]).
 
-The protocol is DeepIPCv2's ([ipclab.metrics][]): the test recordings are replayed at batch 1 in record
-order, so the baselines' two PID controllers
+The protocol is DeepIPCv2's ([ipclab.deepipcv2.metrics][]): the test recordings are replayed at batch 1 in
+record order, so the baselines' two PID controllers
 ([BaselineController][ipclab.baselines.controller.BaselineController]) keep their state from frame to frame
 and are reset at each recording's start. The baselines have no control heads, so the steering and throttle
 that are scored are the PIDs' alone (the authors' test script). Per frame, against the recorded expert:
@@ -17,11 +17,11 @@ on the baselines' MAE_WP and TM alone. The paper's Table 3 compares the two as t
 ipclab. A baseline sample also needs 16 frames (4 s) of future, so each recording gives 4 frames fewer than
 DeepIPCv2 scores on the same split (the ``frames`` column says how many).
 
-Runs, conditions and recordings are aggregated by [summarize][ipclab.metrics.summarize] (mean over frames
-per run, then the mean and population std over the runs of a condition), and the result is a
+Runs, conditions and recordings are aggregated by [summarize][ipclab.deepipcv2.metrics.summarize] (mean over
+frames per run, then the mean and population std over the runs of a condition), and the result is a
 [BaselineEvaluation][ipclab.baselines.evaluate.BaselineEvaluation], an
-[EvaluationResult][ipclab.metrics.EvaluationResult] whose tables name the paper's TransFuser rows: ``ipclab
-evaluate`` and ``ipclab reproduce`` print, save and cache it as they do DeepIPCv2's.
+[EvaluationResult][ipclab.deepipcv2.metrics.EvaluationResult] whose tables name the paper's TransFuser rows:
+``ipclab evaluate`` and ``ipclab reproduce`` print, save and cache it as they do DeepIPCv2's.
 """
 
 from __future__ import annotations
@@ -38,27 +38,19 @@ from torch.utils.data import DataLoader
 from tqdm.auto import tqdm
 
 from ipclab._hash import sha256_file
-from ipclab.baselines.controller import BaselineController
+from ipclab.baselines.controller import AUTHORS_GAINS, BaselineController
 from ipclab.baselines.dataset import RGB_FOLDER, BaselineDataset
-from ipclab.baselines.train import (
-    CHECKPOINT_FORMAT,
-    MODELS,
-    BaselineCheckpoint,
-    load_baseline_checkpoint,
-    sync_run,
-)
-from ipclab.checkpoint import BEST
-from ipclab.layout import list_recordings, simulation_manifest
-from ipclab.metrics import METRICS, PAPER_TABLE3, EvaluationResult, summarize
-from ipclab.projection import HistogramConfig
-from ipclab.samples import resolve_split
-from ipclab.train_config import resolve_device
+from ipclab.baselines.train import BASELINE_MODELS, BaselineCheckpoint, load_baseline_checkpoint
+from ipclab.dataset.driving import resolve_split
+from ipclab.dataset.layout import list_recordings, simulation_manifest
+from ipclab.deepipcv2.metrics import METRICS, PAPER_TABLE3, EvaluationResult, summarize
+from ipclab.perception.projection import HistogramConfig
+from ipclab.runs import BEST, resolve_device, sync_run
 
 # Model name (= its checkpoint folder for ``ipclab reproduce``) -> its paper Table 3 row ("TransFuser", v).
 BASELINE_VARIANTS = {"latefusion": "Late Fusion", "transfuser": "Transformer"}
 MODEL_LABELS = {"latefusion": "Late fusion", "transfuser": "TransFuser"}
 BASELINE_VIEWS = "camera+histogram"  # EvaluationResult.views of a baseline: front image and 2-bin LiDAR BEV
-AUTHORS_GAINS = "reference"  # the PID gains of the authors' code, which drove their baselines
 WAYPOINTS = 4  # predicted and scored: 1, 2, 3, 4 s ahead
 
 
@@ -84,7 +76,7 @@ def baseline_frame_errors(pred_waypoints, true_waypoints, pred_steering, true_st
     -------
     ndarray, shape (N, 4)
         Columns TM, MAE_WP (mean |error| over the 8 coordinates), MAE_ST, MAE_TH
-        (``ipclab.metrics.METRICS``).
+        (``ipclab.deepipcv2.metrics.METRICS``).
     """
     pw, tw = np.asarray(pred_waypoints, dtype=np.float64), np.asarray(true_waypoints, dtype=np.float64)
     if pw.ndim != 3 or pw.shape[1:] != (WAYPOINTS, 2) or pw.shape != tw.shape:
@@ -102,8 +94,8 @@ def baseline_frame_errors(pred_waypoints, true_waypoints, pred_steering, true_st
 
 
 class BaselineEvaluation(EvaluationResult):
-    """[EvaluationResult][ipclab.metrics.EvaluationResult] of a baseline: ``inputs`` is the model name
-    (``"transfuser"`` or ``"latefusion"``), ``views`` is ``"camera+histogram"``, ``waypoints`` has shape
+    """[EvaluationResult][ipclab.deepipcv2.metrics.EvaluationResult] of a baseline: ``inputs`` is the model
+    name (``"transfuser"`` or ``"latefusion"``), ``views`` is ``"camera+histogram"``, ``waypoints`` has shape
     (N, 4, 2), and the tables put the paper's TransFuser row of Table 3 beside each condition."""
 
     @property
@@ -129,7 +121,8 @@ class BaselineEvaluation(EvaluationResult):
         return out
 
     def to_markdown(self) -> str:
-        """The Table 3-shaped table of [EvaluationResult][ipclab.metrics.EvaluationResult.to_markdown], and
+        """The Table 3-shaped table of
+        [EvaluationResult][ipclab.deepipcv2.metrics.EvaluationResult.to_markdown], and
         under it what the baseline reads and how its MAE_WP differs from DeepIPCv2's."""
         table = super().to_markdown().split("\n\nPer-point classes:")[0]
         return (f"{table}\n\nInputs: the front camera image and the authors' 2-bin LiDAR histogram; MAE_WP "
@@ -170,7 +163,7 @@ def evaluate_baseline(model: nn.Module, dataset: BaselineDataset, gains: str = A
     """
     if batch_size < 1:
         raise ValueError(f"batch_size must be >= 1, got {batch_size}")
-    name = next((k for k, (cls, _) in MODELS.items() if isinstance(model, cls)), None)
+    name = next((k for k, (cls, _) in BASELINE_MODELS.items() if isinstance(model, cls)), None)
     if name is None:
         raise TypeError(f"model must be a TransFuser or LateFusion, got {type(model).__name__}")
     dev = resolve_device(device)
@@ -238,16 +231,6 @@ def evaluate_baseline_checkpoint(checkpoint: str | Path | BaselineCheckpoint, da
                              model_name=name, progress=progress)
 
 
-def is_baseline_checkpoint(path: str | Path) -> bool:
-    """Whether ``path`` is a baseline checkpoint (format ``"ipclab.baseline"`` naming its ``model``), read
-    memory-mapped; False for anything else, a DeepIPCv2 checkpoint or an unreadable file included."""
-    try:
-        state = torch.load(path, map_location="cpu", weights_only=True, mmap=True)
-    except Exception:  # noqa: BLE001  (not a torch zip: the DeepIPCv2 loader says what it is)
-        return False
-    return (isinstance(state, dict) and state.get("format") == CHECKPOINT_FORMAT
-            and state.get("model") in MODELS)
-
 
 # ------------------------------------------------------------------------------------- ipclab reproduce
 @dataclass
@@ -282,7 +265,7 @@ class BaselineRun:
 def find_baselines(checkpoints: str | Path, device: str = "cpu") -> list[BaselineRun]:
     """The baseline runs of a checkpoints folder: ``transfuser/best.pt`` and ``latefusion/best.pt`` where
     present, each run first brought in line with its ``last.pt``
-    ([sync_run][ipclab.baselines.train.sync_run]).
+    ([sync_run][ipclab.runs.sync_run]).
 
     Raises
     ------

@@ -7,13 +7,14 @@ with decoupled weight decay 1e-3, batch 10; the rate halves when the validation 
 epochs (torch's ``ReduceLROnPlateau``, floor 1e-6); training stops after 30 epochs without improvement. The
 data are [BaselineDataset][ipclab.baselines.dataset.BaselineDataset]'s.
 
-The run folder is [ipclab.train][]'s: every epoch ends with ``last.pt``, then ``best.pt`` when the validation
-loss is the lowest so far, then ``log.csv``, each written atomically; the shuffling of epoch e is seeded by
-(seed, e) alone and the checkpoint holds the optimiser, scheduler and RNG states, so a resumed run equals an
-uninterrupted one bit for bit. A baseline checkpoint has the format ``"ipclab.baseline"`` (DeepIPCv2's is
-``"ipclab.deepipcv2"``) and names its network in ``model`` (``"transfuser"`` or ``"latefusion"``) beside
-its config; [load_baseline_checkpoint][ipclab.baselines.train.load_baseline_checkpoint] rebuilds it and
-refuses a DeepIPCv2 checkpoint in one line, as [ipclab.checkpoint.load_checkpoint][] refuses a baseline one.
+The run folder is [ipclab.deepipcv2.training][]'s: every epoch ends with ``last.pt``, then ``best.pt`` when
+the validation loss is the lowest so far, then ``log.csv``, each written atomically; the shuffling of epoch e
+is seeded by (seed, e) alone and the checkpoint holds the optimiser, scheduler and RNG states, so a resumed
+run equals an uninterrupted one bit for bit. A baseline checkpoint has the format ``"ipclab.baseline"``
+(DeepIPCv2's is ``"ipclab.deepipcv2"``) and names its network in ``model`` (``"transfuser"`` or
+``"latefusion"``) beside its config;
+[load_baseline_checkpoint][ipclab.baselines.train.load_baseline_checkpoint] rebuilds it and refuses a
+DeepIPCv2 checkpoint in one line, as [ipclab.deepipcv2.training.load_checkpoint][] refuses a baseline one.
 """
 
 from __future__ import annotations
@@ -30,25 +31,35 @@ from torch.utils.data import DataLoader
 from tqdm.auto import tqdm
 
 import ipclab
-from ipclab._atomic import atomic_write
-from ipclab._config import PlainConfig
+from ipclab._config import PlainConfig, is_seed
 from ipclab.baselines.config import NORMALIZATIONS, BaselineConfig, LateFusionConfig, TransFuserConfig
 from ipclab.baselines.dataset import BaselineDataset
 from ipclab.baselines.latefusion import LateFusion
 from ipclab.baselines.transfuser import TransFuser
-from ipclab.checkpoint import BEST, LAST, LOG, commit_epoch, save_checkpoint, sync_log
-from ipclab.checkpoint import CHECKPOINT_FORMAT as DEEPIPCV2_FORMAT
-from ipclab.layout import sensor_settings
-from ipclab.polarnet.checkpoint import _torch_load  # the one home of the checked torch.load
-from ipclab.train import TrainResult
-from ipclab.train_config import PRESETS, SEED_LIMIT, resolve_device
-from ipclab.train_rng import _seed_worker, rng_state, seed_everything, set_rng_state
+from ipclab.dataset.layout import sensor_settings
+from ipclab.deepipcv2.training import DEEPIPCV2_FORMAT as DEEPIPCV2_FORMAT
+from ipclab.deepipcv2.training import NETWORK_PRESETS
+from ipclab.runs import (
+    LAST,
+    TrainResult,
+    commit_epoch,
+    peek_checkpoint,
+    resolve_device,
+    rng_state,
+    save_checkpoint,
+    seed_everything,
+    seed_worker,
+    set_rng_state,
+    sync_run,
+    torch_load,
+)
 
-MODELS = {"transfuser": (TransFuser, TransFuserConfig), "latefusion": (LateFusion, LateFusionConfig)}
-CHECKPOINT_FORMAT = "ipclab.baseline"
-CHECKPOINT_VERSION = 1
-LOG_COLUMNS = ("epoch", "train_wp", "val_wp", "lr", "epoch_time_s")
-RESUMABLE_CHANGES = ("max_epochs", "device", "num_workers")  # may differ between a run and its resume
+BASELINE_MODELS = {"transfuser": (TransFuser, TransFuserConfig), "latefusion": (LateFusion, LateFusionConfig)}
+BASELINE_FORMAT = "ipclab.baseline"
+BASELINE_FORMAT_VERSION = 1
+BASELINE_LOG_COLUMNS = ("epoch", "train_wp", "val_wp", "lr", "epoch_time_s")
+# may differ between a run and its resume
+BASELINE_RESUMABLE_CHANGES = ("max_epochs", "device", "num_workers")
 _REQUIRED = ("model", "model_config", "model_state", "train_config", "epoch", "history", "best_val")
 
 
@@ -56,7 +67,7 @@ _REQUIRED = ("model", "model_config", "model_state", "train_config", "epoch", "h
 class BaselineTrainConfig(PlainConfig):
     """Options of one baseline training run; the defaults are the authors' except the network preset."""
 
-    model: str = "transfuser"  # see MODELS
+    model: str = "transfuser"  # see BASELINE_MODELS
     preset: str = "lite"  # "paper" (Table 2: 66.23M / 32.64M parameters) or "lite" (trains on a CPU)
     normalize: str = "authors"  # camera normalisation, see ipclab.baselines.config.NORMALIZATIONS
     batch_size: int = 10  # the authors'
@@ -72,14 +83,15 @@ class BaselineTrainConfig(PlainConfig):
     num_workers: int = 0  # DataLoader worker processes
 
     def __post_init__(self) -> None:
-        for name, options in (("model", tuple(MODELS)), ("preset", PRESETS), ("normalize", NORMALIZATIONS)):
+        for name, options in (("model", tuple(BASELINE_MODELS)), ("preset", NETWORK_PRESETS), ("normalize",
+                                                                                               NORMALIZATIONS)):
             if getattr(self, name) not in options:
                 raise ValueError(f"{name} must be one of {options}, got {getattr(self, name)!r}")
         for name in ("batch_size", "max_epochs", "lr_patience", "early_stop_patience", "num_workers"):
             value, low = getattr(self, name), 0 if name in ("lr_patience", "num_workers") else 1
             if isinstance(value, bool) or not isinstance(value, int) or value < low:
                 raise ValueError(f"{name} must be an integer >= {low}, got {value!r}")
-        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or not 0 <= self.seed < SEED_LIMIT:
+        if not is_seed(self.seed):
             raise ValueError(f"seed must be an integer from 0 to 2**63 - 1, got {self.seed!r}")
         for name in ("lr", "weight_decay", "min_lr"):
             value = getattr(self, name)
@@ -90,7 +102,7 @@ class BaselineTrainConfig(PlainConfig):
 
     def model_config(self) -> BaselineConfig:
         """The network this run trains (the ``paper`` or ``lite`` preset of the model's config class)."""
-        return getattr(MODELS[self.model][1], self.preset)(normalize=self.normalize)
+        return getattr(BASELINE_MODELS[self.model][1], self.preset)(normalize=self.normalize)
 
 
 
@@ -108,7 +120,7 @@ class BaselineCheckpoint:
     state: dict = field(repr=False)  # the raw saved mapping (optimiser, scheduler and RNG states)
 
 
-def read_state(path: str | Path) -> dict:
+def read_baseline_state(path: str | Path) -> dict:
     """The raw mapping of a baseline checkpoint, checked for format, version, keys and model name.
 
     Raises
@@ -120,25 +132,34 @@ def read_state(path: str | Path) -> dict:
         so), newer than this ipclab reads, or lacks keys.
     """
     path = Path(path)
-    state = _torch_load(path)  # weights_only; a missing or unreadable file raises in one line
+    state = torch_load(path)  # weights_only; a missing or unreadable file raises in one line
     found = state.get("format") if isinstance(state, dict) else None
-    if found != CHECKPOINT_FORMAT:
-        why = {DEEPIPCV2_FORMAT: "it is a DeepIPCv2 checkpoint: ipclab.checkpoint.load_checkpoint reads it, "
+    if found != BASELINE_FORMAT:
+        why = {DEEPIPCV2_FORMAT: "it is a DeepIPCv2 checkpoint: ipclab.deepipcv2.training.load_checkpoint "
+               "reads it, "
                "ipclab train resumes it without --model", "ipclab.polarnet": "it is a PolarNet checkpoint"}
-        why = why.get(found, f"expected format {CHECKPOINT_FORMAT!r}, got {found!r}")
+        why = why.get(found, f"expected format {BASELINE_FORMAT!r}, got {found!r}")
         raise ValueError(f"{path}: not a TransFuser / late-fusion checkpoint ({why})")
-    if state.get("version", 0) > CHECKPOINT_VERSION:
+    if state.get("version", 0) > BASELINE_FORMAT_VERSION:
         raise ValueError(f"{path}: checkpoint version {state['version']} is newer than this ipclab reads")
     missing = [k for k in _REQUIRED if k not in state]
-    if missing or state["model"] not in MODELS:
+    if missing or state["model"] not in BASELINE_MODELS:
         raise ValueError(f"{path}: checkpoint lacks keys {missing}" if missing else
-                         f"{path}: model must be one of {tuple(MODELS)}, got {state['model']!r}")
+                         f"{path}: model must be one of {tuple(BASELINE_MODELS)}, got {state['model']!r}")
     return state
+
+
+def is_baseline_checkpoint(path: str | Path) -> bool:
+    """Whether ``path`` is a baseline checkpoint (format ``"ipclab.baseline"`` naming a network of
+    ``BASELINE_MODELS``), read memory-mapped ([peek_checkpoint][ipclab.runs.peek_checkpoint]); False for
+    anything else, a DeepIPCv2 checkpoint or an unreadable file included."""
+    kind = peek_checkpoint(path)
+    return kind.format == BASELINE_FORMAT and kind.model in BASELINE_MODELS
 
 
 def build_model(model: str, config: dict | BaselineConfig, seed: int | None = None) -> nn.Module:
     """A TransFuser or LateFusion from its name and config (or the config's ``to_dict`` form)."""
-    cls, config_cls = MODELS[model]
+    cls, config_cls = BASELINE_MODELS[model]
     return cls(config if isinstance(config, BaselineConfig) else config_cls.from_dict(config), seed=seed)
 
 
@@ -148,9 +169,10 @@ def load_baseline_checkpoint(path: str | Path, device: str = "cpu") -> BaselineC
     Raises
     ------
     FileNotFoundError, ValueError
-        As [read_state][ipclab.baselines.train.read_state]; also when the weights do not fit the config.
+        As [read_baseline_state][ipclab.baselines.train.read_baseline_state]; also when the weights do not fit
+        the config.
     """
-    state = read_state(path)
+    state = read_baseline_state(path)
     model = build_model(state["model"], state["model_config"])
     try:
         model.load_state_dict(state["model_state"])
@@ -203,7 +225,7 @@ class BaselineTrainer:
         self.stopped_early, self.history = False, []
 
     def state_dict(self) -> dict:
-        return {"format": CHECKPOINT_FORMAT, "version": CHECKPOINT_VERSION,
+        return {"format": BASELINE_FORMAT, "version": BASELINE_FORMAT_VERSION,
                 "ipclab_version": ipclab.__version__, "model": self.config.model,
                 "model_config": self.model.to_dict(), "model_state": self.model.state_dict(),
                 "optimizer_state": self.optimizer.state_dict(),
@@ -225,7 +247,7 @@ class BaselineTrainer:
     def _loader(self, dataset: BaselineDataset, shuffle: bool) -> DataLoader:
         seed = (self.config.seed * 100_003 + self.epoch) % 2**64  # (seed, epoch) alone: resumable shuffles
         return DataLoader(dataset, batch_size=self.config.batch_size, shuffle=shuffle,
-                          num_workers=self.config.num_workers, worker_init_fn=_seed_worker,
+                          num_workers=self.config.num_workers, worker_init_fn=seed_worker,
                           generator=torch.Generator().manual_seed(seed),
                           pin_memory=self.device.type == "cuda")
 
@@ -274,26 +296,12 @@ class BaselineTrainer:
             self.stopped_early = self.bad_epochs >= cfg.early_stop_patience
             self.history.append({"epoch": self.epoch, "train_wp": train_wp, "val_wp": val_wp, "lr": lr,
                                  "epoch_time_s": time.perf_counter() - start})
-            commit_epoch(self.out_dir, self.state_dict(), improved, self.history, LOG_COLUMNS)
+            commit_epoch(self.out_dir, self.state_dict(), improved, self.history, BASELINE_LOG_COLUMNS)
         return TrainResult(self.out_dir, self.epoch, self.best_epoch, self.best_val, self.stopped_early,
                            list(self.history))
 
 
-def sync_run(run_dir: str | Path) -> list[str]:
-    """Bring ``best.pt`` and ``log.csv`` of a baseline run in line with its ``last.pt`` after a kill between
-    an epoch's three writes (as [ipclab.checkpoint.sync_run][] does for DeepIPCv2); one note per file
-    brought in line."""
-    run_dir = Path(run_dir)
-    last, best = run_dir / LAST, run_dir / BEST
-    if not last.is_file():
-        return []
-    state, notes = read_state(last), []
-    epoch = int(state["epoch"])
-    if int(state["best_epoch"]) == epoch and (not best.is_file() or int(read_state(best)["epoch"]) != epoch):
-        with atomic_write(best) as f:
-            f.write(last.read_bytes())
-        notes.append(f"{best}: restored epoch {epoch} (the best) from {LAST}")
-    return notes + sync_log(run_dir / LOG, list(state["history"]), LOG_COLUMNS)
+
 
 
 TRAINING_ONLY = ("optimizer_state", "scheduler_state", "rng")  # what only a resume needs
@@ -308,9 +316,9 @@ def weights_only_copy(src: str | Path, dst: str | Path) -> Path:
     Raises
     ------
     FileNotFoundError, ValueError
-        As [read_state][ipclab.baselines.train.read_state] for ``src``.
+        As [read_baseline_state][ipclab.baselines.train.read_baseline_state] for ``src``.
     """
-    state = {k: v for k, v in read_state(src).items() if k not in TRAINING_ONLY}
+    state = {k: v for k, v in read_baseline_state(src).items() if k not in TRAINING_ONLY}
     save_checkpoint(Path(dst), state)
     return Path(dst)
 
@@ -331,14 +339,14 @@ def train_baseline(data_root: str | Path, out_dir: str | Path, config: BaselineT
     resume : bool
         Continue from ``out_dir/last.pt`` (the epoch in progress when a run was killed is repeated);
         ``best.pt`` and ``log.csv`` are first brought in line with it
-        ([sync_run][ipclab.baselines.train.sync_run]).
+        ([sync_run][ipclab.runs.sync_run]).
     progress : bool
         Show tqdm bars.
 
     Returns
     -------
     TrainResult
-        [ipclab.train.TrainResult][]; ``best_val`` is the lowest validation waypoint L1 [m].
+        [ipclab.runs.TrainResult][]; ``best_val`` is the lowest validation waypoint L1 [m].
     """
     out_dir = Path(out_dir)
     if not resume:
@@ -346,7 +354,7 @@ def train_baseline(data_root: str | Path, out_dir: str | Path, config: BaselineT
             raise ValueError(f"{out_dir} already holds a run ({LAST}); pass resume=True (--resume) to "
                              "continue it or choose another output folder")
         return BaselineTrainer(data_root, out_dir, config or BaselineTrainConfig(), progress).fit()
-    saved = read_state(out_dir / LAST)  # FileNotFoundError when there is nothing to resume
+    saved = read_baseline_state(out_dir / LAST)  # FileNotFoundError when there is nothing to resume
     if any(k not in saved for k in TRAINING_ONLY):
         raise ValueError(f"{out_dir / LAST} is a weights-only copy (no optimiser, schedule or RNG state): it "
                          "cannot be resumed; start a new run with it elsewhere, or resume the original run")
@@ -354,11 +362,12 @@ def train_baseline(data_root: str | Path, out_dir: str | Path, config: BaselineT
     run_config = BaselineTrainConfig.from_dict(saved["train_config"])
     if config is not None:
         differ = {k: v for k, v in run_config.to_dict().items()
-                  if k not in RESUMABLE_CHANGES and getattr(config, k) != v}
+                  if k not in BASELINE_RESUMABLE_CHANGES and getattr(config, k) != v}
         if differ:
             raise ValueError(f"cannot resume {out_dir} with different {sorted(differ)}: the run was started "
                              "with " + ", ".join(f"{k}={v!r}" for k, v in differ.items()))
-        run_config = dataclasses.replace(run_config, **{k: getattr(config, k) for k in RESUMABLE_CHANGES})
+        run_config = dataclasses.replace(run_config, **{k: getattr(config,
+                                                                   k) for k in BASELINE_RESUMABLE_CHANGES})
     trainer = BaselineTrainer(data_root, out_dir, run_config, progress)
     trainer.load_state_dict(saved)
     result = trainer.fit()

@@ -5,11 +5,11 @@ CVPR 2021), the camera-LiDAR baseline of the DeepIPCv2 paper, built as the DeepI
 Two ResNet trunks run side by side, stage by stage: a ResNet-34 on the front camera image (B, 3, 128, 256),
 BGR 0-255 normalised inside the encoder ([normalize_image][ipclab.baselines.parts.normalize_image]), and a
 ResNet-18 with a 2-channel stem on the LiDAR histogram (B, 2, 128, 256)
-([histogram_bev][ipclab.projection.histogram_bev] with
-[HistogramConfig.authors][ipclab.projection.HistogramConfig.authors]). After each of layer1..4 a fusion
-transformer ([FusionGPT][ipclab.baselines.gpt.FusionGPT]) pools both maps to 4 x 8 anchors, attends over
-the 64 tokens with the velocity embedded, and the result is upsampled bilinearly (x8, x4, x2, x1) and added
-back to each branch:
+([histogram_bev][ipclab.perception.projection.histogram_bev] with
+[HistogramConfig.authors][ipclab.perception.projection.HistogramConfig.authors]). After each of layer1..4 a
+fusion transformer ([FusionGPT][ipclab.baselines.gpt.FusionGPT]) pools both maps to 4 x 8 anchors, attends
+over the 64 tokens with the velocity embedded, and the result is upsampled bilinearly (x8, x4, x2, x1) and
+added back to each branch:
 
 | after | maps (both branches) | C | transformer parameters |
 |---|---|---|---|

@@ -1,1 +1,2 @@
-"""Subcommands of the ``ipclab`` console command, one module each (see ``ipclab.cli``)."""
+"""Subcommands of the ``ipclab`` console command, one module each with ``register`` and ``run`` (see
+[ipclab.cli][]); [ipclab.commands.options][] holds what their options share."""

@@ -6,7 +6,7 @@ ipclab check-dataset /data/deepipcv2 --names-only     # skip reading the scans (
 ```
 
 Prints one line per problem (missing or extra frames, unreadable scans or labels, missing meta keys, lidseg
-lengths that differ from their scans, missing route files; see [ipclab.check][]) and exits with code 2
+lengths that differ from their scans, missing route files; see [ipclab.dataset.check][]) and exits with code 2
 when there is any; otherwise prints one summary line and exits with 0.
 """
 
@@ -32,7 +32,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Check the data set; returns 0 when clean, 2 when a problem was found."""
-    from ipclab.check import check_dataset
+    from ipclab.dataset.check import check_dataset
 
     report = check_dataset(args.root, read_scans=not args.names_only, progress=not args.quiet)
     for line in report.problems:

@@ -41,17 +41,18 @@ def run(args: argparse.Namespace) -> int:
     """Check every option, then score the checkpoint, print the table and write it; returns 0.
 
     A ``best.pt`` beside its run's ``last.pt`` is first brought in line with it
-    ([`sync_run`][ipclab.checkpoint.sync_run]: a training run killed between its two writes).
+    ([`sync_run`][ipclab.runs.sync_run]: a training run killed between its two writes).
     """
-    from ipclab.baselines.evaluate import evaluate_baseline_checkpoint, is_baseline_checkpoint
-    from ipclab.baselines.train import sync_run as sync_baseline_run
-    from ipclab.cli import check_at_least, check_gains
-    from ipclab.labels import resolve_labels
-    from ipclab.metrics import evaluate_checkpoint  # torch and the model load only when the command runs
-    from ipclab.train import BEST, LAST, resolve_device, sync_run
+    from ipclab.baselines.evaluate import evaluate_baseline_checkpoint
+    from ipclab.baselines.train import is_baseline_checkpoint
+    from ipclab.commands.options import check_at_least, check_gains_option
+    from ipclab.dataset.labels import resolve_labels
+    from ipclab.deepipcv2.evaluate import evaluate_checkpoint
+    from ipclab.runs import BEST, LAST, resolve_device, sync_run
+    from ipclab.runs import sync_run as sync_baseline_run
 
     check_at_least(args.batch_size, 1, "--batch-size")
-    check_gains(args.gains)
+    check_gains_option(args.gains)
     resolve_device(args.device)
     if not args.data.is_dir():
         raise FileNotFoundError(f"dataset folder not found: {args.data}")

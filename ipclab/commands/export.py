@@ -5,10 +5,10 @@ ipclab export --checkpoint checkpoints/seg_both/best.pt --onnx seg_both.onnx
 ipclab export --checkpoint runs/seg_both/best.pt --onnx deploy/seg_both.onnx --force
 ```
 
-The network is [fuse_for_inference][ipclab.model.fuse_for_inference]'s copy (eval mode, BatchNorm folded)
-with a dynamic batch axis, ONNX opset 18, inputs front, bev, rp1, rp2, wheels,
+The network is [fuse_for_inference][ipclab.deepipcv2.network.fuse_for_inference]'s copy (eval mode, BatchNorm
+folded) with a dynamic batch axis, ONNX opset 18, inputs front, bev, rp1, rp2, wheels,
 command and outputs waypoints, steering, throttle; the file's metadata holds the checkpoint's SHA-256, configs
-and MGN loss weights ([ipclab.onnx_export][]). The export is checked against PyTorch before it is written
+and MGN loss weights ([ipclab.deepipcv2.export][]). The export is checked against PyTorch before it is written
 (atomically). Needs the optional extra ``onnx``.
 """
 
@@ -33,9 +33,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Check every option, then export and write the file; returns 0."""
-    from ipclab.cli import UserError
-    from ipclab.model import DeepIPCv2Config
-    from ipclab.onnx_export import OPSET, check_output, export_checkpoint, input_names, read_metadata, require
+    from ipclab.commands.options import UserError
+    from ipclab.deepipcv2.export import (
+        OPSET,
+        check_output,
+        export_checkpoint,
+        input_names,
+        read_metadata,
+        require,
+    )
+    from ipclab.deepipcv2.network import DeepIPCv2Config
 
     if not args.checkpoint.is_file():
         raise UserError(f"checkpoint not found: {args.checkpoint}")
@@ -49,7 +56,7 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(str(exc)) from exc
     out = export_checkpoint(args.checkpoint, args.onnx, overwrite=args.force)
     meta = read_metadata(out)
-    config = meta["ipclab.model_config"]
+    config = meta["ipclab.deepipcv2.network"]
     names = ", ".join(input_names(DeepIPCv2Config.from_dict(config)))
     print(f"wrote {out} (opset {OPSET}, dynamic batch; {names} -> waypoints, steering, throttle; "
           f"{config['inputs']} {config['views']}, checkpoint sha256 {meta['ipclab.checkpoint_sha256'][:12]})")

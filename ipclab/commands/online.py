@@ -16,19 +16,18 @@ import argparse
 import math
 from pathlib import Path
 
-from ipclab.cli import UserError
+from ipclab.commands.options import UserError
 
-DEFAULT_OUT = Path("reports") / "online"
+ONLINE_OUT = Path("reports") / "online"
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``online`` subcommand to the ``ipclab`` parser."""
-    from ipclab.online.campaign import DRIVER_KINDS
-    from ipclab.online.routes import CONDITIONS, ROUTES, RUNS
+    from ipclab.control.gains import gain_names
+    from ipclab.deepipcv2.blend import MODES
+    from ipclab.online.routes import ONLINE_CONDITIONS, ROUTES, RUNS
     from ipclab.online.safety import SafetyRule
-    from ipclab.pid import GAIN_PRESETS
-    from ipclab.policy import MODES
-    from ipclab.tuning import ZN_RULES
+    from ipclab.online.spec import DRIVER_KINDS
 
     rule = SafetyRule()
     p = subparsers.add_parser(
@@ -47,18 +46,18 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--mode", choices=MODES,
                    help="a DeepIPCv2 checkpoint's controller: Algorithm 1's blend (default), or the MLP or "
                    "the PIDs alone")
-    p.add_argument("--gains", choices=(*GAIN_PRESETS, *ZN_RULES),
+    p.add_argument("--gains", choices=gain_names(),
                    help="PID gains: a preset or a Ziegler-Nichols rule tuned on the WHILL (default paper; "
                    "reference, its authors', for a baseline checkpoint)")
     p.add_argument("--routes", nargs="+", metavar="ROUTE",
                    help=f"route indices 0..{ROUTES - 1} or names route00.. (default all {ROUTES})")
-    p.add_argument("--conditions", nargs="+", choices=CONDITIONS, help="default noon evening night")
+    p.add_argument("--conditions", nargs="+", choices=ONLINE_CONDITIONS, help="default noon evening night")
     p.add_argument("--runs", type=int, default=RUNS, help=f"runs per route and condition, 1..{RUNS} "
                    f"(default {RUNS})")
     p.add_argument("--seed", type=int, default=0, help="draws routes, situations and traffic (default 0)")
     p.add_argument("--quick", action="store_true",
                    help="one drive per condition (routes 0, 1, 2), no figures: about a minute")
-    p.add_argument("--out", type=Path, help=f"output folder (default {DEFAULT_OUT}/<driver>)")
+    p.add_argument("--out", type=Path, help=f"output folder (default {ONLINE_OUT}/<driver>)")
     p.add_argument("--azimuth-step", type=float, metavar="DEG",
                    help="LiDAR azimuth step [deg] (default: the checkpoint's training data's)")
     p.add_argument("--clearance", type=float, default=rule.clearance,
@@ -98,16 +97,19 @@ def parse_routes(values: list[str] | None) -> tuple[int, ...]:
 
 def run(args: argparse.Namespace) -> int:
     """Validate every argument, then run (or resume) the online test and print its Table 5 analogue."""
-    from ipclab.baselines.agent import AUTHORS_GAINS, checkpoint_model
-    from ipclab.labels import ORACLE, resolve_labels
-    from ipclab.online.campaign import DriverSpec, load_driver, plan_drives, run_online
-    from ipclab.online.routes import CONDITIONS, RUNS
+    from ipclab.baselines.controller import AUTHORS_GAINS
+    from ipclab.baselines.train import is_baseline_checkpoint
+    from ipclab.dataset.labels import ORACLE, resolve_labels
+    from ipclab.online.campaign import plan_drives, run_online
+    from ipclab.online.routes import ONLINE_CONDITIONS, RUNS
     from ipclab.online.safety import SafetyRule
+    from ipclab.online.spec import DriverSpec, load_driver
+    from ipclab.runs import peek_checkpoint
 
     if args.quick and (args.routes or args.conditions or args.runs != RUNS):
         raise UserError("--quick drives its own three drives; leave out --routes, --conditions and --runs")
     routes = parse_routes(args.routes)
-    conditions = tuple(args.conditions or CONDITIONS)
+    conditions = tuple(args.conditions or ONLINE_CONDITIONS)
     plan_drives(routes, conditions, args.runs)  # raises on a bad combination before any work
     if args.seed < 0 or args.seed >= 2**63:
         raise UserError(f"--seed must be from 0 to 2**63 - 1, got {args.seed}")
@@ -119,7 +121,8 @@ def run(args: argparse.Namespace) -> int:
     if args.checkpoint is not None:
         if not args.checkpoint.is_file():
             raise UserError(f"checkpoint not found: {args.checkpoint}")
-        baseline = checkpoint_model(args.checkpoint)
+        # the network a baseline checkpoint holds, read memory-mapped (None for a DeepIPCv2 checkpoint)
+        baseline = peek_checkpoint(args.checkpoint).model if is_baseline_checkpoint(args.checkpoint) else None
         if baseline is not None and (args.mode is not None or args.segmenter is not None):
             given = " and ".join(o for o, v in (("--mode", args.mode), ("--segmenter", args.segmenter)) if v)
             raise UserError(f"{given}: for a DeepIPCv2 checkpoint only; {args.checkpoint} is a {baseline} "
@@ -142,7 +145,7 @@ def run(args: argparse.Namespace) -> int:
             raise UserError(f"--speed-input applies to a camera-LiDAR baseline checkpoint, not the "
                             f"{args.driver}")
         spec = DriverSpec(args.driver, gains=args.gains or "paper")
-    out = args.out or DEFAULT_OUT / spec.label.replace(" ", "_").replace("(", "").replace(")", "")
+    out = args.out or ONLINE_OUT / spec.label.replace(" ", "_").replace("(", "").replace(")", "")
     if out.exists() and not out.is_dir():
         raise UserError(f"--out {out} is a file, expected a folder")
     import torch

@@ -6,9 +6,9 @@ ipclab project velodyne/000000.bin --labels labels/000000.label --inputs seg --o
 ```
 
 Reads a PCD or SemanticKITTI ``.bin`` scan (and its ``.npy`` lidseg or ``.label`` labels: given with
-``--labels``, otherwise found beside the scan by [ipclab.io.find_labels][]), projects it with
-[ipclab.projection][] and writes one PNG (atomically) with the class colours and the log depth of both
-views.
+``--labels``, otherwise found beside the scan by [ipclab.perception.scans.find_labels][]), projects it with
+[ipclab.perception.projection][] and writes one PNG (atomically) with the class colours and the log depth of
+both views.
 """
 
 from __future__ import annotations
@@ -22,11 +22,13 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
-from ipclab import io, projection
 from ipclab._atomic import atomic_path
+from ipclab.perception import classes as learning_classes
+from ipclab.perception import projection, scans
 
-PRESETS = {"paper": projection.ProjectionConfig, "reference": projection.ProjectionConfig.reference}
-DPI = 150  # [dots per inch] of the written PNG
+PROJECTION_PRESETS = {"paper": projection.ProjectionConfig,
+                      "reference": projection.ProjectionConfig.reference}
+PNG_DPI = 150  # [dots per inch] of the written PNG
 FIGURE_WIDTH = 10.0  # [inch]
 
 
@@ -46,7 +48,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "--inputs", choices=projection.INPUT_SETS, default="segdep", help="channel set (default segdep)"
     )
     parser.add_argument(
-        "--preset", choices=tuple(PRESETS), default="paper", help="BEV offset y0: paper 0 m, reference 1.25 m"
+        "--preset", choices=tuple(PROJECTION_PRESETS), default="paper",
+        help="BEV offset y0: paper 0 m, reference 1.25 m"
     )
     parser.add_argument("--out", type=Path, help="PNG to write (default: SCAN's name + _views.png, here)")
     parser.set_defaults(func=run)
@@ -57,14 +60,14 @@ def run(args: argparse.Namespace) -> int:
     out = args.out or Path(f"{args.scan.stem}_views.png")
     if out.suffix.lower() != ".png":
         raise ValueError(f"--out must name a .png file, got {str(out)!r}")
-    labels = None if args.no_labels else (args.labels or io.find_labels(args.scan))
-    scan = io.load_scan(args.scan, labels)
-    config = PRESETS[args.preset]()
+    labels = None if args.no_labels else (args.labels or scans.find_labels(args.scan))
+    scan = scans.load_scan(args.scan, labels)
+    config = PROJECTION_PRESETS[args.preset]()
     views = projection.project_views(scan.points, scan.classes, args.inputs, config)
     figure = render_views(views, args.inputs, config, title=f"{args.scan.name}: {len(scan.points)} points")
     with atomic_path(out) as tmp:
         FigureCanvasAgg(figure)
-        figure.savefig(tmp, format="png", dpi=DPI)
+        figure.savefig(tmp, format="png", dpi=PNG_DPI)
     print(f"wrote {out} ({len(scan.points)} points, labels: {labels if labels else 'none'})")
     return 0
 
@@ -77,7 +80,7 @@ def render_views(
     Parameters
     ----------
     views : Views
-        ``front`` (C, 64, 512) and ``bev`` (C, 128, 256) from [ipclab.projection.project_views][].
+        ``front`` (C, 64, 512) and ``bev`` (C, 128, 256) from [ipclab.perception.projection.project_views][].
     inputs : {"seg", "dep", "segdep"}
         The channel set of ``views``.
     config : ProjectionConfig
@@ -104,7 +107,8 @@ def render_views(
         bev_axes[0].set_title("BEV: classes (multi-hot, drawn by priority)")
         front_axes[0].set_title("front view: classes")
         present = np.flatnonzero(views.bev[:20].any(axis=(1, 2)) | views.front[:20].any(axis=(1, 2)))
-        handles = [Patch(color=io.CLASS_COLORS[c] / 255, label=io.CLASS_NAMES[c]) for c in present]
+        handles = [Patch(color=learning_classes.CLASS_COLORS[c] / 255,
+                         label=learning_classes.CLASS_NAMES[c]) for c in present]
         figure.legend(handles=handles, loc="outside right upper", fontsize="small", title="class")
         k = 1
     if show_dep:

@@ -11,8 +11,8 @@
 Prints per condition the Table 3 and Table 4 analogues beside the paper's numbers, the orderings of the
 variants (here and in the paper), and the Table 1 parameter counts, with a caveat line under results that
 differ from the paper's; on the bundled split also how its numbers compare with the full simulated test
-split's (``checkpoints/full_test_reference.json``, [ipclab.agreement][]). Writes the report folder (tables
-as markdown and CSV, figures, ``versions.json``, ``README.md``). ``--from-scratch`` resumes where it
+split's (``checkpoints/full_test_reference.json``, [ipclab.study.agreement][]). Writes the report folder
+(tables as markdown and CSV, figures, ``versions.json``, ``README.md``). ``--from-scratch`` resumes where it
 stopped. Run without ``--checkpoints`` and ``--data`` outside the repository root, it says in one line
 which options point it at the bundled folders (exit code 2).
 """
@@ -25,29 +25,31 @@ import shlex
 import sys
 from pathlib import Path
 
+from ipclab.study import from_scratch, variants
+
 EVAL_THREADS = 1  # torch CPU threads of an evaluation without --threads (timings: data_samples/README.md)
 EVAL_JOBS = min(2, os.cpu_count() or 1)  # processes evaluating variants side by side without --jobs
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``reproduce`` subcommand to the ``ipclab`` parser."""
-    from ipclab import reproduce as r
-    from ipclab.policy import MODES
-    from ipclab.sim.presets import PRESETS
+    from ipclab.deepipcv2.blend import MODES
+    from ipclab.sim.presets import SIM_PRESETS
+    from ipclab.study import offline as r
 
     p = subparsers.add_parser(
         "reproduce",
         help="re-run the paper's offline study (Tables 1, 3, 4) and write a report",
         description="Re-run " + __doc__.splitlines()[0].split(": ", 1)[1],
         epilog="Defaults without --from-scratch: --checkpoints checkpoints --data data_samples/campus_test "
-        f"--out {r.DEFAULT_OUT}; with it: --data {r.SCRATCH_DATA} --checkpoints {r.SCRATCH_CHECKPOINTS} "
+        f"--out {r.REPRODUCE_OUT}; with it: --data {r.SCRATCH_DATA} --checkpoints {r.SCRATCH_CHECKPOINTS} "
         f"--out {r.SCRATCH_OUT}.",
     )
     p.add_argument("--checkpoints", type=Path, help="folder with one subfolder per variant holding best.pt")
     p.add_argument("--data", type=Path, help="data set root in the published layout")
     p.add_argument("--out", type=Path, help="report folder")
     p.add_argument("--variants", nargs="+", metavar="NAME",
-                   help=f"variant folders to evaluate (default: {' '.join(r.VARIANTS)})")
+                   help=f"variant folders to evaluate (default: {' '.join(variants.VARIANTS)})")
     p.add_argument("--split", default="test", choices=("train", "val", "test"), help="default test")
     p.add_argument("--device", default="cpu", help="cpu, cuda, cuda:N or mps (default cpu)")
     p.add_argument("--batch-size", type=int, default=1,
@@ -73,13 +75,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    "--data must be a full test split such as data/campus")
     g = p.add_argument_group("--from-scratch", "simulate, train and evaluate; resumes an interrupted run")
     g.add_argument("--from-scratch", action="store_true", help="make data and checkpoints first")
-    g.add_argument("--preset", default=r.SCRATCH_PRESET, choices=tuple(PRESETS),
-                   help=f"simulator preset (default {r.SCRATCH_PRESET})")
+    g.add_argument("--preset", default=from_scratch.SCRATCH_PRESET, choices=tuple(SIM_PRESETS),
+                   help=f"simulator preset (default {from_scratch.SCRATCH_PRESET})")
     g.add_argument("--seed", type=int, default=0, help="simulation and training seed (default 0)")
-    g.add_argument("--epochs", type=int, default=r.SCRATCH_EPOCHS,
-                   help=f"epoch cap per variant (default {r.SCRATCH_EPOCHS}; early stopping may end sooner)")
-    g.add_argument("--network", default=r.SCRATCH_NETWORK, choices=("lite", "paper"),
-                   help=f"network preset to train (default {r.SCRATCH_NETWORK})")
+    g.add_argument("--epochs", type=int, default=from_scratch.SCRATCH_EPOCHS,
+                   help=f"epoch cap per variant (default {from_scratch.SCRATCH_EPOCHS}; early stopping may "
+                   "end sooner)")
+    g.add_argument("--network", default=from_scratch.SCRATCH_NETWORK, choices=("lite", "paper"),
+                   help=f"network preset to train (default {from_scratch.SCRATCH_NETWORK})")
     o = p.add_argument_group("--online", "also the online test (Table 5): seg_both, the GNSS route follower "
                              "and the expert drive the simulated campus in closed loop")
     o.add_argument("--online", action="store_true",
@@ -97,11 +100,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Evaluate (and with --from-scratch first make) the checkpoints; print the summary; write the report."""
-    from ipclab import reproduce as r
-    from ipclab.cli import check_at_least, check_gains, check_seed
-    from ipclab.labels import resolve_labels
-    from ipclab.report import summary_text
-    from ipclab.train import resolve_device
+    from ipclab.commands.options import check_at_least, check_gains_option, check_seed
+    from ipclab.dataset.labels import resolve_labels
+    from ipclab.runs import resolve_device
+    from ipclab.study import offline as r
+    from ipclab.study.report import summary_text
 
     # every option first: nothing is simulated, trained or scored with one of them wrong
     check_at_least(args.batch_size, 1, "--batch-size")
@@ -111,10 +114,10 @@ def run(args: argparse.Namespace) -> int:
     check_at_least(args.epochs, 1, "--epochs")
     check_seed(args.seed)
     check_seed(args.online_seed, "--online-seed")
-    check_gains(args.gains)
+    check_gains_option(args.gains)
     resolve_device(args.device)
     for name in args.variants or ():
-        r.variant_spec(name)
+        variants.variant_spec(name)
     labels = resolve_labels(args.segmenter, args.device)  # a missing or foreign file: one line, exit 2
     if len(set(args.online_modes)) != len(args.online_modes):
         raise ValueError(f"--online-modes names a mode twice: {' '.join(args.online_modes)}")
@@ -141,11 +144,11 @@ def run(args: argparse.Namespace) -> int:
                                epochs=args.epochs, network=args.network, **common)
     else:
         repro = r.reproduce(args.checkpoints or r.DEFAULT_CHECKPOINTS, args.data or r.DEFAULT_DATA,
-                            args.out or r.DEFAULT_OUT, write_reference=args.write_reference, **common)
+                            args.out or r.REPRODUCE_OUT, write_reference=args.write_reference, **common)
     print(summary_text(repro), end="")
     print(f"\nreport: {repro.out_dir / 'README.md'} ({len(repro.files)} files)")
     if args.write_reference:
-        from ipclab.agreement import REFERENCE_FILE
+        from ipclab.study.agreement import REFERENCE_FILE
 
         print(f"reference: {(args.checkpoints or r.DEFAULT_CHECKPOINTS) / REFERENCE_FILE}")
     return 0

@@ -25,9 +25,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Check every option and the folder, then segment and print one summary line; returns 0."""
-    from ipclab.cli import UserError
+    from ipclab.commands.options import UserError
     from ipclab.polarnet.segment import Segmenter, find_recordings, scan_frames, segment_dataset
-    from ipclab.train_config import resolve_device
+    from ipclab.runs import resolve_device
 
     resolve_device(args.device)
     if not args.checkpoint.is_file():

@@ -20,7 +20,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from ipclab.sim.presets import DEFAULT_PRESET, PRESETS
+from ipclab.sim.presets import DEFAULT_PRESET, SIM_PRESETS
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -29,9 +29,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "simulate",
         help="record a driving data set on the simulated campus",
         description=__doc__.splitlines()[0].split(": ", 1)[1],
-        epilog="presets: " + "; ".join(f"{p.name}: {p.description}" for p in PRESETS.values()),
+        epilog="presets: " + "; ".join(f"{p.name}: {p.description}" for p in SIM_PRESETS.values()),
     )
-    parser.add_argument("--preset", choices=tuple(PRESETS), default=DEFAULT_PRESET,
+    parser.add_argument("--preset", choices=tuple(SIM_PRESETS), default=DEFAULT_PRESET,
                         help=f"what to record (default {DEFAULT_PRESET})")
     parser.add_argument("--out", type=Path, required=True, help="output folder (the data set root)")
     parser.add_argument("--seed", type=int, default=0, help="seed of worlds, routes and noise (default 0)")
@@ -50,7 +50,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Record the data set; returns 0, or 1 if the expert collided or left the road somewhere."""
-    from ipclab.cli import check_seed
+    from ipclab.commands.options import check_seed
     from ipclab.sim.parallel import check_workers
     from ipclab.sim.record import command_distribution, command_summary, simulate
 

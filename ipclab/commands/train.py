@@ -7,14 +7,15 @@ import argparse
 import dataclasses
 from pathlib import Path
 
-from ipclab.cli import UserError, check_seed
-from ipclab.dataset import VIEWS
-from ipclab.projection import INPUT_SETS
-from ipclab.train import LAST, PLATEAU_PATIENCE, PRESETS, PROJECTIONS, TrainConfig, train
-from ipclab.train_config import PRECISIONS
+from ipclab.commands.options import UserError, check_seed
+from ipclab.deepipcv2.network import PRECISIONS
+from ipclab.deepipcv2.training import NETWORK_PRESETS, PLATEAU_PATIENCE, PROJECTIONS, TrainConfig, train
+from ipclab.perception.projection import INPUT_SETS, VIEWS
+from ipclab.runs import LAST
 
 _DEFAULTS = TrainConfig()
-MODELS = ("deepipcv2", "transfuser", "latefusion")  # DeepIPCv2, or one of the paper's camera-LiDAR baselines
+# DeepIPCv2, or one of the paper's camera-LiDAR baselines
+TRAIN_MODELS = ("deepipcv2", "transfuser", "latefusion")
 _DEEPIPCV2_ONLY = ("inputs", "views", "projection", "schedule", "precision", "init", "cache_dir")
 
 
@@ -30,13 +31,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "trains a camera-LiDAR baseline instead (data recorded with ipclab simulate --camera; --preset, "
         "--epochs, --batch-size, --seed, --device, --num-workers, --resume apply).",
     )
-    p.add_argument("--model", choices=MODELS, default="deepipcv2",
+    p.add_argument("--model", choices=TRAIN_MODELS, default="deepipcv2",
                    help="network: deepipcv2 (default), transfuser or latefusion (the camera-LiDAR baselines)")
     p.add_argument("--data", type=Path, required=True, help="dataset root in the published layout")
     p.add_argument("--out", type=Path, required=True, help="run folder (checkpoints and log.csv)")
     p.add_argument("--inputs", choices=INPUT_SETS, help=f"projection channels (default {_DEFAULTS.inputs})")
     p.add_argument("--views", choices=VIEWS, help=f"encoders (default {_DEFAULTS.views})")
-    p.add_argument("--preset", choices=PRESETS, help=f"network size (default {_DEFAULTS.preset})")
+    p.add_argument("--preset", choices=NETWORK_PRESETS, help=f"network size (default {_DEFAULTS.preset})")
     p.add_argument("--projection", choices=PROJECTIONS,
                    help="projection config: paper (BEV from y = 0) or reference (from 1.25 m); default paper")
     p.add_argument("--schedule", choices=tuple(PLATEAU_PATIENCE),
@@ -81,7 +82,7 @@ def run(args: argparse.Namespace) -> int:
     if args.resume:
         if not (args.out / LAST).is_file():
             raise UserError(f"nothing to resume: {args.out / LAST} does not exist")
-        from ipclab.train import load_checkpoint
+        from ipclab.deepipcv2.training import load_checkpoint
 
         saved = TrainConfig.from_dict(load_checkpoint(args.out / LAST).state["train_config"])
         config = dataclasses.replace(saved, **given)
@@ -90,7 +91,7 @@ def run(args: argparse.Namespace) -> int:
     result = train(
         args.data, args.out, config, resume=args.resume, progress=not args.quiet, cache_dir=args.cache_dir
     )
-    from ipclab.distributed import context_from_env
+    from ipclab.deepipcv2.distributed import context_from_env
 
     if not context_from_env().is_main:  # under torchrun, rank 0 alone reports
         return 0
@@ -108,8 +109,8 @@ def _run_baseline(args: argparse.Namespace) -> int:
     only = [f"--{name.replace('_', '-')}" for name in _DEEPIPCV2_ONLY if getattr(args, name) is not None]
     if only:
         raise UserError(f"{', '.join(only)} only apply to --model deepipcv2, not to --model {args.model}")
-    from ipclab.baselines.train import BaselineTrainConfig, read_state, train_baseline
-    from ipclab.distributed import context_from_env
+    from ipclab.baselines.train import BaselineTrainConfig, read_baseline_state, train_baseline
+    from ipclab.deepipcv2.distributed import context_from_env
 
     if context_from_env().enabled:
         raise UserError(f"--model {args.model} trains on one process; torchrun is for --model deepipcv2")
@@ -119,7 +120,7 @@ def _run_baseline(args: argparse.Namespace) -> int:
     if args.resume:
         if not (args.out / LAST).is_file():
             raise UserError(f"nothing to resume: {args.out / LAST} does not exist")
-        saved = BaselineTrainConfig.from_dict(read_state(args.out / LAST)["train_config"])
+        saved = BaselineTrainConfig.from_dict(read_baseline_state(args.out / LAST)["train_config"])
         config = dataclasses.replace(saved, model=args.model, **given)
     else:
         config = BaselineTrainConfig(model=args.model, **given)

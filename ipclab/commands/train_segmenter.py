@@ -6,7 +6,8 @@ import argparse
 import dataclasses
 from pathlib import Path
 
-_PRESETS = ("lite", "paper")  # ipclab.polarnet.presets.PRESETS (not imported here: torch loads when run)
+# ipclab.polarnet.presets.POLARNET_PRESETS (not imported here: torch loads when run)
+_PRESETS = ("lite", "paper")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -46,10 +47,10 @@ _FIELDS = {"preset": "preset", "epochs": "max_epochs", "every": "every", "val_ev
 
 def run(args: argparse.Namespace) -> int:
     """Check every option, then train (or resume), optionally export, and print one summary line."""
-    from ipclab.cli import UserError, check_seed
-    from ipclab.polarnet.checkpoint import export_weights, read_state
-    from ipclab.polarnet.train import BEST, LAST, SegmenterTrainConfig, train_segmenter
-    from ipclab.train_config import resolve_device
+    from ipclab.commands.options import UserError, check_seed
+    from ipclab.polarnet.checkpoint import export_weights, read_polarnet_state
+    from ipclab.polarnet.train import SegmenterTrainConfig, train_segmenter
+    from ipclab.runs import BEST, LAST, resolve_device
 
     if args.seed is not None:
         check_seed(args.seed)
@@ -65,7 +66,7 @@ def run(args: argparse.Namespace) -> int:
     if args.resume:
         if not (args.out / LAST).is_file():
             raise UserError(f"nothing to resume: {args.out / LAST} does not exist")
-        saved = SegmenterTrainConfig.from_dict(read_state(args.out / LAST)["train_config"])
+        saved = SegmenterTrainConfig.from_dict(read_polarnet_state(args.out / LAST)["train_config"])
         config = dataclasses.replace(saved, **given)
     else:
         if (args.out / LAST).exists():
@@ -76,7 +77,7 @@ def run(args: argparse.Namespace) -> int:
     history, notes = train_segmenter(args.data, args.out, config, resume=args.resume, progress=not args.quiet)
     for note in notes:
         print(f"note: {note}")
-    best = read_state(args.out / BEST)
+    best = read_polarnet_state(args.out / BEST)
     print(f"trained {len(history)} epochs; best validation mIoU {best['best_miou']:.4f} at epoch "
           f"{best['best_epoch']}; checkpoints and log.csv in {args.out}")
     if args.export is not None:

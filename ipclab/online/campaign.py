@@ -15,8 +15,9 @@ timing.json         wall-clock figures (frames per second), which naturally diff
 ```
 
 A killed run continues with the next unfinished drive; a folder written with other settings, or by other code
-(the manifest holds a fingerprint of the source of every module a drive depends on, ``ONLINE_CODE``), is
-refused unless ``overwrite`` is given, so no result is silently reused when it no longer applies.
+(the manifest holds a fingerprint of the source of every module a drive depends on, read from the imports of
+``ONLINE_ROOTS``), is refused unless ``overwrite`` is given, so no result is silently reused when it no longer
+applies.
 
 The table follows the paper's arithmetic ([`condition_table`][ipclab.online.tables.condition_table]).
 """
@@ -35,38 +36,23 @@ from tqdm.auto import tqdm
 
 import ipclab
 from ipclab._atomic import atomic_write
-from ipclab._hash import sha256_file, source_fingerprint
+from ipclab._hash import import_closure, sha256_file, source_fingerprint
 from ipclab.online.drive import DriveLog, DriveResult, drive_route
-from ipclab.online.drivers import BaselineDriver, ExpertDriver, ModelDriver
-from ipclab.online.routes import CONDITIONS, ROUTE_LENGTH, ROUTES, RUNS, drive_seed, online_routes
+from ipclab.online.drivers import ExpertDriver
+from ipclab.online.routes import ONLINE_CONDITIONS, ROUTE_LENGTH, ROUTES, RUNS, drive_seed, online_routes
 from ipclab.online.safety import SafetyRule
-from ipclab.online.spec import (  # noqa: F401  (re-exported: ipclab.online.campaign was their first home)
-    DRIVER_KINDS,
+from ipclab.online.spec import (
     DriverSpec,
     load_driver,
     sensor_setup,
 )
 from ipclab.online.tables import condition_table, table5_csv, table5_markdown
 
-MANIFEST, SUMMARY, TIMING, DRIVES = "online.yml", "summary.json", "timing.json", "drives"
+ONLINE_MANIFEST, SUMMARY, TIMING, DRIVES = "online.yml", "summary.json", "timing.json", "drives"
 QUICK = ((0, "noon", 0), (1, "evening", 0), (2, "night", 0))  # (route, condition, run): one drive each
-# Modules whose source decides a drive's result: a change to any of them makes earlier drives stale.
-ONLINE_CODE = ("online.safety", "online.drive", "online.drivers", "online.routes", "online.spec", "sim.env",
-               "sim.expert", "sim.traffic", "sim.situations", "sim.actors", "sim.lidar", "sim.sensors",
-               "sim.world", "blend",
-               "sim.roads", "sim.scenery", "sim.geometry", "sim.gnss", "sim.density", "policy", "pid",
-               "model", "model_config", "projection", "projection_grid", "classes", "geo", "geodesy",
-               "vehicle", "whill", "imu", "ekf", "ekf_config", "ekf_residual", "heading_math",
-               "heading_field", "heading_baselines", "io", "sim.presets", "labels", "polarnet",
-               "polarnet.segment", "polarnet.checkpoint", "polarnet.keymap", "polarnet.network",
-               "polarnet.presets", "polarnet.voxel",
-               # a camera-LiDAR baseline's drive: its network, controller, inputs, loader and the camera
-               "baselines", "baselines.agent", "baselines.config", "baselines.controller",
-               "baselines.dataset", "baselines.gpt", "baselines.latefusion", "baselines.parts",
-               "baselines.resnet", "baselines.train", "baselines.transfuser", "sim.camera",
-               "sim.camera_light", "sim.png", "checkpoint", "dataset", "samples", "synthetic", "mgn",
-               "distributed", "train", "train_config", "train_rng", "_config", "baselines.evaluate",
-               "metrics")
+# The modules whose source decides a drive are those the drive, the drivers and the routes import: a change to
+# any of them makes earlier drives stale (ipclab._hash.import_closure reads them from the imports).
+ONLINE_ROOTS = ("ipclab.online.drive", "ipclab.online.spec", "ipclab.online.routes")
 
 
 @dataclass
@@ -83,14 +69,15 @@ class OnlineReport:
     files: list[Path] = field(default_factory=list)
 
 
-def plan_drives(routes: tuple[int, ...] = tuple(range(ROUTES)), conditions: tuple[str, ...] = CONDITIONS,
-                runs: int = RUNS, quick: bool = False) -> list[tuple[int, str, int]]:
+def plan_drives(routes: tuple[int, ...] = tuple(range(ROUTES)),
+                conditions: tuple[str, ...] = ONLINE_CONDITIONS, runs: int = RUNS,
+                quick: bool = False) -> list[tuple[int, str, int]]:
     """The (route index, condition, run) of every drive, in driving order."""
     if quick:
         return list(QUICK)
-    bad = [c for c in conditions if c not in CONDITIONS]
+    bad = [c for c in conditions if c not in ONLINE_CONDITIONS]
     if bad or not conditions:
-        raise ValueError(f"conditions must be some of {CONDITIONS}, got {list(conditions)}")
+        raise ValueError(f"conditions must be some of {ONLINE_CONDITIONS}, got {list(conditions)}")
     bad_routes = [r for r in routes if not (isinstance(r, (int, np.integer)) and 0 <= r < ROUTES)]
     if bad_routes or not routes:
         raise ValueError(f"routes must be indices 0..{ROUTES - 1} (route00..route{ROUTES - 1:02d}), "
@@ -106,7 +93,7 @@ def _drive_name(route: str, condition: str, run: int) -> str:
 
 def prepare_folder(out: Path, manifest: dict, overwrite: bool) -> None:
     """Make ``out`` ready: new, or the same test resumed, or (``overwrite``) cleared of an earlier one."""
-    path = out / MANIFEST
+    path = out / ONLINE_MANIFEST
     if out.exists() and not out.is_dir():
         raise NotADirectoryError(f"output folder {out} is a file")
     if path.is_file() and not overwrite:
@@ -134,7 +121,7 @@ def prepare_folder(out: Path, manifest: dict, overwrite: bool) -> None:
 
 def run_online(spec: DriverSpec, out: str | Path, seed: int = 0,
                routes: tuple[int, ...] = tuple(range(ROUTES)),
-               conditions: tuple[str, ...] = CONDITIONS, runs: int = RUNS, quick: bool = False,
+               conditions: tuple[str, ...] = ONLINE_CONDITIONS, runs: int = RUNS, quick: bool = False,
                rule: SafetyRule | None = None, azimuth_step_deg: float | None = None,
                route_length: float = ROUTE_LENGTH, device: str = "cpu", overwrite: bool = False,
                figures: bool = True, animation: bool = True, progress: bool = True) -> OnlineReport:
@@ -188,16 +175,16 @@ def run_online(spec: DriverSpec, out: str | Path, seed: int = 0,
         del driver_info["speed_input"]  # manifests written before the option existed stay valid
     if spec.kind == "checkpoint":
         driver_info["sha256"] = sha256_file(spec.checkpoint)
-    if isinstance(driver, BaselineDriver):
-        driver_info["network"] = driver.agent.network  # "transfuser" or "latefusion": a camera-LiDAR baseline
-    labels = driver.agent.labels if isinstance(driver, ModelDriver) else None
+    if getattr(driver, "uses_camera", False):
+        driver_info["network"] = driver.network  # "transfuser" or "latefusion": a camera-LiDAR baseline
+    labels = getattr(driver, "labels", None)  # a DeepIPCv2Driver's: which per-point classes it projects
     if labels is not None and not labels.oracle:
         notes.append(f"per-point classes predicted by {labels.describe()}, not the simulator's exact ones")
     manifest = {"ipclab_online": 1, "ipclab_version": ipclab.__version__, "driver": driver_info,
                 "labels": None if labels is None else labels.to_dict(), "seed": int(seed),
                 "route_length_m": float(route_length),
                 "azimuth_step_deg": float(lidar.azimuth_step_deg), "sensor": sensor, "rule": rule.to_dict(),
-                "code": source_fingerprint(ONLINE_CODE)}
+                "code": source_fingerprint(import_closure(*ONLINE_ROOTS))}
     prepare_folder(out, manifest, overwrite)
     test_routes = online_routes(int(seed), length=route_length)
     from ipclab.sim.env import CampusEnv
@@ -231,7 +218,7 @@ def run_online(spec: DriverSpec, out: str | Path, seed: int = 0,
     write_summary(report)
     if figures:
         report.files += write_figures(report, test_routes, env, progress)
-    if animation and isinstance(driver, ModelDriver) and drives:  # a DeepIPCv2's BEV classes, animated
+    if animation and labels is not None and drives:  # a DeepIPCv2's BEV classes, animated
         report.files.append(write_animation(report, spec, test_routes, env, drives[0], rule, device))
     if frames:
         with atomic_write(out / TIMING, "w") as f:
@@ -295,7 +282,7 @@ def write_animation(report: OnlineReport, spec: DriverSpec, test_routes, env, dr
     driver, _ = load_driver(spec, device, keep_bev=True)
     _, log = drive_route(env, tr.route, driver, f"{condition}{run}",
                          drive_seed(int(report.settings["seed"]), r, condition, run), tr.situations, rule)
-    return animate_drive(env.world, tr, log, path, driver.agent.projection,
+    return animate_drive(env.world, tr, log, path, driver.projection,
                          title=f"{_label(report.settings['driver'])}, {name}:")
 
 

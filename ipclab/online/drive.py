@@ -25,10 +25,10 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 from tqdm.auto import tqdm
 
+from ipclab.control.vehicle import DT
 from ipclab.online.safety import REASONS, SafetyDriver, SafetyRule
 from ipclab.sim.env import FRAME_LIMIT_FACTOR, CampusEnv
 from ipclab.sim.expert import Expert
-from ipclab.vehicle import DT
 
 FRAME_MARGIN = 40  # [frames] added to the frame limit (FRAME_LIMIT_FACTOR x the route at cruise speed)
 DIGITS = 6  # decimals kept in results, so that summaries are identical across platforms
@@ -52,7 +52,7 @@ class DriveLog:
         Arc length along the route [m].
     steering, throttle : ndarray, shape (T,)
         The command applied after the frame (0 on the last frame).
-    agent_steering, agent_throttle : ndarray, shape (T,)
+    proposed_steering, proposed_throttle : ndarray, shape (T,)
         What the driver proposed.
     expert_drives : ndarray of bool, shape (T,)
         The safety driver drove the frame.
@@ -65,7 +65,7 @@ class DriveLog:
     wheels : ndarray, shape (T, 2)
         True wheel speeds (w_l, w_r) [rad/s].
     bev : list of ndarray
-        The BEV inputs, when the driver keeps them ([`ModelDriver`][ipclab.online.drivers.ModelDriver]).
+        The BEV inputs, when the driver keeps them (``keep_bev``).
     """
 
     xy: np.ndarray
@@ -75,8 +75,8 @@ class DriveLog:
     progress: np.ndarray
     steering: np.ndarray
     throttle: np.ndarray
-    agent_steering: np.ndarray
-    agent_throttle: np.ndarray
+    proposed_steering: np.ndarray
+    proposed_throttle: np.ndarray
     expert_drives: np.ndarray
     collision: np.ndarray
     waypoints: np.ndarray
@@ -84,8 +84,8 @@ class DriveLog:
     wheels: np.ndarray
     bev: list = field(default_factory=list, repr=False)
 
-    ARRAYS = ("xy", "heading", "speed", "lateral", "progress", "steering", "throttle", "agent_steering",
-              "agent_throttle", "expert_drives", "collision", "waypoints", "command", "wheels")
+    ARRAYS = ("xy", "heading", "speed", "lateral", "progress", "steering", "throttle", "proposed_steering",
+              "proposed_throttle", "expert_drives", "collision", "waypoints", "command", "wheels")
 
     def save(self, path) -> None:
         """Write the arrays (not the BEV images) as an ``.npz`` file, atomically."""
@@ -200,8 +200,8 @@ def drive_route(env: CampusEnv, route, driver, condition: str = "noon0",
         Show a tqdm bar of the route's progress [m].
     shadow : bool
         The offline test's situation, driven: the safety expert drives every frame while the driver sees
-        each one and only proposes (``agent_steering``, ``agent_throttle`` in the log); no intervention is
-        counted. The proposals are then judged on the expert's states, as the offline test judges them.
+        each one and only proposes (``proposed_steering``, ``proposed_throttle`` in the log); no intervention
+        is counted. The proposals are then judged on the expert's states, as the offline test judges them.
 
     Returns
     -------
@@ -212,7 +212,7 @@ def drive_route(env: CampusEnv, route, driver, condition: str = "noon0",
     obs = env.reset(route, condition, seed=env_seed, situations=situations,
                     camera=bool(getattr(driver, "uses_camera", False)))
     lat, lon = route.gnss()
-    driver.reset(lat, lon, env, driver_seed)
+    driver.start_route(lat, lon, env, driver_seed)
     safety_expert = Expert(route.xy, params=env.params, seed=safety_seed)
     safety = SafetyDriver(rule or SafetyRule())
     limit = frame_limit(route.length, env.params.max_speed)
@@ -242,16 +242,16 @@ def drive_route(env: CampusEnv, route, driver, condition: str = "noon0",
     table = np.array([r for r, _, _ in rows], dtype=np.float64)
     log = DriveLog(xy=table[:, 0:2], heading=table[:, 2], speed=table[:, 3], lateral=table[:, 4],
                    progress=table[:, 5], steering=table[:, 6], throttle=table[:, 7],
-                   agent_steering=table[:, 8], agent_throttle=table[:, 9],
+                   proposed_steering=table[:, 8], proposed_throttle=table[:, 9],
                    expert_drives=table[:, 10].astype(bool), collision=table[:, 11].astype(bool),
                    waypoints=np.stack([w for _, w, _ in rows]),
                    command=np.array([c for _, _, c in rows], dtype=np.int64), wheels=table[:, 12:14],
                    bev=bev)
-    return summarize(log, safety, route.name, condition, getattr(driver, "name", type(driver).__name__),
+    return summarize_drive(log, safety, route.name, condition, getattr(driver, "name", type(driver).__name__),
                      completed=bool(obs.done), gave_up=safety.gave_up()), log
 
 
-def summarize(log: DriveLog, safety: SafetyDriver, route: str, condition: str, driver: str,
+def summarize_drive(log: DriveLog, safety: SafetyDriver, route: str, condition: str, driver: str,
               completed: bool, gave_up: bool = False) -> DriveResult:
     """The [`DriveResult`][ipclab.online.drive.DriveResult] of a finished drive, from its log and its
     safety driver."""

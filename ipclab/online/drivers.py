@@ -6,20 +6,21 @@ A driver is told the route as GNSS points (the paper's route points, 12 m apart)
 its labels, the GNSS fix, the EKF heading and the wheel speeds. (The expert is the exception that proves the
 test: it drives from the true pose, like the person who recorded the data.)
 
-- [`ModelDriver`][ipclab.online.drivers.ModelDriver]: a trained DeepIPCv2 through
-  [`ipclab.policy.DrivingAgent`][ipclab.policy.DrivingAgent], with Algorithm 1's MLP/PID blend or one half of
-  it alone (``mode``); an agent with a segmenter ([ipclab.labels][]) projects PolarNet's labels of each scan
-  instead of the simulator's exact ones.
-- [`BaselineDriver`][ipclab.online.drivers.BaselineDriver]: a trained camera-LiDAR baseline (TransFuser or
-  late fusion) through [`ipclab.baselines.agent.BaselineAgent`][ipclab.baselines.agent.BaselineAgent]: the
-  front camera's image, the scan's histogram, GNSS, heading and wheel speeds in, the authors' PIDs out.
+- [`DeepIPCv2Driver`][ipclab.deepipcv2.policy.DeepIPCv2Driver]: a trained DeepIPCv2, with Algorithm 1's
+  MLP/PID blend or one half of it alone (``mode``); one with a segmenter ([ipclab.dataset.labels][])
+  projects PolarNet's labels of each scan instead of the simulator's exact ones.
+- [`BaselineDriver`][ipclab.baselines.driver.BaselineDriver]: a trained camera-LiDAR baseline (TransFuser or
+  late fusion): the front camera's image, the scan's histogram, GNSS, heading and wheel speeds in, the
+  authors' PIDs out.
 - [`ExpertDriver`][ipclab.online.drivers.ExpertDriver]: the recorder's expert
   ([`ipclab.sim.expert.Expert`][ipclab.sim.expert.Expert]): the sanity check, it should need no intervention
   at all.
 - [`RouteFollower`][ipclab.online.drivers.RouteFollower]: no LiDAR, no learning: Algorithm 1's PIDs steering
   at the next route point from GNSS and heading alone, to show what perception adds.
 
-Any object with ``name``, ``reset(lat, lon, env, seed)`` and ``act(obs)`` drives
+The two learned drivers live with their networks and implement the protocol themselves; this module holds
+the protocol and the two drivers that need no network. Any object with ``name``, ``start_route(lat, lon, env,
+seed)`` and ``act(obs)`` drives
 ([`Driver`][ipclab.online.drivers.Driver]); one whose ``uses_camera`` is True also gets the front camera's
 frame in ``obs.image``, which the drive renders for it alone.
 """
@@ -31,11 +32,11 @@ from typing import Protocol
 
 import numpy as np
 
-from ipclab.geo import RouteTracker, route_command
-from ipclab.pid import ControllerGains, waypoints_to_control
-from ipclab.policy import DrivingAgent, controllers
+from ipclab.control.gains import controllers
+from ipclab.control.pid import ControllerGains, waypoints_to_control
+from ipclab.control.vehicle import CRUISE_SPEED
+from ipclab.route.route_points import RouteTracker, route_command
 from ipclab.sim.expert import Expert
-from ipclab.vehicle import CRUISE_SPEED
 
 FOLLOWER_HORIZON = (1.0, 2.0, 3.0)  # [s] the route follower's waypoints, as the network's (1, 2, 3 s ahead)
 
@@ -73,75 +74,13 @@ class Driver(Protocol):
 
     name: str
 
-    def reset(self, lat: np.ndarray, lon: np.ndarray, env, seed: np.random.SeedSequence) -> None:
+    def start_route(self, lat: np.ndarray, lon: np.ndarray, env, seed: np.random.SeedSequence) -> None:
         """Start a route given as GNSS points [deg], (M,) each; ``env`` is the reset environment."""
 
     def act(self, obs) -> DriverAction:
-        """The command for the frame ``obs`` ([`Observation`][ipclab.sim.env.Observation])."""
-
-
-class ModelDriver:
-    """A DeepIPCv2 agent behind the [`Driver`][ipclab.online.drivers.Driver] protocol.
-
-    Parameters
-    ----------
-    agent : DrivingAgent
-    name : str
-        How reports call it (e.g. the checkpoint's variant).
-    keep_bev : bool
-        Keep each frame's BEV input in ``DriverAction.bev`` (for animations; costs memory).
-    """
-
-    def __init__(self, agent: DrivingAgent, name: str = "deepipcv2", keep_bev: bool = False) -> None:
-        if not isinstance(agent, DrivingAgent):
-            raise TypeError(f"agent must be a DrivingAgent, got {type(agent).__name__}")
-        self.agent, self.name, self.keep_bev = agent, name, keep_bev
-
-    def reset(self, lat, lon, env, seed=None) -> None:
-        self.agent.set_route(lat, lon)
-
-    def act(self, obs) -> DriverAction:
-        out = self.agent.step(obs.points, obs.classes, obs.latitude, obs.longitude, obs.heading,
-                              obs.wheel_speeds)
-        return DriverAction(out.steering, out.throttle, out.waypoints, out.command, out.branch,
-                            out.bev if self.keep_bev else None)
-
-
-class BaselineDriver:
-    """A camera-LiDAR baseline agent behind the [`Driver`][ipclab.online.drivers.Driver] protocol.
-
-    ``uses_camera`` is True, so [drive_route][ipclab.online.drive.drive_route] resets the environment with
-    the camera on and every observation carries the frame's image.
-
-    Parameters
-    ----------
-    agent : BaselineAgent
-    name : str
-        How reports call it (the checkpoint's folder, e.g. ``transfuser``).
-    keep_bev : bool
-        Keep each frame's LiDAR histogram in ``DriverAction.bev``.
-    """
-
-    uses_camera = True
-
-    def __init__(self, agent, name: str = "transfuser", keep_bev: bool = False) -> None:
-        from ipclab.baselines.agent import BaselineAgent  # deferred: DeepIPCv2 drives need no baseline
-
-        if not isinstance(agent, BaselineAgent):
-            raise TypeError(f"agent must be a BaselineAgent, got {type(agent).__name__}")
-        self.agent, self.name, self.keep_bev = agent, name, keep_bev
-
-    def reset(self, lat, lon, env, seed=None) -> None:
-        self.agent.set_route(lat, lon)
-
-    def act(self, obs) -> DriverAction:
-        if obs.image is None:
-            raise ValueError("the observation has no camera image: reset the environment with camera=True "
-                             "(drive_route does so for a driver with uses_camera)")
-        out = self.agent.step(obs.image, obs.points, obs.latitude, obs.longitude, obs.heading,
-                              obs.wheel_speeds)
-        return DriverAction(out.steering, out.throttle, out.waypoints, out.command, out.branch,
-                            out.bev if self.keep_bev else None)
+        """The command for the frame ``obs`` ([`Observation`][ipclab.sim.env.Observation]): a
+        [DriverAction][ipclab.online.drivers.DriverAction], or an object with the same attributes (the
+        learned drivers' outputs)."""
 
 
 class ExpertDriver:
@@ -152,7 +91,7 @@ class ExpertDriver:
     def __init__(self) -> None:
         self.expert: Expert | None = None
 
-    def reset(self, lat, lon, env, seed=0) -> None:
+    def start_route(self, lat, lon, env, seed=0) -> None:
         self.env = env
         self.expert = Expert.from_gnss(env.world, lat, lon, params=env.params, seed=seed)
 
@@ -171,7 +110,7 @@ class RouteFollower:
     Parameters
     ----------
     gains : str or ControllerGains
-        PID gains preset (``ipclab.pid.GAIN_PRESETS``).
+        PID gains preset (``ipclab.control.pid.GAIN_PRESETS``).
     """
 
     name = "route-follower"
@@ -181,7 +120,7 @@ class RouteFollower:
         self.steer_pid, self.throttle_pid = controllers(gains)
         self.tracker: RouteTracker | None = None
 
-    def reset(self, lat, lon, env=None, seed=None) -> None:
+    def start_route(self, lat, lon, env=None, seed=None) -> None:
         self.tracker = RouteTracker(lat, lon)
         self.steer_pid.reset()
         self.throttle_pid.reset()

@@ -17,11 +17,11 @@ from matplotlib.figure import Figure
 
 from ipclab._atomic import atomic_path
 from ipclab.online.drive import DriveLog
-from ipclab.projection import ProjectionConfig, class_image
+from ipclab.perception.projection import ProjectionConfig, class_image
 from ipclab.sim.actors import pose_on
-from ipclab.sim.env import top_view
+from ipclab.sim.topview import top_view
 
-DPI = 110  # [dots per inch] of the route figures
+ROUTE_FIGURE_DPI = 110  # [dots per inch] of the route figures
 MAP_MARGIN = 12.0  # [m] around the route in the map crops
 CONDITION_COLORS = {"noon": "#ff9f1c", "evening": "#8e44ad", "night": "#1f77b4"}
 TAKEOVER_COLOR = "#e41a1c"  # the stretches the safety driver drove
@@ -104,7 +104,7 @@ def _save(fig: Figure, path: Path) -> Path:
     FigureCanvasAgg(fig)
     path.parent.mkdir(parents=True, exist_ok=True)
     with atomic_path(path) as tmp:
-        fig.savefig(tmp, dpi=DPI, bbox_inches="tight", format="png")
+        fig.savefig(tmp, dpi=ROUTE_FIGURE_DPI, bbox_inches="tight", format="png")
     return path
 
 
@@ -118,7 +118,8 @@ def animate_drive(world, online_route, log: DriveLog, path: str | Path,
     world : ipclab.sim.world.World
     online_route : ipclab.online.routes.OnlineRoute
     log : DriveLog
-        A drive whose driver kept its BEV inputs (``ModelDriver(..., keep_bev=True)``): one per driven frame.
+        A drive whose driver kept its BEV inputs (``DeepIPCv2Driver(..., keep_bev=True)``): one per driven
+        frame.
     path : str or Path
         ``.gif`` file.
     projection : ProjectionConfig, optional
@@ -136,7 +137,7 @@ def animate_drive(world, online_route, log: DriveLog, path: str | Path,
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
     if not log.bev:
-        raise ValueError("the drive kept no BEV inputs: drive it with ModelDriver(..., keep_bev=True)")
+        raise ValueError("the drive kept no BEV inputs: drive it with DeepIPCv2Driver(..., keep_bev=True)")
     p = projection or ProjectionConfig()
     route = online_route.route
     frames = list(range(0, len(log.bev), max(int(stride), 1)))

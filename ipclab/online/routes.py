@@ -20,16 +20,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ipclab.layout import TRAIN_CONDITIONS
-from ipclab.sim.presets import PRESETS
+from ipclab.dataset.layout import TRAIN_CONDITIONS
+from ipclab.sim.presets import SIM_PRESETS
 from ipclab.sim.roads import Route
 from ipclab.sim.situations import Situation, draw_situations
 from ipclab.sim.world import World
 
-CONDITIONS = TRAIN_CONDITIONS  # noon, evening, night (the paper's three)
+ONLINE_CONDITIONS = TRAIN_CONDITIONS  # noon, evening, night (the paper's three)
 ROUTES = 6  # routes per condition (the paper's six)
 RUNS = 3  # runs of each route per condition (the paper's three)
-ROUTE_LENGTH = PRESETS["paper"].test_route_length  # [m] ~162 m: the paper's test recordings' length
+ROUTE_LENGTH = SIM_PRESETS["paper"].test_route_length  # [m] ~162 m: the paper's test recordings' length
 AREA = "test"  # the simulator's test area
 CANDIDATES = 8  # candidate routes drawn per route wanted (ipclab.sim.world.World.make_balanced_routes)
 SEED_OFFSET = 1000  # added to the seed for the routes, so they differ from those ipclab simulate records
@@ -105,4 +105,5 @@ def online_routes(seed: int = 0, count: int = ROUTES, length: float = ROUTE_LENG
 
 def drive_seed(seed: int, route: int, condition: str, run: int) -> np.random.SeedSequence:
     """The seed of one drive: route index, condition (noon/evening/night) and run (0, 1, 2)."""
-    return np.random.SeedSequence(int(seed), spawn_key=(int(route), CONDITIONS.index(condition), int(run)))
+    return np.random.SeedSequence(int(seed), spawn_key=(int(route), ONLINE_CONDITIONS.index(condition),
+                                                        int(run)))

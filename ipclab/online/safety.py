@@ -3,7 +3,7 @@
 The paper counts interventions "needed to prevent any collisions" and how long they last (Section IV,
 Table 5), but does not write its safety driver's rule down. ipclab's is explicit and configurable
 ([`SafetyRule`][ipclab.online.safety.SafetyRule]).
-At every frame the agent proposes a command; the safety driver foresees where that command, held, takes the
+At every frame the driver proposes a command; the safety driver foresees where that command, held, takes the
 vehicle over the next ``SafetyRule.foresight`` seconds
 ([`ipclab.sim.env.CampusEnv.predict`][ipclab.sim.env.CampusEnv.predict], the vehicle model alone, frame by
 frame) and takes over when
@@ -27,7 +27,7 @@ While it intervenes the expert ([`ipclab.sim.expert.Expert`][ipclab.sim.expert.E
 ([`SafetyDriver.command`][ipclab.online.safety.SafetyDriver.command]). It hands back on the first frame at
 which it has driven at least ``SafetyRule.handback_time``, the vehicle is within
 ``SafetyRule.handback_lateral`` of the lane centre and ``SafetyRule.handback_heading`` of its direction,
-nothing is within the clearance, and the path ahead is free for ``SafetyRule.handback_gap``. The agent keeps
+nothing is within the clearance, and the path ahead is free for ``SafetyRule.handback_gap``. The driver keeps
 seeing every frame meanwhile (its route tracker and PID memories run on), so what it is handed back is the
 present, not the moment it lost control.
 
@@ -42,7 +42,7 @@ import math
 from collections import deque
 from dataclasses import asdict, dataclass, field
 
-from ipclab.vehicle import DT
+from ipclab.control.vehicle import DT
 
 REASONS = ("clearance", "off-road", "lateral", "collision", "stall")  # why the safety driver takes over
 
@@ -56,7 +56,7 @@ class SafetyRule:
     clearance : float
         Room the footprint must keep at its front and sides while moving [m].
     foresight : float
-        How far ahead the safety driver foresees the agent's command for the clearance [s].
+        How far ahead the safety driver foresees the driver's command for the clearance [s].
     lateral_limit : float
         Largest distance of the pose point from the lane centre [m].
     stall_time : float
@@ -121,7 +121,7 @@ class Intervention:
 
 @dataclass
 class SafetyDriver:
-    """The person behind the agent (module docstring): call
+    """The person behind the driver (module docstring): call
     [`decide`][ipclab.online.safety.SafetyDriver.decide] once a frame.
 
     Attributes
@@ -209,7 +209,7 @@ class SafetyDriver:
         obs : ipclab.sim.env.Observation
             This frame.
         steering, throttle : float
-            The agent's proposal for it.
+            The driver's proposal for it.
         expert_action : ipclab.sim.expert.ExpertAction
             What the expert would do (its ``target_speed`` tells whether the way is clear).
         """

@@ -2,7 +2,7 @@
 
 [`DriverSpec`][ipclab.online.spec.DriverSpec] names a driver (a checkpoint with its controller and gains, the
 expert, or the GNSS route follower; a TransFuser or late-fusion checkpoint is recognised by its ``model`` key
-and drives as a [`BaselineDriver`][ipclab.online.drivers.BaselineDriver]);
+and drives as a [`BaselineDriver`][ipclab.baselines.driver.BaselineDriver]);
 [`load_driver`][ipclab.online.spec.load_driver] builds it ([`ipclab.online.drivers`][ipclab.online.drivers])
 and [`sensor_setup`][ipclab.online.spec.sensor_setup] chooses the LiDAR a checkpoint was trained with.
 [`ipclab.online.campaign`][ipclab.online.campaign] runs them.
@@ -16,8 +16,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ipclab.labels import ORACLE
-from ipclab.online.drivers import BaselineDriver, ExpertDriver, ModelDriver, RouteFollower
+from ipclab.control.gains import check_gains
+from ipclab.dataset.labels import ORACLE
+from ipclab.online.drivers import ExpertDriver, RouteFollower
 from ipclab.sim.lidar import LidarConfig
 
 DRIVER_KINDS = ("checkpoint", "expert", "route-follower")
@@ -35,7 +36,8 @@ class DriverSpec:
     checkpoint : str
         Path of the checkpoint (``kind="checkpoint"``).
     mode : str
-        ``blend``, ``mlp`` or ``pid`` (``ipclab.blend.MODES``); a baseline has only its PIDs: ``blend``.
+        ``blend``, ``mlp`` or ``pid`` (``ipclab.deepipcv2.blend.MODES``); a baseline has only its PIDs:
+        ``blend``.
     gains : str
         PID gain preset of the policy, the baseline's controller or the route follower (a baseline's authors
         drive it with ``"reference"``, the default of ``ipclab online`` for a baseline checkpoint).
@@ -43,10 +45,10 @@ class DriverSpec:
         How the report calls it (default: the checkpoint's folder name, or the kind).
     segmenter : str
         Where a checkpoint driver's per-point classes come from: ``"oracle"`` (the simulator's, exact) or a
-        PolarNet checkpoint that labels every scan ([resolve_labels][ipclab.labels.resolve_labels]).
+        PolarNet checkpoint that labels every scan ([resolve_labels][ipclab.dataset.labels.resolve_labels]).
     speed_input : float or None
         A camera-LiDAR baseline only: the wheel speed [rad/s] its network reads instead of the measured one
-        ([BaselineAgent][ipclab.baselines.agent.BaselineAgent]); None (default) for the measured one.
+        ([BaselineDriver][ipclab.baselines.driver.BaselineDriver]); None (default) for the measured one.
     """
 
     kind: str = "checkpoint"
@@ -95,35 +97,35 @@ def load_driver(spec: DriverSpec, device: str = "cpu", keep_bev: bool = False):
         return ExpertDriver(), None
     if spec.kind == "route-follower":
         return RouteFollower(spec.gains), None
-    from ipclab.baselines.agent import checkpoint_model
-    from ipclab.checkpoint import load_checkpoint
-    from ipclab.policy import DrivingAgent
+    from ipclab.baselines.train import is_baseline_checkpoint
+    from ipclab.deepipcv2.policy import DeepIPCv2Driver
+    from ipclab.deepipcv2.training import load_checkpoint
 
-    if checkpoint_model(spec.checkpoint) is not None:
+    if is_baseline_checkpoint(spec.checkpoint):
         return _baseline_driver(spec, device, keep_bev)
     if spec.speed_input is not None:
         raise ValueError(f"speed_input is for a camera-LiDAR baseline; {spec.checkpoint} is a DeepIPCv2 "
                          "checkpoint")
     ckpt = load_checkpoint(spec.checkpoint, device=device)
-    agent = DrivingAgent(ckpt.model, ckpt.loss_weights, ckpt.projection, gains=spec.gains, device=device,
-                         mode=spec.mode, segmenter=spec.segmenter)
-    return ModelDriver(agent, spec.label, keep_bev=keep_bev), ckpt.sensor
+    driver = DeepIPCv2Driver(ckpt.model, ckpt.loss_weights, ckpt.projection, gains=spec.gains, device=device,
+                             mode=spec.mode, segmenter=spec.segmenter, name=spec.label, keep_bev=keep_bev)
+    return driver, ckpt.sensor
 
 
 def _baseline_driver(spec: DriverSpec, device: str, keep_bev: bool):
-    from ipclab.baselines.agent import BaselineAgent
+    from ipclab.baselines.driver import BaselineDriver
 
     if spec.mode != "blend" or spec.segmenter != ORACLE:
         raise ValueError(f"{spec.checkpoint} is a camera-LiDAR baseline: it has no MLP to choose a mode of "
                          "and reads no per-point classes, so mode and segmenter do not apply")
-    from ipclab.pid import GAIN_PRESETS
-
-    if spec.gains not in GAIN_PRESETS:
-        raise ValueError(f"a camera-LiDAR baseline drives with window PIDs: gains must be one of "
-                         f"{sorted(GAIN_PRESETS)} (its authors': 'reference'), got {spec.gains!r}")
-    agent = BaselineAgent.from_checkpoint(spec.checkpoint, gains=spec.gains, device=device,
-                                          speed_input=spec.speed_input)
-    return BaselineDriver(agent, spec.label, keep_bev=keep_bev), agent.sensor
+    try:
+        check_gains(spec.gains, presets_only=True)
+    except ValueError as exc:
+        raise ValueError(f"a camera-LiDAR baseline drives with window PIDs (its authors': 'reference'): "
+                         f"{exc}") from None
+    driver = BaselineDriver.from_checkpoint(spec.checkpoint, gains=spec.gains, device=device,
+                                            speed_input=spec.speed_input, name=spec.label, keep_bev=keep_bev)
+    return driver, driver.sensor
 
 
 def sensor_setup(sensor: dict | None, azimuth_step_deg: float | None) -> tuple[LidarConfig, list[str]]:

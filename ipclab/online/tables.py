@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ipclab.layout import TRAIN_CONDITIONS
+from ipclab.dataset.layout import TRAIN_CONDITIONS
 
 if TYPE_CHECKING:
     from ipclab.online.drive import DriveResult

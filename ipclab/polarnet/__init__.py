@@ -15,7 +15,7 @@ the projections are drawn from its predictions. The modules, in the order they d
 One call labels a scan read from a PCD (sensor frame, x forward, y left, z up):
 
 ```python
-from ipclab.io import read_pcd
+from ipclab.perception.scans import read_pcd
 from ipclab.polarnet import Segmenter
 
 segmenter = Segmenter.from_checkpoint("checkpoints/polarnet_lite.pt")
@@ -23,11 +23,15 @@ classes = segmenter(read_pcd("velodyne/lidar/00000.pcd"))  # (N,) learning class
 ```
 """
 
-from ipclab.polarnet.checkpoint import load_polarnet
-from ipclab.polarnet.network import PolarNet
-from ipclab.polarnet.presets import PolarNetConfig
-from ipclab.polarnet.segment import Segmenter, segment_scan
-from ipclab.polarnet.voxel import PolarGrid, polar_voxelize
+from ipclab._lazy import lazy_face
 
-__all__ = ["PolarGrid", "PolarNet", "PolarNetConfig", "Segmenter", "load_polarnet", "polar_voxelize",
-           "segment_scan"]
+# name -> the module of this package that defines it (loaded on first use, PEP 562)
+__getattr__, __dir__, __all__ = lazy_face(__name__, {
+    "load_polarnet": "checkpoint",
+    "accuracy_by_range": "evaluate", "evaluate_segmenter": "evaluate", "RANGE_EDGES": "evaluate",
+    "draw_labels": "figures", "draw_polar_grid": "figures", "plot_confusion": "figures",
+    "fold_heights": "network", "PolarNet": "network",
+    "PolarNetConfig": "presets",
+    "segment_scan": "segment", "Segmenter": "segment",
+    "FEATURE_NAMES": "voxel", "polar_voxelize": "voxel", "PolarGrid": "voxel",
+})

@@ -14,13 +14,13 @@ from pathlib import Path
 
 import torch
 
-from ipclab._atomic import atomic_write, write_error
 from ipclab.polarnet.keymap import OFFICIAL_FILE, from_official, is_official_state_dict
 from ipclab.polarnet.network import PolarNet
 from ipclab.polarnet.presets import PolarNetConfig
+from ipclab.runs import save_checkpoint, torch_load
 
-CHECKPOINT_FORMAT = "ipclab.polarnet"
-CHECKPOINT_VERSION = 1
+POLARNET_FORMAT = "ipclab.polarnet"
+POLARNET_FORMAT_VERSION = 1
 _REQUIRED = ("model_config", "model_state", "epoch", "history")
 _TRAINING_ONLY = ("optimizer", "scheduler", "rng")
 
@@ -38,22 +38,8 @@ class LoadedPolarNet:
     state: dict = field(default_factory=dict, repr=False)  # the raw saved mapping
 
 
-def save_checkpoint(path: str | Path, state: dict) -> None:
-    """Write a checkpoint mapping atomically (a crash leaves the previous file intact).
 
-    Raises
-    ------
-    ipclab._atomic.WriteError
-        When ``path`` cannot be written (no temporary file is left behind).
-    """
-    try:
-        with atomic_write(path) as f:
-            torch.save(state, f)
-    except RuntimeError as exc:
-        raise write_error(path, exc) from exc
-
-
-def read_state(path: str | Path) -> dict:
+def read_polarnet_state(path: str | Path) -> dict:
     """The raw mapping of an ipclab PolarNet checkpoint, checked for format, version and keys.
 
     Raises
@@ -65,10 +51,10 @@ def read_state(path: str | Path) -> dict:
         foreign file), newer than this ipclab reads, or lacks keys.
     """
     path = Path(path)
-    state = _torch_load(path)
-    if not isinstance(state, dict) or state.get("format") != CHECKPOINT_FORMAT:
+    state = torch_load(path)
+    if not isinstance(state, dict) or state.get("format") != POLARNET_FORMAT:
         what = state.get("format") if isinstance(state, dict) and "format" in state else "no format key"
-        raise ValueError(f"{path}: not an ipclab PolarNet checkpoint (expected format {CHECKPOINT_FORMAT!r}, "
+        raise ValueError(f"{path}: not an ipclab PolarNet checkpoint (expected format {POLARNET_FORMAT!r}, "
                          f"got {what!r})")
     return _check(state, path)
 
@@ -86,7 +72,7 @@ def load_polarnet(path: str | Path, device: str | torch.device = "cpu") -> Loade
         If the file is none of these, or its weights do not fit its config.
     """
     path = Path(path)
-    raw = _torch_load(path)
+    raw = torch_load(path)
     if is_official_state_dict(raw):
         try:
             weights = from_official(raw)
@@ -95,9 +81,9 @@ def load_polarnet(path: str | Path, device: str | torch.device = "cpu") -> Loade
         model = PolarNet(PolarNetConfig.paper())
         model.load_state_dict(weights, strict=True)
         return LoadedPolarNet(model.to(device).eval(), model.config, path, "official")
-    if not isinstance(raw, dict) or raw.get("format") != CHECKPOINT_FORMAT:
+    if not isinstance(raw, dict) or raw.get("format") != POLARNET_FORMAT:
         raise ValueError(f"{path}: not a PolarNet checkpoint (expected an ipclab file of format "
-                         f"{CHECKPOINT_FORMAT!r} or the released {OFFICIAL_FILE})")
+                         f"{POLARNET_FORMAT!r} or the released {OFFICIAL_FILE})")
     state = _check(raw, path)
     config = PolarNetConfig.from_dict(state["model_config"])
     model = PolarNet(config)
@@ -118,7 +104,7 @@ def export_weights(checkpoint: str | Path, out: str | Path) -> Path:
     Path
         ``out``.
     """
-    state = read_state(checkpoint)
+    state = read_polarnet_state(checkpoint)
     slim = {k: v for k, v in state.items() if k not in _TRAINING_ONLY}
     slim["kind"] = "weights"
     save_checkpoint(out, slim)
@@ -126,21 +112,11 @@ def export_weights(checkpoint: str | Path, out: str | Path) -> Path:
 
 
 def _check(state: dict, path: Path) -> dict:
-    if not isinstance(state.get("version"), int) or state["version"] > CHECKPOINT_VERSION:
+    if not isinstance(state.get("version"), int) or state["version"] > POLARNET_FORMAT_VERSION:
         raise ValueError(f"{path}: checkpoint version {state.get('version')!r} is not one this ipclab reads "
-                         f"(1 .. {CHECKPOINT_VERSION})")
+                         f"(1 .. {POLARNET_FORMAT_VERSION})")
     missing = [k for k in _REQUIRED if k not in state]
     if missing:
         raise ValueError(f"{path}: checkpoint lacks keys {missing}")
     return state
 
-
-def _torch_load(path: Path):
-    if not path.is_file():
-        raise FileNotFoundError(f"checkpoint not found: {path}")
-    try:
-        return torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as exc:  # truncated zip, foreign pickle, ...: all mean "not a checkpoint"
-        text = str(exc).strip()
-        reason = (text.splitlines()[0] if text else type(exc).__name__)[:200]
-        raise ValueError(f"{path}: not a readable checkpoint ({reason})") from exc

@@ -16,9 +16,9 @@ from dataclasses import dataclass, field
 import numpy as np
 from tqdm.auto import tqdm
 
-from ipclab.classes import CLASS_NAMES, NUM_CLASSES
-from ipclab.io import read_lidseg, read_pcd
-from ipclab.layout import list_recordings
+from ipclab.dataset.layout import list_recordings
+from ipclab.perception.classes import CLASS_NAMES, NUM_CLASSES
+from ipclab.perception.scans import read_lidseg, read_pcd
 from ipclab.polarnet.segment import Segmenter, scan_frames
 
 IGNORED = (0,)  # unlabeled

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ipclab.classes import CLASS_COLORS, CLASS_NAMES
+from ipclab.perception.classes import CLASS_COLORS, CLASS_NAMES
 from ipclab.polarnet.voxel import PolarGrid
 
 

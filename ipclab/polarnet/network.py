@@ -269,10 +269,6 @@ class PolarNet(nn.Module):
         return out.view(len(cells), -1, k)[torch.arange(len(cells), device=out.device), cells[:, 2]]
 
 
-def count_parameters(model: nn.Module) -> int:
-    """Trainable parameters of ``model``."""
-    return sum(p.numel() for p in model.parameters() if p.requires_grad)
-
 
 def _check_batch(scans: PolarBatch, config: PolarNetConfig) -> None:
     f, idx = scans.features, scans.index

@@ -17,9 +17,9 @@ from typing import Any
 
 from ipclab.polarnet.voxel import PolarGrid
 
-NUM_CLASSES = 19  # learning classes without unlabeled: network class k is learning class k + 1
-CONFIG_VERSION = 1
-PRESETS = ("paper", "lite")
+NETWORK_CLASSES = 19  # learning classes without unlabeled: network class k is learning class k + 1
+POLARNET_CONFIG_VERSION = 1
+POLARNET_PRESETS = ("paper", "lite")
 
 
 @dataclass(frozen=True)
@@ -50,7 +50,7 @@ class PolarNetConfig:
     """
 
     grid: PolarGrid = field(default_factory=PolarGrid)
-    num_classes: int = NUM_CLASSES
+    num_classes: int = NETWORK_CLASSES
     point_channels: tuple[int, ...] = (64, 128, 256)
     point_features: int = 512
     compressed: int = 32
@@ -102,8 +102,8 @@ class PolarNetConfig:
     @classmethod
     def preset(cls, name: str) -> PolarNetConfig:
         """``paper`` or ``lite`` by name."""
-        if name not in PRESETS:
-            raise ValueError(f"PolarNet preset must be one of {PRESETS}, got {name!r}")
+        if name not in POLARNET_PRESETS:
+            raise ValueError(f"PolarNet preset must be one of {POLARNET_PRESETS}, got {name!r}")
         return getattr(cls, name)()
 
     def to_dict(self) -> dict:
@@ -113,7 +113,7 @@ class PolarNetConfig:
         data["grid"] = self.grid.to_dict()
         data["point_channels"] = list(self.point_channels)
         data["unet_channels"] = list(self.unet_channels)
-        return {"version": CONFIG_VERSION, **data}
+        return {"version": POLARNET_CONFIG_VERSION, **data}
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> PolarNetConfig:
@@ -121,8 +121,8 @@ class PolarNetConfig:
         if not isinstance(data, Mapping):
             raise ValueError(f"PolarNet config must be a mapping, got {type(data).__name__}")
         data = dict(data)
-        version = data.pop("version", CONFIG_VERSION)
-        if not isinstance(version, int) or version > CONFIG_VERSION:
+        version = data.pop("version", POLARNET_CONFIG_VERSION)
+        if not isinstance(version, int) or version > POLARNET_CONFIG_VERSION:
             raise ValueError(f"PolarNet config version {version!r} is newer than this ipclab reads")
         names = {f.name for f in dataclasses.fields(cls)}
         unknown = sorted(set(data) - names)

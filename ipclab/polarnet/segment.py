@@ -21,8 +21,8 @@ from tqdm.auto import tqdm
 
 from ipclab._atomic import atomic_write
 from ipclab._hash import sha256_file
-from ipclab.io import read_pcd, write_lidseg
-from ipclab.layout import SEGMENTER_MANIFEST, Recording, list_recordings
+from ipclab.dataset.layout import SEGMENTER_MANIFEST, Recording, list_recordings
+from ipclab.perception.scans import read_pcd, write_lidseg
 from ipclab.polarnet.checkpoint import load_polarnet
 from ipclab.polarnet.keymap import network_to_learning
 from ipclab.polarnet.network import PolarNet, collate
@@ -79,8 +79,8 @@ class Segmenter:
         Parameters
         ----------
         points : ndarray, shape (N, 4)
-            x, y, z [m] in the sensor frame (x forward, y left, z up; what [read_pcd][ipclab.io.read_pcd]
-            returns) and remission; N >= 1, all finite.
+            x, y, z [m] in the sensor frame (x forward, y left, z up; what
+            [read_pcd][ipclab.perception.scans.read_pcd] returns) and remission; N >= 1, all finite.
 
         Returns
         -------

@@ -1,6 +1,7 @@
 """Training PolarNet on labelled scans (``ipclab train-segmenter``), with the driving trainer's habits
-([ipclab.train][]): atomic ``last.pt`` / ``best.pt`` after every epoch, ``--resume`` that repeats only the
-epoch in progress, ``log.csv`` rewritten from the checkpoint's history, tqdm bars, ``weights_only`` loading.
+([ipclab.deepipcv2.training][]): atomic ``last.pt`` / ``best.pt`` after every epoch, ``--resume`` that repeats
+only the epoch in progress, ``log.csv`` rewritten from the checkpoint's history, tqdm bars, ``weights_only``
+loading.
 
 Targets and loss as in the released PolarNet training script: each occupied voxel's target is the majority
 class of its points ([voxel_labels][ipclab.polarnet.voxel.voxel_labels]; mostly-unlabeled voxels are
@@ -29,28 +30,31 @@ import torch
 from tqdm.auto import tqdm
 
 import ipclab
-from ipclab._atomic import atomic_write
-from ipclab._config import PlainConfig
-from ipclab.checkpoint import commit_epoch, sync_log
-from ipclab.checkpoint import log_text as checkpoint_log_text
-from ipclab.classes import CLASS_NAMES, NUM_CLASSES
-from ipclab.io import read_lidseg, read_pcd
-from ipclab.layout import Recording, list_recordings, sensor_settings
-from ipclab.polarnet.checkpoint import CHECKPOINT_FORMAT, CHECKPOINT_VERSION, read_state, save_checkpoint
+from ipclab._config import PlainConfig, is_seed
+from ipclab.dataset.layout import Recording, list_recordings, sensor_settings
+from ipclab.perception.classes import CLASS_NAMES, NUM_CLASSES
+from ipclab.perception.scans import read_lidseg, read_pcd
+from ipclab.polarnet.checkpoint import POLARNET_FORMAT, POLARNET_FORMAT_VERSION, read_polarnet_state
 from ipclab.polarnet.evaluate import class_iou, confusion_matrix, mean_iou
 from ipclab.polarnet.keymap import learning_to_network
 from ipclab.polarnet.losses import segmentation_loss
 from ipclab.polarnet.network import PolarNet, collate
-from ipclab.polarnet.presets import PRESETS, PolarNetConfig
+from ipclab.polarnet.presets import POLARNET_PRESETS, PolarNetConfig
 from ipclab.polarnet.segment import predict_voxels, scan_frames
 from ipclab.polarnet.voxel import polar_voxelize, voxel_labels
-from ipclab.train_config import resolve_device
-from ipclab.train_rng import rng_state, seed_everything, set_rng_state
+from ipclab.runs import (
+    LAST,
+    commit_epoch,
+    resolve_device,
+    rng_state,
+    save_checkpoint,
+    seed_everything,
+    set_rng_state,
+    sync_run,
+)
 
-LAST, BEST, LOG = "last.pt", "best.pt", "log.csv"
-LOG_COLUMNS = ("epoch", "train_loss", "val_loss", "val_miou", "lr", "frames", "epoch_time_s")
+POLARNET_LOG_COLUMNS = ("epoch", "train_loss", "val_loss", "val_miou", "lr", "frames", "epoch_time_s")
 _RESUMABLE_CHANGES = ("device", "num_workers")
-SEED_LIMIT = 2**63
 
 
 @dataclass
@@ -72,8 +76,8 @@ class SegmenterTrainConfig(PlainConfig):
     num_workers: int = 0
 
     def __post_init__(self) -> None:
-        if self.preset not in PRESETS:
-            raise ValueError(f"preset must be one of {PRESETS}, got {self.preset!r}")
+        if self.preset not in POLARNET_PRESETS:
+            raise ValueError(f"preset must be one of {POLARNET_PRESETS}, got {self.preset!r}")
         for name in ("batch_size", "max_epochs", "every", "val_every"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int) or value < 1:
@@ -82,7 +86,7 @@ class SegmenterTrainConfig(PlainConfig):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int) or value < 0:
                 raise ValueError(f"{name} must be an integer >= 0, got {value!r}")
-        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or not 0 <= self.seed < SEED_LIMIT:
+        if not is_seed(self.seed):
             raise ValueError(f"seed must be an integer from 0 to 2**63 - 1, got {self.seed!r}")
         for name in ("lr", "weight_decay"):
             value = getattr(self, name)
@@ -163,7 +167,7 @@ class SegmenterTrainer:
         return [i for i in range(len(self.train_data)) if i % every == (epoch - 1) % every]
 
     def state_dict(self) -> dict:
-        return {"format": CHECKPOINT_FORMAT, "version": CHECKPOINT_VERSION,
+        return {"format": POLARNET_FORMAT, "version": POLARNET_FORMAT_VERSION,
                 "ipclab_version": ipclab.__version__,
                 "model_config": self.model_config.to_dict(), "model_state": self.model.state_dict(),
                 "train_config": self.config.to_dict(), "epoch": self.epoch, "history": list(self.history),
@@ -232,7 +236,7 @@ class SegmenterTrainer:
             self.history.append({"epoch": self.epoch, "train_loss": train_loss, "val_loss": val_loss,
                                  "val_miou": val_miou, "lr": lr, "frames": frames,
                                  "epoch_time_s": time.perf_counter() - start})
-            commit_epoch(self.out_dir, self.state_dict(), improved, self.history, LOG_COLUMNS,
+            commit_epoch(self.out_dir, self.state_dict(), improved, self.history, POLARNET_LOG_COLUMNS,
                          save_checkpoint)
         return list(self.history)
 
@@ -244,28 +248,6 @@ def _warmup_cosine(warmup: int, total: int):
         return 0.5 * (1.0 + math.cos(math.pi * min(1.0, (step - warmup) / max(1, total - warmup))))
     return factor
 
-
-def log_text(history: list[dict]) -> str:
-    """The ``log.csv`` text of a run's history (``LOG_COLUMNS``; [ipclab.checkpoint.log_text][])."""
-    return checkpoint_log_text(history, LOG_COLUMNS)
-
-
-def sync_run(run_dir) -> list[str]:
-    """Bring ``best.pt`` and ``log.csv`` in line with ``last.pt`` after a kill between the three writes
-    (as [ipclab.checkpoint.sync_run][] does for the driving trainer); returns one note per file fixed."""
-    run_dir = Path(run_dir)
-    last, best, log = run_dir / LAST, run_dir / BEST, run_dir / LOG
-    if not last.is_file():
-        return []
-    state, notes = read_state(last), []
-    if int(state["best_epoch"]) == int(state["epoch"]):
-        held = int(read_state(best)["epoch"]) if best.is_file() else 0
-        if held != int(state["epoch"]):
-            with atomic_write(best) as f:
-                f.write(last.read_bytes())
-            notes.append(f"{best}: restored epoch {state['epoch']} (the best) from {LAST}")
-    notes += sync_log(log, list(state["history"]), LOG_COLUMNS)
-    return notes
 
 
 def train_segmenter(data_root, out_dir, config: SegmenterTrainConfig | None = None, resume: bool = False,
@@ -286,7 +268,7 @@ def train_segmenter(data_root, out_dir, config: SegmenterTrainConfig | None = No
     Returns
     -------
     history, notes : list of dict, list of str
-        One row per epoch (``LOG_COLUMNS``); files brought in line on resume.
+        One row per epoch (``POLARNET_LOG_COLUMNS``); files brought in line on resume.
     """
     out_dir = Path(out_dir)
     if not resume:
@@ -297,7 +279,7 @@ def train_segmenter(data_root, out_dir, config: SegmenterTrainConfig | None = No
     if not (out_dir / LAST).is_file():
         raise FileNotFoundError(f"nothing to resume: {out_dir / LAST} does not exist")
     notes = sync_run(out_dir)
-    saved = read_state(out_dir / LAST)
+    saved = read_polarnet_state(out_dir / LAST)
     run_config = SegmenterTrainConfig.from_dict(saved["train_config"])
     if config is not None:
         differ = [f.name for f in dataclasses.fields(SegmenterTrainConfig)

@@ -39,9 +39,9 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ipclab.sim.camera_light import CONDITIONS, sensor_image, shade, sky_gradient
+from ipclab.sim.camera_light import LIGHT_CONDITIONS, sensor_image, shade, sky_gradient
 from ipclab.sim.geometry import CYLINDER, MATERIAL_POROSITY, Primitives, expand_runs
-from ipclab.sim.lidar import _KEY_BITS, _KEY_SCALE, _NO_HIT, _ray_footprint
+from ipclab.sim.lidar import NO_HIT, SORT_KEY_BITS, SORT_KEY_SCALE, ray_footprint
 
 CAMERA_STREAM = 7_003  # spawn-key word of a recording's camera noise stream (situations' is 7_002)
 NOISE_BANK = 1 << 20  # standard normal deviates a camera's sensor noise is read from (Camera.noise)
@@ -130,7 +130,7 @@ class Camera:
         self._z = np.where(self._z == 0.0, 1e-12, self._z)  # a level row counts as rising, barely
         rays = np.stack(np.broadcast_arrays(self._x[None, :], 1.0, self._z[:, None]), axis=-1)
         self._rays = (rays / np.linalg.norm(rays, axis=-1, keepdims=True)).astype(np.float32)  # (H, W, 3)
-        self._sky = {group: sky_gradient(group, self._rays) for group in CONDITIONS}  # (H, W, 3) each
+        self._sky = {group: sky_gradient(group, self._rays) for group in LIGHT_CONDITIONS}  # (H, W, 3) each
         z = self._z[:, None]
         self._t_ground = np.where(z < 0, -c.mount_height / z, np.inf)  # (H, 1) depth of the ground per row
         self._bank: np.ndarray | None = None  # the sensor noise's deviates, drawn on first use
@@ -178,11 +178,12 @@ class Camera:
         col, pidx, t_in, e, v, t = self._pairs(local)
         # the nearest hit per pixel: the least (depth, entry) key; entries run in pair order, so a tie goes to
         # the earlier pair
-        key = np.full(h * w, _NO_HIT)
-        np.minimum.at(key, v * w + col[e], (np.minimum(t, 1e5) * _KEY_SCALE).astype(np.int64) << _KEY_BITS
+        key = np.full(h * w, NO_HIT)
+        np.minimum.at(key, v * w + col[e],
+                      ((np.minimum(t, 1e5) * SORT_KEY_SCALE).astype(np.int64) << SORT_KEY_BITS)
                       | np.arange(e.size))
-        got = key != _NO_HIT
-        win = key[got] & ((1 << _KEY_BITS) - 1)
+        got = key != NO_HIT
+        win = key[got] & ((1 << SORT_KEY_BITS) - 1)
         pair, depth = np.zeros(h * w, np.int64), np.full(h * w, np.inf)
         pair[got], depth[got] = e[win], t[win]
         got, pair, depth = got.reshape(h, w), pair.reshape(h, w), depth.reshape(h, w)
@@ -232,7 +233,7 @@ class Camera:
         order = np.argsort(col, kind="stable")
         p, col = p[order], col[order]
         norm = np.hypot(self._x[col], 1.0)
-        d_in, d_out, _ = _ray_footprint(self._x[col] / norm, 1.0 / norm, local.cx[p], local.cy[p],
+        d_in, d_out, _ = ray_footprint(self._x[col] / norm, 1.0 / norm, local.cx[p], local.cy[p],
                                         local.ux[p], local.uy[p], local.hl[p], local.hw[p],
                                         local.kind[p] == CYLINDER, cos=False)
         ok = (d_out >= 0) & (d_in <= d_out) & (d_in <= c.max_range)
@@ -278,7 +279,7 @@ class Camera:
         frame : the sensor noise depends only on (seed, frame); None uses frame 0.
         """
         group = str(condition).rstrip("0123456789")
-        if group not in CONDITIONS:
+        if group not in LIGHT_CONDITIONS:
             raise ValueError(f"condition must be noon, evening or night (optionally + digit), "
                              f"got {condition!r}")
         hits = self.cast(world, pose, traffic)

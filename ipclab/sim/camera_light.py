@@ -43,7 +43,7 @@ from ipclab.sim.geometry import (
     Primitives,
     expand_runs,
 )
-from ipclab.sim.lidar import _ray_footprint
+from ipclab.sim.lidar import ray_footprint
 
 GAMMA = 2.2  # sRGB approximated by a pure power law
 ALBEDO = (MATERIAL_COLOR / 255.0) ** GAMMA  # (M, 3) linear albedo per material
@@ -112,7 +112,7 @@ LIGHTING: dict[str, Lighting] = {
                       horizon=(0.006, 0.0055, 0.0065), zenith=(0.001, 0.0012, 0.002), lamp=(20.0, 15.5, 10.0),
                       headlight=(5.0, 5.0, 4.6), fog=250.0, exposure=2.0, gain=8.0, blur_px=1.0, black=0.003),
 }
-CONDITIONS = tuple(LIGHTING)
+LIGHT_CONDITIONS = tuple(LIGHTING)
 LUMA = np.array([0.299, 0.587, 0.114])  # ITU-R BT.601 weights of R', G', B' in luma
 SHOT_NOISE = 4e-4  # [-] variance of the shot noise per unit signal at gain 1
 READ_NOISE = 1e-3  # [-] sigma of the read noise at gain 1
@@ -260,7 +260,7 @@ def sun_visibility(points: np.ndarray, own: np.ndarray, prims: Primitives, sun: 
     cyl = prims.kind[jj] == CYLINDER
     for shape in (True, False):  # one footprint test per shape: most candidates are trees' cylinders
         j, i = jj[cyl == shape], ii[cyl == shape]
-        d_in, d_out, _ = _ray_footprint(ex, ey, prims.cx[j] - px[i], prims.cy[j] - py[i], prims.ux[j],
+        d_in, d_out, _ = ray_footprint(ex, ey, prims.cx[j] - px[i], prims.cy[j] - py[i], prims.ux[j],
                                         prims.uy[j], prims.hl[j], prims.hw[j], shape, cos=False)
         lo = np.maximum(np.maximum(d_in, SHADOW_BIAS), (prims.z0[j] - ph[i]) * cot)
         hit = lo <= np.minimum(d_out, (prims.z1[j] - ph[i]) * cot)

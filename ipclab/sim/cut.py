@@ -27,10 +27,17 @@ import yaml
 from tqdm.auto import tqdm
 
 from ipclab._atomic import atomic_write
-from ipclab.layout import Recording, condition_group, frame_name, write_meta, write_route
+from ipclab.dataset.layout import Recording, condition_group, frame_name, write_meta, write_route
 from ipclab.sim.lidar import LidarConfig
 from ipclab.sim.presets import Preset
-from ipclab.sim.recording import STATE_DIR, RecordingPlan, RecordingResult, done_path, drive, write_frame
+from ipclab.sim.recording import (
+    STATE_DIR,
+    RecordingPlan,
+    RecordingResult,
+    done_path,
+    record_frames,
+    write_frame,
+)
 from ipclab.sim.windows import STOP_SPEED, Window, choose_windows, frame_facts
 
 WINDOWS_DIR = "windows"  # in STATE_DIR: the windows chosen for each condition
@@ -47,7 +54,7 @@ def choose(plans: list[RecordingPlan], preset: Preset, lidar_config: LidarConfig
     facts = {}
     for plan in tqdm(plans, desc=f"choosing windows ({condition_group(plans[0].condition)})", unit="rec",
                      leave=False, disable=not progress):
-        metas = [meta for _, _, _, meta in drive(plan, lidar_config, preset.recovery is not None)]
+        metas = [meta for _, _, _, meta in record_frames(plan, lidar_config, preset.recovery is not None)]
         facts[_key(plan)] = frame_facts(*plan.route.gnss(), metas)
     chosen = choose_windows(facts, preset.windows)
     for key, windows in chosen.items():  # the route point rp1 is at when each window starts
@@ -110,7 +117,7 @@ def record_windows(plan: RecordingPlan, windows: list[tuple[Window, int]], root:
         result.finished = True
         return result
     scans_to = {w: w.end if preset.windows.future_scans else w.start + w.scored for w, _ in windows}
-    frames = drive(plan, lidar_config, preset.recovery is not None, max_frames=end)
+    frames = record_frames(plan, lidar_config, preset.recovery is not None, max_frames=end)
     for index, obs, action, meta in tqdm(frames, total=end, desc=str(source), unit="frame", leave=False,
                                          disable=not progress):
         for w, rec in recs.items():

@@ -6,8 +6,7 @@ III-B; its model did best at night, with the fewest road users) differ by traffi
 move per kilometre of road, and how full the zebra crossings, parking lots and bicycle racks are; ``DENSITY``
 holds one per condition group: dense at noon, medium in the evening, sparse at night.
 
-[ipclab.sim.traffic.Traffic][] places and moves the actors these numbers ask for; ``ipclab.sim.traffic``
-also re-exports both names.
+[ipclab.sim.traffic.Traffic][] places and moves the actors these numbers ask for.
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 """A stepping interface to the simulated campus: ``reset(route, condition, seed)``, then ``step(st, th)``.
 
 One step is one frame of the data set (4 Hz, paper Section III-B). Within it the joystick command is held
-while the WHILL ([ipclab.vehicle.step][], the only vehicle model), the IMU, the heading EKF and the
+while the WHILL ([ipclab.control.vehicle.step][], the only vehicle model), the IMU, the heading EKF and the
 odometry run at ``ipclab.sim.sensors.IMU_RATE``; at the end of the frame the traffic moves, the LiDAR
 scans and the GNSS fixes. The [Observation][ipclab.sim.env.Observation] holds what the vehicle's sensors
 report (the inputs of DeepIPCv2: scan, GNSS, EKF heading, wheel speeds) and what only a simulator knows (true
@@ -10,10 +10,10 @@ camera's frame ([ipclab.sim.camera][]) into ``Observation.image``, for the camer
 it nothing is rendered and no random stream changes.
 
 The recorder ([ipclab.sim.record][]) drives it with [ipclab.sim.expert.Expert][]; a closed-loop test
-drives it with a trained model ([ipclab.policy.DrivingAgent][]) through the same two calls.
+drives it with a trained model ([ipclab.deepipcv2.policy.DeepIPCv2Driver][]) through the same two calls.
 
-A north-up picture of the campus, [top_view][ipclab.sim.topview.top_view], lives in [ipclab.sim.topview][]
-and is also importable from here.
+A north-up picture of the campus, [top_view][ipclab.sim.topview.top_view], lives in
+[ipclab.sim.topview][].
 """
 
 from __future__ import annotations
@@ -25,18 +25,20 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ipclab.layout import condition_group
+from ipclab.control.vehicle import DT, VehicleState
+from ipclab.control.vehicle import step as vehicle_step
+from ipclab.control.whill import WHILL_C2, WhillC2
+from ipclab.dataset.layout import condition_group
+from ipclab.route.geodesy import wrap_angle
+from ipclab.route.gnss import DEFAULT_GNSS_MODE
 from ipclab.sim.actors import footprints
 from ipclab.sim.expert import EGO_FRONT, EGO_HALF_WIDTH, Expert, ExpertAction
 from ipclab.sim.geometry import rectangle_corners
 from ipclab.sim.lidar import Lidar, LidarConfig
-from ipclab.sim.sensors import DEFAULT_GNSS_MODE, IMU_RATE, SensorReadings, SensorSuite
+from ipclab.sim.sensors import IMU_RATE, SensorReadings, SensorSuite
 from ipclab.sim.situations import Situation, place_situations
-from ipclab.sim.topview import top_view  # noqa: F401  (re-exported; it now lives in ipclab.sim.topview)
 from ipclab.sim.traffic import Traffic
 from ipclab.sim.world import World
-from ipclab.vehicle import DT, WHILL_C2, VehicleState, WhillC2, wrap_angle
-from ipclab.vehicle import step as vehicle_step
 
 if TYPE_CHECKING:
     from ipclab.sim.camera import CameraConfig
@@ -138,7 +140,7 @@ class CampusEnv:
         Seed of the world when ``world`` is an area name.
     lidar_config : LidarConfig, optional
     gnss_mode : str
-        Key of ``ipclab.sim.sensors.GNSS_MODES``.
+        Key of ``ipclab.route.gnss.GNSS_MODES``.
     params : WhillC2
     scan : bool
         Cast LiDAR scans (False skips them: an empty cloud, for fast driving tests).
@@ -365,7 +367,7 @@ class CampusEnv:
                            image=image)
 
 
-def drive_expert(env: CampusEnv, route, condition: str = "noon", seed: int | np.random.SeedSequence = 0,
+def expert_rollout(env: CampusEnv, route, condition: str = "noon", seed: int | np.random.SeedSequence = 0,
                  max_frames: int | None = None) -> Iterator[tuple[Observation, ExpertAction]]:
     """Drive ``route`` with the expert, yielding each frame's observation and the joystick output for it.
 

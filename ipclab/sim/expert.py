@@ -30,11 +30,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ipclab.geo import east_north_to_ego
+from ipclab.control.vehicle import DT, VehicleState
+from ipclab.control.whill import WHILL_C2, WhillC2
+from ipclab.route.geodesy import east_north_to_ego, wrap_angle
 from ipclab.sim.geometry import polyline_arclength, polyline_headings, resample
 from ipclab.sim.roads import PATH_SPACING, connector, next_lanes
 from ipclab.sim.traffic import path_obstacle
-from ipclab.vehicle import DT, WHILL_C2, VehicleState, WhillC2, wrap_angle
 
 LANE_MATCH_DISTANCE = 1.0  # [m] a route sample belongs to a lane within this distance ...
 LANE_MATCH_ANGLE = math.radians(25.0)  # ... and running within this angle of the route's direction

@@ -24,7 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ipclab.projection import HDL32E_ELEVATIONS_DEG as _HDL32E_ELEVATIONS_DEG
+from ipclab.perception.projection import HDL32E_ELEVATIONS_DEG
+from ipclab.route.geodesy import wrap_angle
 from ipclab.sim.geometry import (
     CYLINDER,
     MATERIAL_LABEL,
@@ -34,14 +35,12 @@ from ipclab.sim.geometry import (
     expand_runs,
 )
 
-# Elevations of the 32 lasers in firing order [deg] (docs: Conventions, sensors); one home: ipclab.projection.
-HDL32E_ELEVATIONS_DEG = np.asarray(_HDL32E_ELEVATIONS_DEG)
 REAL_AZIMUTH_STEP_DEG = 0.166  # [deg] the real sensor at 10 Hz: about 69,400 points a revolution
 # condition -> (range-noise factor, detection-range factor): solar background raising the noise floor
 SUN_EFFECT = {"noon": (1.5, 0.85), "evening": (1.15, 0.95), "night": (1.0, 1.0)}
-_KEY_BITS = 24  # pair index bits in the packed (distance, pair) sort key
-_KEY_SCALE = 1e4  # distance quantum of the sort key: 0.1 mm
-_NO_HIT = np.iinfo(np.int64).max
+SORT_KEY_BITS = 24  # pair index bits in the packed (distance, pair) sort key
+SORT_KEY_SCALE = 1e4  # distance quantum of the sort key: 0.1 mm
+NO_HIT = np.iinfo(np.int64).max
 
 
 @dataclass(frozen=True)
@@ -233,7 +232,7 @@ class Lidar:
         vx, vy = -uy, ux
         kx = cx[:, None] + corners[:, 0] * (prims.hl * ux)[:, None] + corners[:, 1] * (prims.hw * vx)[:, None]
         ky = cy[:, None] + corners[:, 0] * (prims.hl * uy)[:, None] + corners[:, 1] * (prims.hw * vy)[:, None]
-        rel = (np.arctan2(kx, ky) - psi_c[:, None] + np.pi) % (2 * np.pi) - np.pi
+        rel = wrap_angle(np.arctan2(kx, ky) - psi_c[:, None])
         ou, ov = -(cx * ux + cy * uy), -(cx * vx + cy * vy)  # sensor in box coordinates
         box_inside = ~is_cyl & (np.abs(ou) <= prims.hl) & (np.abs(ov) <= prims.hw)
         lo = np.where(is_cyl, lo, rel.min(axis=1))
@@ -246,7 +245,7 @@ class Lidar:
         k = (k_lo[pidx] + k) % n_az
         # 2-D ray vs footprint for every pair
         sa, ca = np.sin(k * step), np.cos(k * step)
-        d_in, d_out, cos2d = _ray_footprint(sa, ca, cx[pidx], cy[pidx], ux[pidx], uy[pidx], prims.hl[pidx],
+        d_in, d_out, cos2d = ray_footprint(sa, ca, cx[pidx], cy[pidx], ux[pidx], uy[pidx], prims.hl[pidx],
                                             prims.hw[pidx], is_cyl[pidx])
         ok = (d_out >= 0) & (d_in <= cfg.max_range) & (d_in <= d_out)
         pidx, k, d_in, d_out, cos2d = pidx[ok], k[ok], np.maximum(d_in[ok], 0.0), d_out[ok], cos2d[ok]
@@ -268,21 +267,22 @@ class Lidar:
         if np.any(porous > 0):
             sel = np.flatnonzero(porous > 0)
             hit[sel] &= rng.random((sel.size, 32)) >= porous[sel, None]
-        key = np.where(hit, (np.minimum(d_hit, 1e5) * _KEY_SCALE).astype(np.int64) << _KEY_BITS, _NO_HIT)
-        key = np.where(hit, key | np.arange(pidx.size)[:, None], _NO_HIT)
+        key = np.where(hit, (np.minimum(d_hit, 1e5) * SORT_KEY_SCALE).astype(np.int64) << SORT_KEY_BITS,
+                       NO_HIT)
+        key = np.where(hit, key | np.arange(pidx.size)[:, None], NO_HIT)
         order = np.argsort(k, kind="stable")
         ks = k[order]
         az, start = np.unique(ks, return_index=True)
-        best = np.full(shape, _NO_HIT, dtype=np.int64)
+        best = np.full(shape, NO_HIT, dtype=np.int64)
         best[az] = np.minimum.reduceat(key[order], start, axis=0)
-        got = best != _NO_HIT
-        pair = np.where(got, best & ((1 << _KEY_BITS) - 1), 0)
+        got = best != NO_HIT
+        pair = np.where(got, best & ((1 << SORT_KEY_BITS) - 1), 0)
         d_best = np.where(got, d_hit[pair, np.arange(32)[None, :]], np.inf)
         top = got & (d_best > d_in[pair] + 1e-9)
         return d_best, pidx[pair], cos2d[pair], top
 
 
-def _ray_footprint(sa, ca, cx, cy, ux, uy, hl, hw, is_cyl, cos: bool = True):
+def ray_footprint(sa, ca, cx, cy, ux, uy, hl, hw, is_cyl, cos: bool = True):
     """Horizontal ray from the origin along (sa, ca) against footprints; returns d_in, d_out (d_out < d_in or
     d_out < 0 = miss) and |cos| of the 2-D incidence angle on the entry face (None when ``cos`` is False).
     ``is_cyl`` is per footprint, or one bool when all share a shape (the other shape's work is skipped)."""
@@ -319,7 +319,8 @@ def _ray_box(sa, ca, cx, cy, ux, uy, hl, hw, cos: bool):
 
 
 def _raw_to_class(labels: np.ndarray) -> np.ndarray:
-    """Learning classes via [ipclab.classes.raw_to_class][] ([Conventions: classes][conventions-classes])."""
-    from ipclab.io import raw_to_class
+    """Learning classes via [ipclab.perception.classes.raw_to_class][] ([Conventions:
+    classes][conventions-classes])."""
+    from ipclab.perception.classes import raw_to_class
 
     return np.asarray(raw_to_class(labels), dtype=np.int64)

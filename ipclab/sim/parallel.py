@@ -15,7 +15,7 @@ import os
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
-WORKER_THREADS = "1"  # BLAS/OpenMP threads of each worker process: the processes are the parallelism
+RECORD_WORKER_THREADS = "1"  # BLAS/OpenMP threads of each worker process: the processes are the parallelism
 
 
 def check_workers(workers: object) -> int:
@@ -27,7 +27,7 @@ def check_workers(workers: object) -> int:
 
 def _init_worker() -> None:
     for name in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
-        os.environ[name] = WORKER_THREADS
+        os.environ[name] = RECORD_WORKER_THREADS
 
 
 def map_unordered(fn: Callable, jobs: Sequence[tuple], workers: int) -> Iterator[tuple[int, object]]:

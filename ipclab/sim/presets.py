@@ -32,8 +32,8 @@ obstacle passed, and one straight run a recording, 74 scored frames, chosen so t
 situations roughly as the whole split does. The 12 frames after a window that only supply its waypoint
 ground truth are written without a scan. That is 222 scored frames (582 in all) and 36.7 MB: small enough
 for git, and close enough to the full split that ``ipclab reproduce`` can say how far its numbers lie from
-the full split's ([ipclab.agreement][]). It has no train or val routes, so its recovery setting (campus's)
-only decides which meta keys are written.
+the full split's ([ipclab.study.agreement][]). It has no train or val routes, so its recovery setting
+(campus's) only decides which meta keys are written.
 
 Recovery (``Preset.recovery``, a [RecoveryConfig][ipclab.sim.recovery.RecoveryConfig] or None): while the
 train and val routes are recorded the vehicle executes a perturbed command and the data set records the
@@ -64,10 +64,10 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass, replace
 
+from ipclab.control.vehicle import CRUISE_SPEED, DT
 from ipclab.sim.recovery import RecoveryConfig
-from ipclab.sim.situations import KINDS as SITUATION_KINDS
-from ipclab.sim.windows import KINDS, WAYPOINT_HORIZON, WindowConfig
-from ipclab.vehicle import CRUISE_SPEED, DT
+from ipclab.sim.situations import SITUATION_KINDS as SITUATION_KINDS
+from ipclab.sim.windows import WAYPOINT_HORIZON, WINDOW_KINDS, WindowConfig
 
 FRAMES_PER_METRE = 1.0 / (CRUISE_SPEED * DT)  # [1/m] frames recorded per metre at cruise speed (3.2)
 SLOWDOWN = 1.02  # [-] measured frames per metre over FRAMES_PER_METRE on long routes (turns, stops)
@@ -117,8 +117,8 @@ class Preset:
         Keep only windows of each test recording ([ipclab.sim.windows][]), each written as its own
         recording folder; None = every frame.
     situations : tuple of str
-        Staged encounters ([ipclab.sim.situations][], kinds of ``ipclab.sim.situations.KINDS``, one per
-        entry) placed on every train and val recording, at places drawn from the recording's own seed
+        Staged encounters ([ipclab.sim.situations][], kinds of ``ipclab.sim.situations.SITUATION_KINDS``, one
+        per entry) placed on every train and val recording, at places drawn from the recording's own seed
         ([draw_situations][ipclab.sim.situations.draw_situations]; one that finds no room is left out);
         () = background traffic only. Test routes never get any.
     camera : bool
@@ -199,8 +199,9 @@ class Preset:
         per_recording = self.test_routes * self.test_repeats
         kinds = {"left": w.turn_frames, "right": w.turn_frames, "stop": w.stop_frames,
                  "obstacle": w.obstacle_frames}
-        scored = 3 * (sum(kinds[k] for k in KINDS if k != "straight") + per_recording * w.straight_frames)
-        windows = 3 * (len(KINDS) - 1 + per_recording)
+        scored = 3 * (sum(kinds[k] for k in WINDOW_KINDS if k != "straight")
+                      + per_recording * w.straight_frames)
+        windows = 3 * (len(WINDOW_KINDS) - 1 + per_recording)
         return scored, windows * WAYPOINT_HORIZON
 
     def estimated_frames(self) -> dict[str, int]:
@@ -259,7 +260,7 @@ CAMPUS = Preset("campus", "a laptop-sized data set: the paper's route lengths an
                 route_length=_paper_length(PAPER_SAMPLES["train_routes"], 24),
                 test_route_length=_paper_length(PAPER_SAMPLES["test_routes"], 54), azimuth_step_deg=1.0,
                 balance_turns=True, recovery=RecoveryConfig(), situations=TRAIN_SITUATIONS)
-PRESETS: dict[str, Preset] = {
+SIM_PRESETS: dict[str, Preset] = {
     "tiny": Preset("tiny", "one train, one val and one test route, 16 frames each (4 with waypoint ground "
                    "truth); for tests", 1, 1, 1,
                    route_length=40.0, test_route_length=40.0, test_repeats=1, max_frames=16,
@@ -290,6 +291,6 @@ DEFAULT_PRESET = "campus"
 def get_preset(name: str) -> Preset:
     """The preset called ``name``; raises ValueError naming the known ones otherwise."""
     try:
-        return PRESETS[name]
+        return SIM_PRESETS[name]
     except KeyError:
-        raise ValueError(f"unknown preset {name!r}; expected one of {', '.join(PRESETS)}") from None
+        raise ValueError(f"unknown preset {name!r}; expected one of {', '.join(SIM_PRESETS)}") from None

@@ -1,8 +1,9 @@
-"""Record driving data in the published DeepIPCv2 layout ([ipclab.layout][]; paper Section III-B, Table 2).
+"""Record driving data in the published DeepIPCv2 layout ([ipclab.dataset.layout][]; paper Section III-B,
+Table 2).
 
 [simulate][ipclab.sim.record.simulate] drives every route of a preset ([ipclab.sim.presets][]) with the
-expert through [CampusEnv][ipclab.sim.env.CampusEnv] and writes, through [ipclab.layout][] and
-[ipclab.io][]::
+expert through [CampusEnv][ipclab.sim.env.CampusEnv] and writes, through [ipclab.dataset.layout][] and
+[ipclab.perception.scans][]::
 
     <out>/{train_routes,val_routes}/{noon,evening,night}/<route>/   (train-val area, once per condition)
     <out>/test_routes/{noon0..2,evening0..2,night0..2}/<route>/    (test area, three traffic seeds)
@@ -10,17 +11,18 @@ expert through [CampusEnv][ipclab.sim.env.CampusEnv] and writes, through [ipclab
         binary_compressed)   velodyne/lidseg/<frame>.npy   [velodyne/labels/<frame>.label with --labels]
         [stereolabs/rgb/<frame>.png with --camera: the front camera, ipclab.sim.camera]
 
-Each frame's meta holds every key of ``ipclab.layout.META_KEYS`` (``whill_steering`` and ``whill_throttle``
-are the expert's joystick output at that frame) plus the keys of ``EXTRA_META_KEYS``. With a preset's
-recovery ([ipclab.sim.recovery][]) the train and val routes are driven with a perturbed command: the vehicle
-executes ``sim_executed_steering_throttle`` while ``whill_steering`` / ``whill_throttle`` stay the expert's
-clean correction at the state reached; the keys of ``RECOVERY_META_KEYS`` are only written by such presets.
+Each frame's meta holds every key of ``ipclab.dataset.layout.META_KEYS`` (``whill_steering`` and
+``whill_throttle`` are the expert's joystick output at that frame) plus the keys of ``EXTRA_META_KEYS``. With
+a preset's recovery ([ipclab.sim.recovery][]) the train and val routes are driven with a perturbed command:
+the vehicle executes ``sim_executed_steering_throttle`` while ``whill_steering`` / ``whill_throttle`` stay the
+expert's clean correction at the state reached; the keys of ``RECOVERY_META_KEYS`` are only written by such
+presets.
 
 A windowed preset (``samples``: ``Preset.windows``) records the same test recordings and keeps windows of
 them, each its own recording folder ([ipclab.sim.cut][], [ipclab.sim.windows][]).
 
-The pieces of one recording (its plan, the drive, each frame's meta and files) live in
-[ipclab.sim.recording][] and are importable from here too.
+The pieces of one recording (its plan, the expert's rollout, each frame's meta and files) live in
+[ipclab.sim.recording][].
 
 Bookkeeping lives in the hidden ``<out>/.ipclab/`` folder (ignored by the layout's readers):
 ``simulation.yml`` (preset, seed, options; written first), ``windows/<condition>.yml`` (a windowed
@@ -51,33 +53,28 @@ from tqdm.auto import tqdm
 
 import ipclab
 from ipclab._atomic import atomic_write
-from ipclab.layout import SPLITS, TEST_CONDITIONS, TRAIN_CONDITIONS, condition_group, write_route
+from ipclab.dataset.layout import SPLITS, TEST_CONDITIONS, TRAIN_CONDITIONS, condition_group, write_route
+from ipclab.route.route_points import COMMAND_NAMES
 from ipclab.sim.cut import record_condition
 from ipclab.sim.lidar import LidarConfig
 from ipclab.sim.parallel import check_workers, map_unordered
 from ipclab.sim.presets import FRAMES_PER_METRE, SLOWDOWN, START_FRAMES, Preset, get_preset
-from ipclab.sim.recording import (  # noqa: F401  (re-exported: ipclab.sim.record is the public home)
-    DONE_DIR,
-    EXTRA_META_KEYS,
-    LABEL_DIR,
-    RECOVERY_META_KEYS,
+from ipclab.sim.recording import (
     STATE_DIR,
     RecordingPlan,
     RecordingResult,
-    camera_seed,
     done_path,
-    drive,
-    drive_with_camera,
-    frame_meta,
+    record_frames,
+    record_frames_with_camera,
     write_frame,
 )
 from ipclab.sim.situations import draw_situations
 from ipclab.sim.windows import STOP_SPEED
 from ipclab.sim.world import AREA_NAMES, World
 
-MANIFEST = "simulation.yml"  # in STATE_DIR: what was asked for
-STALE_CACHES = (".ipclab_cache",)  # ipclab.dataset's projection cache: removed with the data it was made from
-COMMAND_NAMES = ("straight", "left", "right")  # Algorithm 1's commands 0, 1, 2
+SIM_MANIFEST = "simulation.yml"  # in STATE_DIR: what was asked for
+# ipclab.dataset.driving's projection cache: removed with the data it was made from
+STALE_CACHES = (".ipclab_cache",)
 SITUATION_STREAM = 7_002  # spawn-key word of the staged situations' stream (recovery's is 7_001)
 
 
@@ -155,9 +152,9 @@ def record_one(plan: RecordingPlan, root: Path, preset: Preset, lidar_config: Li
                labels: bool = False, progress: bool = False) -> RecordingResult:
     """Drive one planned recording with the expert and write it (any earlier partial copy is removed).
 
-    The frames come from [drive][ipclab.sim.recording.drive] (with ``plan.recovery`` the vehicle executes a
-    perturbed command); the recovery meta keys are written when ``preset.recovery`` is set (on test routes
-    too, equal to the labels there).
+    The frames come from [record_frames][ipclab.sim.recording.record_frames] (with ``plan.recovery`` the
+    vehicle executes a perturbed command); the recovery meta keys are written when ``preset.recovery`` is set
+    (on test routes too, equal to the labels there).
     """
     rec = plan.recording(root)
     if rec.path.exists():
@@ -167,9 +164,9 @@ def record_one(plan: RecordingPlan, root: Path, preset: Preset, lidar_config: Li
     total = preset.max_frames or math.ceil(plan.route.length * FRAMES_PER_METRE * SLOWDOWN) + START_FRAMES
     obs = None
     if preset.camera:
-        frames = drive_with_camera(plan, lidar_config, preset.recovery is not None, preset.max_frames)
+        frames = record_frames_with_camera(plan, lidar_config, preset.recovery is not None, preset.max_frames)
     else:
-        frames = ((*f, None) for f in drive(plan, lidar_config, preset.recovery is not None,
+        frames = ((*f, None) for f in record_frames(plan, lidar_config, preset.recovery is not None,
                                             max_frames=preset.max_frames))
     for index, obs, action, meta, image in tqdm(frames, total=total, desc=str(rec), unit="frame",
                                                 leave=False, disable=not progress):
@@ -185,18 +182,19 @@ def record_one(plan: RecordingPlan, root: Path, preset: Preset, lidar_config: Li
 def command_distribution(root: str | Path) -> dict[str, dict[str, int]]:
     """Samples per command (straight, left, right) in each split of a recorded data set.
 
-    The commands are the training's ([index_recording][ipclab.dataset.index_recording]: Algorithm 1's rule,
-    [route_command][ipclab.geo.route_command] of rp1 and rp2 from a [RouteTracker][ipclab.geo.RouteTracker]
-    fed the recorded GNSS and EKF heading); like the training it counts the frames with waypoint ground
-    truth (all but the last 12 of a recording).
+    The commands are the training's ([index_recording][ipclab.dataset.driving.index_recording]: Algorithm 1's
+    rule, [route_command][ipclab.route.route_points.route_command] of rp1 and rp2 from a
+    [RouteTracker][ipclab.route.route_points.RouteTracker] fed the recorded GNSS and EKF heading); like the
+    training it counts the frames with waypoint ground truth (all but the last 12 of a recording).
 
     Returns
     -------
     dict
-        ``{split: {"straight": n0, "left": n1, "right": n2}}`` for every split of `ipclab.layout.SPLITS`.
+        ``{split: {"straight": n0, "left": n1, "right": n2}}`` for every split of
+        `ipclab.dataset.layout.SPLITS`.
     """
-    from ipclab.dataset import index_recording  # imports torch: only when asked
-    from ipclab.layout import list_recordings
+    from ipclab.dataset.driving import index_recording  # imports torch: only when asked
+    from ipclab.dataset.layout import list_recordings
 
     out = {split: dict.fromkeys(COMMAND_NAMES, 0) for split in SPLITS}
     for rec in list_recordings(Path(root)):
@@ -229,7 +227,7 @@ def prepare_output(root: Path, manifest: dict, overwrite: bool) -> None:
     FileExistsError
         If ``root`` holds other files or another simulation and ``overwrite`` is False.
     """
-    state = root / STATE_DIR / MANIFEST
+    state = root / STATE_DIR / SIM_MANIFEST
     if overwrite:
         for name in (*SPLITS, STATE_DIR, *STALE_CACHES):
             if (root / name).exists():
@@ -260,7 +258,7 @@ def simulate(preset: str | Preset = "campus", out: str | Path = "data/campus", s
     Parameters
     ----------
     preset : str or Preset
-        ``tiny``, ``samples``, ``campus`` or ``paper`` (`ipclab.sim.presets.PRESETS`).
+        ``tiny``, ``samples``, ``campus`` or ``paper`` (`ipclab.sim.presets.SIM_PRESETS`).
     out : str or Path
         Output root.
     seed : int

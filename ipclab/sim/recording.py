@@ -2,12 +2,12 @@
 
 The pieces [ipclab.sim.record][] (whole recordings) and [ipclab.sim.cut][] (windows of them) share:
 [RecordingPlan][ipclab.sim.recording.RecordingPlan] (a route of an area driven under one condition, with
-its random streams), [drive][ipclab.sim.recording.drive] (the expert's drive of a plan, each frame with
-its meta mapping), [frame_meta][ipclab.sim.recording.frame_meta] (every key of
-``ipclab.layout.META_KEYS`` and ``EXTRA_META_KEYS``), [write_frame][ipclab.sim.recording.write_frame]
+its random streams), [record_frames][ipclab.sim.recording.record_frames] (the expert's drive of a plan, each
+frame with its meta mapping), [frame_meta][ipclab.sim.recording.frame_meta] (every key of
+``ipclab.dataset.layout.META_KEYS`` and ``EXTRA_META_KEYS``), [write_frame][ipclab.sim.recording.write_frame]
 (scan, lidseg and meta in the published layout) and [RecordingResult][ipclab.sim.recording.RecordingResult].
-With a camera ([drive_with_camera][ipclab.sim.recording.drive_with_camera]) each frame also gets the front
-camera's image ([ipclab.sim.camera][]), written as ``stereolabs/rgb/<frame>.png``.
+With a camera ([record_frames_with_camera][ipclab.sim.recording.record_frames_with_camera]) each frame also
+gets the front camera's image ([ipclab.sim.camera][]), written as ``stereolabs/rgb/<frame>.png``.
 """
 
 from __future__ import annotations
@@ -18,14 +18,14 @@ from pathlib import Path
 
 import numpy as np
 
-from ipclab import io
-from ipclab.layout import Recording, frame_name, write_meta
+from ipclab.dataset.layout import Recording, frame_name, write_meta
+from ipclab.perception import scans
 from ipclab.sim.camera import CAMERA_STREAM, Camera
 from ipclab.sim.env import CampusEnv, Observation
 from ipclab.sim.expert import ExpertAction
 from ipclab.sim.lidar import LidarConfig
 from ipclab.sim.png import write_png
-from ipclab.sim.recovery import Perturbation, RecoveryConfig, drive_recovering, perturbation_seed
+from ipclab.sim.recovery import Perturbation, RecoveryConfig, perturbation_seed, recovery_rollout
 from ipclab.sim.world import World
 
 STATE_DIR = ".ipclab"  # hidden bookkeeping folder in the output root
@@ -98,7 +98,7 @@ class RecordingResult:
 
 def frame_meta(obs: Observation, action: ExpertAction, world: World,
                executed: tuple[float, float] | None = None, perturbation: str = "") -> dict:
-    """The meta mapping of one frame: ``ipclab.layout.META_KEYS`` then ``EXTRA_META_KEYS``.
+    """The meta mapping of one frame: ``ipclab.dataset.layout.META_KEYS`` then ``EXTRA_META_KEYS``.
 
     ``action`` is the recorded label; the ``RECOVERY_META_KEYS`` (``executed`` (steering, throttle) and the
     ``perturbation`` acting on it) are written only when ``executed`` is given.
@@ -145,15 +145,15 @@ def write_frame(rec: Recording, index: int, obs: Observation, meta: dict, labels
     frame = frame_name(index)
     if image is not None:
         write_png(rec.rgb_path(frame), image)
-    io.write_pcd(rec.pcd_path(frame), io.ego_to_kitti(obs.points), compression="binary_compressed")
-    io.write_lidseg(rec.lidseg_path(frame), obs.classes)
+    scans.write_pcd(rec.pcd_path(frame), scans.ego_to_kitti(obs.points), compression="binary_compressed")
+    scans.write_lidseg(rec.lidseg_path(frame), obs.classes)
     if labels:
-        io.write_label(rec.path / LABEL_DIR / f"{frame}.label", obs.labels.astype(np.int64),
+        scans.write_label(rec.path / LABEL_DIR / f"{frame}.label", obs.labels.astype(np.int64),
                        obs.instances.astype(np.int64) & 0xFFFF)
     write_meta(rec.meta_path(frame), meta)
 
 
-def drive(plan: RecordingPlan, lidar_config: LidarConfig, recovery_keys: bool = False,
+def record_frames(plan: RecordingPlan, lidar_config: LidarConfig, recovery_keys: bool = False,
           max_frames: int | None = None) -> Iterator[tuple[int, Observation, ExpertAction, dict]]:
     """Drive one planned recording with the expert; yield each frame's index, observation, action and meta.
 
@@ -170,23 +170,23 @@ def drive(plan: RecordingPlan, lidar_config: LidarConfig, recovery_keys: bool = 
     max_frames : int, optional
         Stop after this many frames (None: drive to the end of the route).
     """
-    for index, obs, action, meta, _ in _drive(plan, lidar_config, recovery_keys, max_frames, None):
+    for index, obs, action, meta, _ in _record_frames(plan, lidar_config, recovery_keys, max_frames, None):
         yield index, obs, action, meta
 
 
-def drive_with_camera(plan: RecordingPlan, lidar_config: LidarConfig, recovery_keys: bool = False,
+def record_frames_with_camera(plan: RecordingPlan, lidar_config: LidarConfig, recovery_keys: bool = False,
                       max_frames: int | None = None, camera: Camera | None = None
                       ) -> Iterator[tuple[int, Observation, ExpertAction, dict, np.ndarray]]:
-    """[drive][ipclab.sim.recording.drive], each frame with the front camera's image as well.
+    """[record_frames][ipclab.sim.recording.record_frames], each frame with the front camera's image as well.
 
     The image (uint8 RGB, (H, W, 3), [Camera.render][ipclab.sim.camera.Camera.render]) shows the true pose
     and the traffic of the frame under ``plan.condition``; its noise is seeded by
     [camera_seed][ipclab.sim.recording.camera_seed], so the other streams, and every other file of the
-    recording, are those of [drive][ipclab.sim.recording.drive]. ``camera`` defaults to
+    recording, are those of [record_frames][ipclab.sim.recording.record_frames]. ``camera`` defaults to
     ``Camera(seed=camera_seed(plan.seed))``.
     """
     camera = camera or Camera(seed=camera_seed(plan.seed))
-    yield from _drive(plan, lidar_config, recovery_keys, max_frames, camera)
+    yield from _record_frames(plan, lidar_config, recovery_keys, max_frames, camera)
 
 
 def camera_seed(seed: np.random.SeedSequence) -> int:
@@ -195,12 +195,12 @@ def camera_seed(seed: np.random.SeedSequence) -> int:
     return int(sibling.generate_state(1)[0])
 
 
-def _drive(plan: RecordingPlan, lidar_config: LidarConfig, recovery_keys: bool, max_frames: int | None,
-           camera: Camera | None):
+def _record_frames(plan: RecordingPlan, lidar_config: LidarConfig, recovery_keys: bool,
+                   max_frames: int | None, camera: Camera | None):
     world = World.generate(plan.area, plan.world_seed)
     env = CampusEnv(world, lidar_config=lidar_config)
     hand = None if plan.recovery is None else Perturbation(plan.recovery, perturbation_seed(plan.seed))
-    steps = drive_recovering(env, plan.route, plan.condition, plan.seed, hand, max_frames=max_frames,
+    steps = recovery_rollout(env, plan.route, plan.condition, plan.seed, hand, max_frames=max_frames,
                              situations=plan.situations)
     for index, step in enumerate(steps):
         executed = step.executed if recovery_keys else None

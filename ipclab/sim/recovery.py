@@ -6,7 +6,7 @@ AISTATS 2010). Two remedies perturb what the vehicle executes while the expert d
 *clean* action as the label: DART (Laskey et al., "DART: Noise Injection for Robust Imitation Learning",
 CoRL 2017) and the noise injection of conditional imitation learning (Codevilla et al., "End-to-end Driving
 via Conditional Imitation Learning", ICRA 2018), which trains on the driver's corrections, not on the noisy
-commands. ipclab does the same in [drive_recovering][ipclab.sim.recovery.drive_recovering]:
+commands. ipclab does the same in [recovery_rollout][ipclab.sim.recovery.recovery_rollout]:
 
 - the vehicle executes ``Perturbation.apply(expert command)``;
 - the meta YAML records the expert's joystick at the state actually reached (``whill_steering``,
@@ -46,7 +46,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ipclab.vehicle import DT
+from ipclab.control.vehicle import DT
 
 if TYPE_CHECKING:  # the simulator is imported when a drive starts: presets and the CLI stay light
     from ipclab.sim.env import CampusEnv, Observation
@@ -54,7 +54,7 @@ if TYPE_CHECKING:  # the simulator is imported when a drive starts: presets and 
     from ipclab.sim.situations import Situation
 
 RECOVERY_STREAM = 7_001  # spawn-key word of the perturbation's stream (SeedSequence.spawn uses 0, 1, ...)
-KINDS = ("drift", "lag", "kick")  # perturbation episodes, in the order their rates are listed
+PERTURBATION_KINDS = ("drift", "lag", "kick")  # perturbation episodes, in the order their rates are listed
 
 
 @dataclass(frozen=True)
@@ -126,7 +126,7 @@ class RecoveryConfig:
 
     @property
     def rates(self) -> np.ndarray:
-        """(3,) start rates of `KINDS` [1/s]."""
+        """(3,) start rates of `PERTURBATION_KINDS` [1/s]."""
         return np.array([self.drift_rate, self.lag_rate, self.kick_rate])
 
     def mean_frames(self, dt: float = DT) -> np.ndarray:
@@ -196,7 +196,7 @@ class Perturbation:
     def _start(self) -> None:
         c, rng, dt = self.config, self._rng, self.dt
         rates = c.rates
-        self._episode = KINDS[int(rng.choice(len(KINDS), p=rates / rates.sum()))]
+        self._episode = PERTURBATION_KINDS[int(rng.choice(len(PERTURBATION_KINDS), p=rates / rates.sum()))]
         side = 1.0 if rng.random() < 0.5 else -1.0
         if self._episode == "drift":
             self._value = side * float(rng.uniform(*c.drift_amplitude))
@@ -315,8 +315,8 @@ def lateral_offset(path: np.ndarray, x: float, y: float, near: int | None = None
 
 
 @dataclass(frozen=True)
-class DrivenFrame:
-    """One frame of [drive_recovering][ipclab.sim.recovery.drive_recovering].
+class RolloutFrame:
+    """One frame of [recovery_rollout][ipclab.sim.recovery.recovery_rollout].
 
     Attributes
     ----------
@@ -339,22 +339,22 @@ class DrivenFrame:
     lateral_offset: float
 
 
-def drive_recovering(env: CampusEnv, route, condition: str = "noon", seed: int | np.random.SeedSequence = 0,
+def recovery_rollout(env: CampusEnv, route, condition: str = "noon", seed: int | np.random.SeedSequence = 0,
                      perturbation: Perturbation | None = None,
                      max_frames: int | None = None,
-                     situations: Sequence[Situation] = ()) -> Iterator[DrivenFrame]:
+                     situations: Sequence[Situation] = ()) -> Iterator[RolloutFrame]:
     """Drive ``route`` with the expert, executing ``perturbation``'s command; yield what to record.
 
     ``situations`` (of [Situation][ipclab.sim.situations.Situation]) are staged on the route
     ([CampusEnv.reset][ipclab.sim.env.CampusEnv.reset]).
 
-    The same drive as [ipclab.sim.env.drive_expert][] (the same streams from ``seed``, the same frame
+    The same drive as [ipclab.sim.env.expert_rollout][] (the same streams from ``seed``, the same frame
     limit), which it equals frame for frame when ``perturbation`` is None. The perturbation is reset first
     and seeded by its owner (a recording uses [perturbation_seed][ipclab.sim.recovery.perturbation_seed]).
 
     Yields
     ------
-    DrivenFrame
+    RolloutFrame
     """
     from ipclab.sim.env import FRAME_LIMIT_FACTOR
     from ipclab.sim.expert import Expert
@@ -380,7 +380,7 @@ def drive_recovering(env: CampusEnv, route, condition: str = "noon", seed: int |
                                           remaining=expert.length - action.progress,
                                           obstacle=action.obstacle is not None)
         kind = perturbation.kind if perturbation is not None else ""
-        yield DrivenFrame(obs, action, executed, kind, offset)
+        yield RolloutFrame(obs, action, executed, kind, offset)
         if obs.done:
             return
         obs = env.step(*executed)

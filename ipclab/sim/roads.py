@@ -7,7 +7,7 @@ incoming lane to the start of the outgoing one (a tight curve for a left turn, a
 lane for a right turn, as in left-hand traffic).
 
 A [Route][ipclab.sim.roads.Route] is the lane-centre polyline the expert drives; its GNSS route points are
-12 m apart (paper Sec. III-B) via [ipclab.geo.route_from_polyline][].
+12 m apart (paper Sec. III-B) via [ipclab.route.route_points.route_from_polyline][].
 """
 
 from __future__ import annotations
@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ipclab.route.geodesy import wrap_angle
 from ipclab.sim.geometry import polyline_arclength, polyline_headings, resample
 
 ROAD_HALF_WIDTH = 3.0  # [m] two 3 m lanes, a typical Japanese campus road
@@ -28,9 +29,6 @@ CURVE_AMPLITUDE = (5.0, 10.0)  # [m] sideways bulge of a curved road
 CURVE_STEP = 2.0  # [m] vertex spacing of curved road centrelines (straight roads have just their two ends)
 TURN_WEIGHTS = {"straight": 0.4, "left": 0.3, "right": 0.3}  # route random walk at intersections
 
-
-def _wrap(a: np.ndarray | float) -> np.ndarray | float:
-    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi
 
 
 def build_network(area, rng: np.random.Generator
@@ -158,7 +156,7 @@ def connector(a: Lane, b: Lane) -> tuple[np.ndarray, str]:
     bez = ((1 - u) ** 3 * p0 + 3 * (1 - u) ** 2 * u * (p0 + k * t0) + 3 * (1 - u) * u**2 * (p3 - k * t3)
            + u**3 * p3)
     xy = resample(bez, PATH_SPACING)[1:-1]
-    dh = float(_wrap(h3 - h0))
+    dh = float(wrap_angle(h3 - h0))
     turn = "left" if dh > TURN_ANGLE else "right" if dh < -TURN_ANGLE else "straight"
     return xy, turn
 
@@ -212,14 +210,14 @@ class Route:
 
     def route_points(self, spacing: float = 12.0) -> np.ndarray:
         """(M, 2) route points every ``spacing`` m of arc length, plus the end point
-        ([ipclab.geo.resample_polyline][])."""
-        from ipclab.geo import resample_polyline
+        ([ipclab.route.route_points.resample_polyline][])."""
+        from ipclab.route.route_points import resample_polyline
 
         return resample_polyline(self.xy, spacing)
 
     def gnss(self, spacing: float = 12.0, method: str = "wgs84") -> tuple[np.ndarray, np.ndarray]:
         """GNSS route points (lat (M,), lon (M,)) degrees, ``spacing`` m apart (the paper's 12 m)."""
-        from ipclab.geo import route_from_polyline
+        from ipclab.route.route_points import route_from_polyline
 
         return route_from_polyline(self.xy, origin=self.origin, spacing=spacing, method=method)
 

@@ -4,19 +4,19 @@ The paper (Section III-B, Table 2) records, at 4 Hz, a u-blox ZED-F9P GNSS fix, 
 (its EKF heading is the ``wit_EKF_rpy`` of the data set and the theta_ro of Eq. 12), the WHILL's two wheel
 speeds, and the WHILL's "built-in IMU-based odometry", whose future poses are the waypoint ground truth
 (paper Sec. III-B; [Conventions: layout][conventions-layout]). This module models each of them from the true
-vehicle state of [ipclab.vehicle][]:
+vehicle state of [ipclab.control.vehicle][]:
 
-- [GnssReceiver][ipclab.sim.gnss.GnssReceiver] (in [ipclab.sim.gnss][], whose names are also importable
-  from here): fixes with a time-correlated (first-order Gauss-Markov) error plus white jitter, at the
+- [GnssReceiver][ipclab.route.gnss.GnssReceiver] (in [ipclab.route.gnss][], the route stage's receiver
+  model): fixes with a time-correlated (first-order Gauss-Markov) error plus white jitter, at the
   accuracy of the ZED-F9P's datasheet for the chosen correction mode (``GNSS_MODES``);
 - [WheelEncoders][ipclab.sim.sensors.WheelEncoders]: each wheel's speed as the motor controller reports it
   (scale error, ripple noise, quantised to the reported resolution);
 - [WheelImuOdometry][ipclab.sim.sensors.WheelImuOdometry]: speed from the encoders, yaw from the gyroscope
   zeroed at standstill, integrated into ``whill_local_position_xyz`` / ``whill_local_orientation_rpy`` (frames
-  in [ipclab.layout][]), so it drifts the way dead reckoning does: in distance with the wheel scale error,
-  sideways with the gyro bias;
-- [SensorSuite][ipclab.sim.sensors.SensorSuite]: all of them together with [ipclab.imu.Imu9Axis][] and
-  [ipclab.ekf.HeadingEKF][], seeded from one ``numpy.random.SeedSequence``.
+  in [ipclab.dataset.layout][]), so it drifts the way dead reckoning does: in distance with the wheel scale
+  error, sideways with the gyro bias;
+- [SensorSuite][ipclab.sim.sensors.SensorSuite]: all of them together with [ipclab.heading.imu.Imu9Axis][] and
+  [ipclab.heading.ekf.HeadingEKF][], seeded from one ``numpy.random.SeedSequence``.
 """
 
 from __future__ import annotations
@@ -26,18 +26,18 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from ipclab.ekf import HeadingEKF, heading_to_wit_rpy
-from ipclab.imu import Imu9Axis, ImuConfig, ImuSample, dipole_field, earth_field_enu, fit_ellipsoid
-from ipclab.sim.gnss import (  # noqa: F401  (re-exported; these now live in ipclab.sim.gnss)
-    CEP_TO_SIGMA,
+from ipclab.control.vehicle import VehicleState
+from ipclab.control.whill import WHILL_C2, WhillC2
+from ipclab.heading.ekf import HeadingEKF
+from ipclab.heading.field import dipole_field, earth_field_enu
+from ipclab.heading.imu import STEEL_MOMENT, Imu9Axis, ImuConfig, ImuSample, fit_ellipsoid
+from ipclab.heading.measurements import heading_to_wit_rpy
+from ipclab.route.geodesy import wrap_angle
+from ipclab.route.gnss import (
     DEFAULT_GNSS_MODE,
-    GNSS_DECIMALS,
-    GNSS_MODES,
     GnssFix,
-    GnssMode,
     GnssReceiver,
 )
-from ipclab.vehicle import WHILL_C2, VehicleState, WhillC2, wrap_angle
 
 STANDSTILL_TIME = 2.0  # [s] the vehicle stands still before each recording (gyro zeroing, EKF settling)
 IMU_RATE = 20.0  # [Hz] IMU samples the EKF and the odometry run on (the HWT905 does 0.2-200 Hz)
@@ -47,7 +47,6 @@ MAG_CALIBRATION_READINGS = 200  # readings of the hard/soft-iron calibration don
 # the seat). 0.5 uT against the 31 uT horizontal field leaves the EKF about 1 deg of heading-dependent error,
 # the HWT905 datasheet's heading accuracy after calibration.
 HARD_IRON_DRIFT = 0.5
-STEEL_MOMENT = 400.0  # [A m^2] induced moment of a parked car (ipclab.imu.DipoleAnomaly.steel_structure)
 STEEL_HEIGHT = 0.5  # [m] height of that moment above the ground
 STEEL_RANGE = 12.0  # [m] dipoles farther than this are ignored (under 0.05 uT)
 
@@ -106,8 +105,8 @@ class WheelEncoders:
 class WheelImuOdometry:
     """Dead reckoning: encoder speed along the gyro-integrated yaw (the WHILL's "IMU-based odometry").
 
-    Frame ([ipclab.layout][]): origin at the first pose, x forward, y left, yaw counter-clockwise from x.
-    Each update integrates v = r (w_l + w_r) / 2 from the encoders along the mid-step yaw, with the yaw
+    Frame ([ipclab.dataset.layout][]): origin at the first pose, x forward, y left, yaw counter-clockwise from
+    x. Each update integrates v = r (w_l + w_r) / 2 from the encoders along the mid-step yaw, with the yaw
     advanced by (gyro_z - zero) dt, where ``zero`` is the gyro's mean during the standstill before the start.
 
     Parameters
@@ -148,7 +147,7 @@ def world_to_odometry(xy: np.ndarray, heading: np.ndarray, start_xy: np.ndarray,
                       ) -> tuple[np.ndarray, np.ndarray]:
     """True poses in the odometry frame of a recording (what a drift-free odometry would report).
 
-    Odometry frame ([ipclab.layout][]): origin at the start, x along the start's forward vector
+    Odometry frame ([ipclab.dataset.layout][]): origin at the start, x along the start's forward vector
     (-sin h0, cos h0), y along its left vector (-cos h0, -sin h0), yaw = heading - h0.
 
     Parameters
@@ -210,7 +209,7 @@ def steel_field(position: np.ndarray, steel_xy: np.ndarray, moment: float = STEE
     """Disturbance field [uT, ENU] at ``position`` (3,) [m] of parked vehicles at ``steel_xy`` (K, 2) [m].
 
     Each is soft steel magnetised along the Earth's field, a point dipole of ``moment`` A m^2 at
-    ``STEEL_HEIGHT`` ([ipclab.imu.DipoleAnomaly][]): B = mu0/(4 pi) (3 (m.u) u - m) / r^3, summed.
+    ``STEEL_HEIGHT`` ([ipclab.heading.imu.DipoleAnomaly][]): B = mu0/(4 pi) (3 (m.u) u - m) / r^3, summed.
     Passing a car at 1.5 m (2 m) bends the heading the magnetometer sees by about 17 (6) degrees.
     """
     if len(steel_xy) == 0:
@@ -269,7 +268,7 @@ class SensorSuite:
     @staticmethod
     def _calibrate_magnetometer(config: ImuConfig, rng: np.random.Generator):
         """Hard/soft-iron calibration from a tumble of the IMU on the vehicle
-        ([fit_ellipsoid][ipclab.imu.fit_ellipsoid]).
+        ([fit_ellipsoid][ipclab.heading.imu.fit_ellipsoid]).
 
         Done once, away from steel, so it is good to the magnetometer noise; by the recording the hard iron
         has moved by ``HARD_IRON_DRIFT``, which the EKF cannot see.

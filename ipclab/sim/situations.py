@@ -32,7 +32,7 @@ import numpy as np
 from ipclab.sim.actors import SHAPES, pose_on
 from ipclab.sim.roads import LANE_OFFSET, ROAD_HALF_WIDTH, SIDEWALK_WIDTH, Route
 
-KINDS = ("stopped-truck", "parked-car", "crossing")
+SITUATION_KINDS = ("stopped-truck", "parked-car", "crossing")
 TRUCK_CLEARANCE = 1.1  # [m] lane centre to the truck's near side (0.28 m WHILL half width + 0.82 m)
 CAR_CLEARANCE = 1.2  # [m] lane centre to a kerb-parked car's near side
 CROSS_SPEED = 1.0  # [m/s] walking speed of a staged crossing pedestrian (an unhurried walker)
@@ -49,7 +49,7 @@ class Situation:
     Attributes
     ----------
     kind : str
-        One of ``KINDS``.
+        One of ``SITUATION_KINDS``.
     s : float
         Arc length along the route's lane-centre path where it stands [m].
     """
@@ -58,8 +58,8 @@ class Situation:
     s: float
 
     def __post_init__(self) -> None:
-        if self.kind not in KINDS:
-            raise ValueError(f"situation kind must be one of {KINDS}, got {self.kind!r}")
+        if self.kind not in SITUATION_KINDS:
+            raise ValueError(f"situation kind must be one of {SITUATION_KINDS}, got {self.kind!r}")
         if not (math.isfinite(self.s) and self.s >= 0):
             raise ValueError(f"situation arc length s must be a finite number >= 0 m, got {self.s}")
 
@@ -101,7 +101,7 @@ def place_situations(traffic, route: Route, situations: Sequence[Situation]) -> 
 
 
 def draw_situations(route: Route, rng: np.random.Generator,
-                    kinds: Sequence[str] = KINDS) -> tuple[Situation, ...]:
+                    kinds: Sequence[str] = SITUATION_KINDS) -> tuple[Situation, ...]:
     """One situation of each of ``kinds`` on the straight stretches of ``route``, in random order.
 
     Places are drawn uniformly from the arc lengths at least

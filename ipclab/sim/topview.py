@@ -4,7 +4,7 @@
 ground material's colour and then each object's footprint (lowest first, so crowns and roofs stay on top),
 optionally the actors of a [Traffic][ipclab.sim.traffic.Traffic] too. Notebooks 05 and 09 and the online
 test's figures ([ipclab.online.figures][]) plot it under routes and trajectories. It reads the world only;
-stepping the vehicle through it is [ipclab.sim.env][], which also re-exports ``top_view``.
+stepping the vehicle through it is [ipclab.sim.env][].
 """
 
 from __future__ import annotations

@@ -3,8 +3,7 @@
 LiDAR does not care about light, so the conditions differ by traffic (paper Section III-B; its model did best
 at night, with the fewest road users): ``DENSITY`` sets how many cars, pedestrians and bicyclists move
 and how full the parking lots and bicycle racks are, dense at noon, medium in the evening, sparse at night.
-The numbers live in [ipclab.sim.density][] (``DENSITY`` and ``TrafficDensity`` are also importable from
-here).
+The numbers live in [ipclab.sim.density][].
 
 Behaviour, kept simple and safe for the ego vehicle (the WHILL):
 
@@ -28,7 +27,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from ipclab.sim.actors import MOVING_SPEED, SHAPES, Actor, footprints, pose_on, shapes
-from ipclab.sim.density import DENSITY, TrafficDensity  # noqa: F401  (re-exported; these now live there)
+from ipclab.sim.density import DENSITY, TrafficDensity
 from ipclab.sim.geometry import Primitives, polyline_arclength, resample
 from ipclab.sim.roads import ROAD_HALF_WIDTH, SIDEWALK_WIDTH, TRIM, connector, next_lanes, offset_polyline
 

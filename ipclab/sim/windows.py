@@ -34,7 +34,7 @@ the full recording's tracker steers towards at the window's first frame, so rp1,
 the full split's too. The ``WAYPOINT_HORIZON`` frames after a window's scored frames supply the waypoint
 ground truth (the poses 4, 8 and 12 frames ahead) and are never scored: they are written as meta only,
 without a scan, unless ``WindowConfig.future_scans``. What differs from the full split is only the PIDs'
-memory, which starts empty at each window as at each recording (Algorithm 1, ``ipclab.pid``).
+memory, which starts empty at each window as at each recording (Algorithm 1, ``ipclab.control.pid``).
 
 [frame_facts][ipclab.sim.windows.frame_facts] reads what the choice needs from a recording's meta
 mappings; [choose_windows][ipclab.sim.windows.choose_windows] makes the choice for one condition;
@@ -48,14 +48,15 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from ipclab.geo import RouteTracker, route_command
-from ipclab.layout import heading_from_meta
-from ipclab.vehicle import WHILL_C2
+from ipclab.control.whill import WHILL_C2
+from ipclab.dataset.layout import heading_from_meta
+from ipclab.route.route_points import RouteTracker, route_command
 
-WAYPOINT_HORIZON = 12  # [frames] the 3-s waypoint: 12 frames ahead (max of ipclab.dataset.WAYPOINT_OFFSETS)
+# [frames] the 3-s waypoint: 12 frames ahead (max of ipclab.dataset.driving.WAYPOINT_OFFSETS)
+WAYPOINT_HORIZON = 12
 TURN_STEERING = 0.1  # [-] |expert steering| from which a turn command's frame is turning (Alg. 1's 0.1)
 STOP_SPEED = 0.05  # [m/s] an expert target speed below this, for an obstacle, is a stop (as the expert's)
-KINDS = ("left", "right", "stop", "obstacle", "straight")  # window kinds, in the order they are chosen
+WINDOW_KINDS = ("left", "right", "stop", "obstacle", "straight")  # window kinds, in the order they are chosen
 # Test repeats (noon0, noon1, noon2: 0, 1, 2) each kind is cut from, first choice first.
 REPEAT_PREFERENCE = {"left": (0, 1, 2), "right": (1, 2, 0), "stop": (2, 1, 0), "obstacle": (0, 2, 1)}
 
@@ -125,10 +126,10 @@ class FrameFacts:
     ----------
     command : ndarray, shape (T,), int
         Algorithm 1's command (0 straight, 1 left, 2 right) from the recorded GNSS and EKF heading, as
-        ``ipclab.dataset`` computes it.
+        ``ipclab.dataset.driving`` computes it.
     route_index : ndarray, shape (T,), int
         Index of rp1 in the route's points after the frame's update
-        ([RouteTracker][ipclab.geo.RouteTracker]).
+        ([RouteTracker][ipclab.route.route_points.RouteTracker]).
     steering : ndarray, shape (T,)
         The expert's recorded steering [-1, 1], positive left.
     speed : ndarray, shape (T,)
@@ -182,7 +183,7 @@ def frame_facts(route_lat: Sequence[float], route_lon: Sequence[float], metas: S
     route_lat, route_lon : sequence of float, length M
         The route points [deg], as written to ``<route>_routepoint_list.yml``.
     metas : sequence of mapping, length T
-        Every frame's meta mapping in record order (``ipclab.sim.record.frame_meta``).
+        Every frame's meta mapping in record order (``ipclab.sim.recording.frame_meta``).
     """
     tracker = RouteTracker(np.asarray(route_lat, float), np.asarray(route_lon, float))
     n = len(metas)

@@ -3,9 +3,10 @@
 The campus is a jittered grid of two-lane roads (some edges removed, some bent into gentle curves) with
 sidewalks, parking lots, lawns, buildings, fences, hedges, trees (trunk and crown), street lights and traffic
 signs, in an east/north metre frame whose origin is the area's GNSS origin. Two areas exist, as in the paper:
-``train_val`` at ``ipclab.geo.CAMPUS_ORIGIN`` and a separate ``test`` area about 1.2 km south-east with
-another layout. The ground is the plane z = 0, painted into a raster of materials (road 40, parking 44,
-sidewalk 48, terrain 72); everything above it is a [Primitives][ipclab.sim.geometry.Primitives] set.
+``train_val`` at ``ipclab.route.route_points.CAMPUS_ORIGIN`` and a separate ``test`` area about 1.2 km
+south-east with another layout. The ground is the plane z = 0, painted into a raster of materials (road 40,
+parking 44, sidewalk 48, terrain 72); everything above it is a [Primitives][ipclab.sim.geometry.Primitives]
+set.
 
 Japan drives on the left: every road has one lane per direction and each lane's centreline runs
 ``LANE_OFFSET`` to the left of the road centreline. Routes ([Route][ipclab.sim.roads.Route]) follow lane
@@ -21,7 +22,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ipclab.geo import CAMPUS_ORIGIN
+from ipclab.route.geodesy import CAMPUS_ORIGIN
 from ipclab.sim.geometry import MATERIAL_INDEX, MATERIAL_LABEL, Primitives
 from ipclab.sim.roads import (
     LANE_OFFSET,
@@ -198,15 +199,15 @@ class World:
         return bool(np.any(near.overlaps_rectangle(x, y, heading, length, width)))
 
     def to_gnss(self, x: np.ndarray, y: np.ndarray, method: str = "wgs84") -> tuple[np.ndarray, np.ndarray]:
-        """World east/north [m] to (lat, lon) degrees ([ipclab.geodesy.local_to_gnss][], heading 0)."""
-        from ipclab.geo import local_to_gnss
+        """World east/north [m] to (lat, lon) degrees ([ipclab.route.geodesy.local_to_gnss][], heading 0)."""
+        from ipclab.route.geodesy import local_to_gnss
 
         return local_to_gnss(x, y, self.origin[0], self.origin[1], 0.0, method=method)
 
     def from_gnss(self, lat: np.ndarray, lon: np.ndarray,
                   method: str = "wgs84") -> tuple[np.ndarray, np.ndarray]:
-        """(lat, lon) degrees to world east/north [m] ([ipclab.geodesy.gnss_to_local][], heading 0)."""
-        from ipclab.geo import gnss_to_local
+        """(lat, lon) degrees to world east/north [m] ([ipclab.route.geodesy.gnss_to_local][], heading 0)."""
+        from ipclab.route.geodesy import gnss_to_local
 
         return gnss_to_local(lat, lon, self.origin[0], self.origin[1], 0.0, method=method)
 

@@ -1,0 +1,30 @@
+"""The paper's offline study (Sec. IV-A, Tables 1, 3 and 4) re-run: five variants, their scores beside the
+paper's, and the report ``ipclab reproduce`` writes (notebook 08).
+
+- [ipclab.study.variants][]: the five variants and their checkpoints, with their provenance;
+- [ipclab.study.from_scratch][]: record the data and train the five, resumably;
+- [ipclab.study.parallel][]: evaluate several variants at once, one process per input set;
+- [ipclab.study.offline][]: the study itself, ``reproduce``: evaluate, cache, compare;
+- [ipclab.study.agreement][]: does the bundled test split tell the truth about the full one;
+- [ipclab.study.tables][], [ipclab.study.figures][] and [ipclab.study.report][]: the tables, the pictures
+  and the report folder;
+- [ipclab.study.light][]: how far the time of day moves each driver's waypoints at the same poses (the
+  camera baselines beside DeepIPCv2, notebook 11).
+
+The online part of ``ipclab reproduce --online`` is [ipclab.online.report][].
+"""
+
+from ipclab._lazy import lazy_face
+
+# name -> the module of this package that defines it (loaded on first use, PEP 562)
+__getattr__, __dir__, __all__ = lazy_face(__name__, {
+    "draw_frame": "figures", "explain_frame": "figures", "worst_frames": "figures",
+    "train_variants": "from_scratch",
+    "light_shift": "light",
+    "data_fingerprint": "offline", "EVAL_CACHE": "offline", "evaluate_runs": "offline",
+    "reproduce": "offline",
+    "summary_text": "report",
+    "conditions": "tables",
+    "evaluation_dataset": "variants", "load_variant": "variants", "VariantRun": "variants",
+    "VARIANTS": "variants",
+})
