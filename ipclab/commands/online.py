@@ -25,11 +25,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``online`` subcommand to the ``ipclab`` parser."""
     from ipclab.control.gains import gain_names
     from ipclab.deepipcv2.blend import MODES
-    from ipclab.online.routes import ONLINE_CONDITIONS, ROUTES, RUNS
-    from ipclab.online.safety import SafetyRule
+    from ipclab.online.routes import ONLINE_AREAS, ONLINE_CONDITIONS, ROUTES, RUNS
+    from ipclab.online.safety import RULE_VERSIONS, SafetyRule
     from ipclab.online.spec import DRIVER_KINDS
 
-    rule = SafetyRule()
+    rule, first = SafetyRule(), SafetyRule.v1()
     p = subparsers.add_parser(
         "online",
         help="online test (paper Table 5): drive the simulated campus in closed loop, count interventions",
@@ -55,6 +55,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--runs", type=int, default=RUNS, help=f"runs per route and condition, 1..{RUNS} "
                    f"(default {RUNS})")
     p.add_argument("--seed", type=int, default=0, help="draws routes, situations and traffic (default 0)")
+    p.add_argument("--area", choices=tuple(ONLINE_AREAS), default="test",
+                   help="test: the final figures (default); online_val: the validation drives that every "
+                   "selection (an epoch, a gain set) uses, on other streets than the test's")
+    p.add_argument("--rule", type=int, choices=RULE_VERSIONS, default=rule.version,
+                   help=f"the safety driver's rule: {rule.version} (ipclab 0.2's, default) or 1 (the first "
+                   "release's, for comparison with figures measured with it)")
     p.add_argument("--quick", action="store_true",
                    help="one drive per condition (routes 0, 1, 2), no figures: about a minute")
     p.add_argument("--out", type=Path, help=f"output folder (default {ONLINE_OUT}/<driver>)")
@@ -62,9 +68,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="LiDAR azimuth step [deg] (default: the checkpoint's training data's)")
     p.add_argument("--clearance", type=float, default=rule.clearance,
                    help=f"safety driver's clearance [m] (default {rule.clearance})")
-    p.add_argument("--lateral-limit", type=float, default=rule.lateral_limit,
-                   help=f"safety driver's largest offset from the lane centre [m] "
-                   f"(default {rule.lateral_limit})")
+    p.add_argument("--lateral-limit", type=float,
+                   help=f"--rule 1 only: the pose point's largest offset from the lane centre [m] "
+                   f"(default {first.lateral_limit})")
     p.add_argument("--segmenter", metavar="CKPT",
                    help="a DeepIPCv2 checkpoint's per-point classes: oracle (the simulator's exact ones, "
                    "default) or a PolarNet checkpoint that labels every scan in closed loop, as in the paper")
@@ -117,7 +123,11 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--threads must be >= 1, got {args.threads}")
     if args.azimuth_step is not None and not 0 < args.azimuth_step <= 10:
         raise UserError(f"--azimuth-step must be in (0, 10] deg, got {args.azimuth_step}")
-    rule = SafetyRule(clearance=args.clearance, lateral_limit=args.lateral_limit)
+    if args.lateral_limit is not None and args.rule != 1:
+        raise UserError(f"--lateral-limit belongs to the first release's rule (--rule 1); rule {args.rule} "
+                        "keeps the footprint within its lane instead")
+    limit = {} if args.lateral_limit is None else {"lateral_limit": args.lateral_limit}
+    rule = SafetyRule(version=args.rule, clearance=args.clearance, **limit)
     if args.checkpoint is not None:
         if not args.checkpoint.is_file():
             raise UserError(f"checkpoint not found: {args.checkpoint}")
@@ -154,7 +164,8 @@ def run(args: argparse.Namespace) -> int:
     report = run_online(spec, out, seed=args.seed, routes=routes, conditions=conditions, runs=args.runs,
                         quick=args.quick, rule=rule, azimuth_step_deg=args.azimuth_step, device=args.device,
                         overwrite=args.overwrite, figures=not (args.no_figures or args.quick),
-                        animation=not (args.no_figures or args.quick), progress=not args.quiet)
+                        animation=not (args.no_figures or args.quick), progress=not args.quiet,
+                        area=args.area)
     for note in report.notes:
         print(f"note: {note}")
     print((out / "table5.md").read_text(), end="")

@@ -19,8 +19,8 @@ for.
 from ipclab.deepipcv2 import DeepIPCv2Driver
 
 driver = DeepIPCv2Driver.from_checkpoint("checkpoints/seg_both/best.pt", mode="mlp")
-driver.set_route(route_lat, route_lon) out = driver.step(points, classes, lat, lon, heading, wheel_speeds)  #
-out.steering, out.throttle
+driver.set_route(route_lat, route_lon)
+out = driver.step(points, classes, lat, lon, heading, wheel_speeds)  # out.steering, out.throttle
 ```
 """
 

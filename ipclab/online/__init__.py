@@ -20,11 +20,11 @@ from ipclab._lazy import lazy_face
 __getattr__, __dir__, __all__ = lazy_face(__name__, {
     "run_online": "campaign",
     "drive_route": "drive",
-    "ExpertDriver": "drivers", "RouteFollower": "drivers",
+    "ExpertDriver": "drivers", "RouteFollower": "drivers", "ScriptedDriver": "drivers",
     "figure_route": "figures",
     "online_study": "report",
-    "drive_seed": "routes", "online_routes": "routes",
-    "SafetyRule": "safety",
+    "drive_seed": "routes", "ONLINE_AREAS": "routes", "online_routes": "routes",
+    "SafetyDriver": "safety", "SafetyRule": "safety",
     "DriverSpec": "spec", "load_driver": "spec",
     "table5_markdown": "tables",
 })

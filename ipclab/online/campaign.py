@@ -39,7 +39,15 @@ from ipclab._atomic import atomic_write
 from ipclab._hash import import_closure, sha256_file, source_fingerprint
 from ipclab.online.drive import DriveLog, DriveResult, drive_route
 from ipclab.online.drivers import ExpertDriver
-from ipclab.online.routes import ONLINE_CONDITIONS, ROUTE_LENGTH, ROUTES, RUNS, drive_seed, online_routes
+from ipclab.online.routes import (
+    ONLINE_AREAS,
+    ONLINE_CONDITIONS,
+    ROUTE_LENGTH,
+    ROUTES,
+    RUNS,
+    drive_seed,
+    online_routes,
+)
 from ipclab.online.safety import SafetyRule
 from ipclab.online.spec import (
     DriverSpec,
@@ -124,7 +132,8 @@ def run_online(spec: DriverSpec, out: str | Path, seed: int = 0,
                conditions: tuple[str, ...] = ONLINE_CONDITIONS, runs: int = RUNS, quick: bool = False,
                rule: SafetyRule | None = None, azimuth_step_deg: float | None = None,
                route_length: float = ROUTE_LENGTH, device: str = "cpu", overwrite: bool = False,
-               figures: bool = True, animation: bool = True, progress: bool = True) -> OnlineReport:
+               figures: bool = True, animation: bool = True, progress: bool = True,
+               area: str = "test") -> OnlineReport:
     """Run (or resume) the online test of one driver and write its folder (module docstring).
 
     Parameters
@@ -156,12 +165,17 @@ def run_online(spec: DriverSpec, out: str | Path, seed: int = 0,
         Animate the first drive of a DeepIPCv2 checkpoint driver (``animation_<route>_<condition><run>.gif``;
         a camera-LiDAR baseline's BEV is a point histogram, not classes: no animation).
     progress : bool
+    area : str
+        ``"test"`` (the final figures) or ``"online_val"`` (the validation drives every selection uses;
+        [ipclab.online.routes][]).
 
     Returns
     -------
     OnlineReport
     """
     rule = rule or SafetyRule()
+    if area not in ONLINE_AREAS:
+        raise ValueError(f"area must be one of {tuple(ONLINE_AREAS)}, got {area!r}")
     drives = plan_drives(tuple(routes), tuple(conditions), runs, quick)
     if not isinstance(seed, (int, np.integer)) or not 0 <= seed < 2**63:
         raise ValueError(f"seed must be an integer from 0 to 2**63 - 1, got {seed!r}")
@@ -181,17 +195,17 @@ def run_online(spec: DriverSpec, out: str | Path, seed: int = 0,
     if labels is not None and not labels.oracle:
         notes.append(f"per-point classes predicted by {labels.describe()}, not the simulator's exact ones")
     manifest = {"ipclab_online": 1, "ipclab_version": ipclab.__version__, "driver": driver_info,
-                "labels": None if labels is None else labels.to_dict(), "seed": int(seed),
+                "labels": None if labels is None else labels.to_dict(), "area": area, "seed": int(seed),
                 "route_length_m": float(route_length),
                 "azimuth_step_deg": float(lidar.azimuth_step_deg), "sensor": sensor, "rule": rule.to_dict(),
                 "code": source_fingerprint(import_closure(*ONLINE_ROOTS))}
     prepare_folder(out, manifest, overwrite)
-    test_routes = online_routes(int(seed), length=route_length)
+    test_routes = online_routes(int(seed), length=route_length, area=area)
     from ipclab.sim.env import CampusEnv
     from ipclab.sim.world import World
 
     # the expert and the route follower never look at a scan: skip casting them
-    env = CampusEnv(World.generate("test", 0), lidar_config=lidar, scan=spec.kind == "checkpoint")
+    env = CampusEnv(World.generate(area, 0), lidar_config=lidar, scan=spec.kind == "checkpoint")
     results, frames, busy = [], 0, 0.0
     with tqdm(drives, desc=f"online {spec.label}", unit="drive", disable=not progress) as bar:
         for r, condition, run in bar:

@@ -126,7 +126,7 @@ class DriveResult:
     intervention_time : float
         Time the safety driver drove [s].
     per_km : float
-        Interventions per kilometre driven.
+        Interventions per kilometre of the route covered (driven, and credited to the safety driver).
     collisions : int
         Contacts (frames at which one began), whoever drove.
     reasons : dict
@@ -137,6 +137,9 @@ class DriveResult:
         Largest |offset| from the lane centre [m].
     rms_lateral : float
         Root mean square offset from the lane centre [m].
+    credited_distance, credited_time : float
+        The rest of an unfinished route, counted as driven by the safety driver at the cruise speed [m], [s]
+        (rule version 2; 0 for a completed drive). ``intervention_time`` and ``per_km`` include them.
     """
 
     route: str
@@ -156,6 +159,13 @@ class DriveResult:
     events: list
     max_lateral: float
     rms_lateral: float
+    credited_distance: float = 0.0
+    credited_time: float = 0.0
+
+    @property
+    def total_time(self) -> float:
+        """The drive's time with the credited rest of an unfinished route [s]."""
+        return self.duration + self.credited_time
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -227,6 +237,8 @@ def drive_route(env: CampusEnv, route, driver, condition: str = "noon0",
                bool(obs.collision), s.w_l, s.w_r]
         if obs.done or obs.frame >= limit or safety.gave_up():
             rows.append((row, np.full((3, 2), np.nan), -1))
+            if not shadow:
+                safety.finish(obs, completed=bool(obs.done))
             break
         act = driver.act(obs)
         expert = safety_expert.act(s, env.world, env.traffic)
@@ -247,14 +259,16 @@ def drive_route(env: CampusEnv, route, driver, condition: str = "noon0",
                    waypoints=np.stack([w for _, w, _ in rows]),
                    command=np.array([c for _, _, c in rows], dtype=np.int64), wheels=table[:, 12:14],
                    bev=bev)
+    remaining = 0.0 if obs.done or safety.rule.version < 2 else route.length - obs.progress
     return summarize_drive(log, safety, route.name, condition, getattr(driver, "name", type(driver).__name__),
-                     completed=bool(obs.done), gave_up=safety.gave_up()), log
+                           completed=bool(obs.done), gave_up=safety.gave_up(), remaining=remaining), log
 
 
 def summarize_drive(log: DriveLog, safety: SafetyDriver, route: str, condition: str, driver: str,
-              completed: bool, gave_up: bool = False) -> DriveResult:
+                    completed: bool, gave_up: bool = False, remaining: float = 0.0) -> DriveResult:
     """The [`DriveResult`][ipclab.online.drive.DriveResult] of a finished drive, from its log and its
-    safety driver."""
+    safety driver; ``remaining`` [m] of an unfinished route are credited to the safety driver
+    ([SafetyDriver.credit][ipclab.online.safety.SafetyDriver.credit])."""
     frames = len(log.xy)
     distance = float(np.sum(np.hypot(*np.diff(log.xy, axis=0).T))) if frames > 1 else 0.0
     duration = (frames - 1) * DT
@@ -268,7 +282,11 @@ def summarize_drive(log: DriveLog, safety: SafetyDriver, route: str, condition: 
     def r(x: float) -> float:
         return round(float(x), DIGITS)
 
+    credited_distance, credited_time = safety.credit(remaining)
+    covered = distance + credited_distance
     return DriveResult(route, condition, driver, completed, gave_up, frames, r(distance), r(duration),
-                       r(distance / duration if duration > 0 else 0.0), len(events), r(expert_frames * DT),
-                       r(len(events) / (distance / 1000.0) if distance > 0 else 0.0), collisions, reasons,
-                       [e.to_dict() for e in events], r(lat.max()), r(np.sqrt(np.mean(lat**2))))
+                       r(distance / duration if duration > 0 else 0.0), len(events),
+                       r(expert_frames * DT + credited_time),
+                       r(len(events) / (covered / 1000.0) if covered > 0 else 0.0), collisions, reasons,
+                       [e.to_dict() for e in events], r(lat.max()), r(np.sqrt(np.mean(lat**2))),
+                       r(credited_distance), r(credited_time))

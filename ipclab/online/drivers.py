@@ -17,6 +17,9 @@ test: it drives from the true pose, like the person who recorded the data.)
   at all.
 - [`RouteFollower`][ipclab.online.drivers.RouteFollower]: no LiDAR, no learning: Algorithm 1's PIDs steering
   at the next route point from GNSS and heading alone, to show what perception adds.
+- [`ScriptedDriver`][ipclab.online.drivers.ScriptedDriver]: a driver that cheats, keeping its lane from the
+  true pose, with a scripted swerve and a fixed throttle: the worked examples of the safety driver's rule
+  (a swerve across the centreline, a crawl, a drive that runs out of time).
 
 The two learned drivers live with their networks and implement the protocol themselves; this module holds
 the protocol and the two drivers that need no network. Any object with ``name``, ``start_route(lat, lon, env,
@@ -133,3 +136,44 @@ class RouteFollower:
         if self.tracker.finished:
             return DriverAction(0.0, 0.0, waypoints, route_command(rp1, rp2), "stop")
         return DriverAction(pid.steering, pid.throttle, waypoints, route_command(rp1, rp2), "PID")
+
+
+class ScriptedDriver:
+    """A lane keeper that reads the true pose (no sensor, no learning), for the safety rule's worked examples.
+
+    It steers ``-gain_offset * lateral offset - gain_heading * heading error`` (clipped to [-1, 1]) at a
+    fixed throttle, except on the frames of ``swerve``, where it holds ``swerve_steering``: a swerve to the
+    right (negative) crosses the centreline, one to the left reaches the kerb; a small throttle crawls.
+
+    Parameters
+    ----------
+    swerve : collection of int
+        Frames (counted from the start of the route) of the scripted swerve.
+    swerve_steering : float
+        Steering held on those frames, [-1, 1] positive left.
+    throttle : float
+        Throttle of every frame, [0, 1].
+    gain_offset, gain_heading : float
+        Lane keeping's gains [1/m], [1/rad].
+    """
+
+    name = "scripted"
+
+    def __init__(self, swerve=(), swerve_steering: float = -0.4, throttle: float = 1.0,
+                 gain_offset: float = 1.5, gain_heading: float = 2.0) -> None:
+        if not (-1.0 <= swerve_steering <= 1.0 and 0.0 <= throttle <= 1.0):
+            raise ValueError(f"swerve_steering must lie in [-1, 1] and throttle in [0, 1], got "
+                             f"{swerve_steering} and {throttle}")
+        self.swerve, self.swerve_steering, self.throttle = frozenset(swerve), swerve_steering, throttle
+        self.gain_offset, self.gain_heading = gain_offset, gain_heading
+        self.frame = 0
+
+    def start_route(self, lat, lon, env=None, seed=None) -> None:
+        self.frame = 0
+
+    def act(self, obs) -> DriverAction:
+        k, self.frame = self.frame, self.frame + 1
+        if k in self.swerve:
+            return DriverAction(self.swerve_steering, self.throttle, branch="swerve")
+        steer = -self.gain_offset * obs.lateral_offset - self.gain_heading * obs.heading_error
+        return DriverAction(float(np.clip(steer, -1.0, 1.0)), self.throttle, branch="lane")

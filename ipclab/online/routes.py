@@ -9,6 +9,10 @@ candidates and keeps a set whose turns at intersections are balanced between lef
 situations ([`ipclab.sim.situations`][ipclab.sim.situations]): a stopped truck narrowing the path, a parked
 car and a pedestrian crossing. Everything is fixed by the seed.
 
+The same routes, drawn the same way, exist on the online-validation area (``online_val``, other roads and
+scenery, its own seeds: [`ONLINE_AREAS`][ipclab.online.routes.ONLINE_AREAS]): every selection (an epoch, a
+gain set, a threshold) drives there, and the test area only gives the final figures.
+
 A drive is seeded by [`drive_seed`][ipclab.online.routes.drive_seed] from (seed, route, condition, run) alone,
 so a drive does not depend on which others ran before it, and every driver meets the same traffic at the start
 of the same drive.
@@ -30,9 +34,10 @@ ONLINE_CONDITIONS = TRAIN_CONDITIONS  # noon, evening, night (the paper's three)
 ROUTES = 6  # routes per condition (the paper's six)
 RUNS = 3  # runs of each route per condition (the paper's three)
 ROUTE_LENGTH = SIM_PRESETS["paper"].test_route_length  # [m] ~162 m: the paper's test recordings' length
-AREA = "test"  # the simulator's test area
+# the areas an online test drives -> the offset added to the seed for their routes: the test area's routes
+# differ from those ipclab simulate records with the same seed; the validation area's have seeds of their own
+ONLINE_AREAS = {"test": 1000, "online_val": 5000}
 CANDIDATES = 8  # candidate routes drawn per route wanted (ipclab.sim.world.World.make_balanced_routes)
-SEED_OFFSET = 1000  # added to the seed for the routes, so they differ from those ipclab simulate records
 
 
 @dataclass(frozen=True)
@@ -68,8 +73,8 @@ class OnlineRoute:
 
 
 def online_routes(seed: int = 0, count: int = ROUTES, length: float = ROUTE_LENGTH,
-                  world_seed: int = 0) -> list[OnlineRoute]:
-    """The online test's routes on the test area (module docstring).
+                  world_seed: int = 0, area: str = "test") -> list[OnlineRoute]:
+    """The online test's routes on the test area, or on the online-validation area (module docstring).
 
     Parameters
     ----------
@@ -80,7 +85,9 @@ def online_routes(seed: int = 0, count: int = ROUTES, length: float = ROUTE_LENG
     length : float
         Route length [m].
     world_seed : int
-        The test area's world (0, as ``ipclab simulate`` records by default).
+        The area's world (0, as ``ipclab simulate`` records by default).
+    area : str
+        ``"test"`` (the final figures) or ``"online_val"`` (every selection): a key of ``ONLINE_AREAS``.
 
     Returns
     -------
@@ -93,9 +100,11 @@ def online_routes(seed: int = 0, count: int = ROUTES, length: float = ROUTE_LENG
         raise ValueError(f"count must be an integer >= 1, got {count!r}")
     if not length > 0:
         raise ValueError(f"length must be > 0 m, got {length}")
-    world = World.generate(AREA, world_seed)
-    # seed + SEED_OFFSET: other routes than a recorded test split of the same seed drives
-    balanced = world.make_balanced_routes(count, length, seed=int(seed) + SEED_OFFSET, candidates=CANDIDATES)
+    if area not in ONLINE_AREAS:
+        raise ValueError(f"area must be one of {tuple(ONLINE_AREAS)}, got {area!r}")
+    world = World.generate(area, world_seed)
+    balanced = world.make_balanced_routes(count, length, seed=int(seed) + ONLINE_AREAS[area],
+                                          candidates=CANDIDATES)
     out = []
     for i, route in enumerate(balanced):
         rng = np.random.default_rng([int(seed), i, 4242])

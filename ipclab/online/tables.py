@@ -29,7 +29,7 @@ PAPER_TABLE5 = {
                    "night": (1.889, 0.283, 4.556, 0.181)},
 }
 COLUMNS = ("condition", "driver", "source", "interventions_mean", "interventions_std", "time_mean",
-           "time_std", "per_km", "completed", "gave_up", "drives", "collisions", "mean_speed")
+           "time_std", "per_km", "completed", "gave_up", "drives", "collisions", "mean_speed", "route_time")
 
 
 def condition_table(results: list[DriveResult]) -> list[dict]:
@@ -53,7 +53,7 @@ def condition_table(results: list[DriveResult]) -> list[dict]:
         runs = sorted({r.condition for r in mine})
         count = [np.mean([r.interventions for r in mine if r.condition == k]) for k in runs]
         seconds = [np.mean([r.intervention_time for r in mine if r.condition == k]) for k in runs]
-        km = sum(r.distance for r in mine) / 1000.0
+        km = sum(r.distance + r.credited_distance for r in mine) / 1000.0
         total = sum(r.interventions for r in mine)
         rows.append({
             "condition": condition, "drives": len(mine), "runs": len(runs),
@@ -63,6 +63,8 @@ def condition_table(results: list[DriveResult]) -> list[dict]:
             "completed": sum(r.completed for r in mine), "gave_up": sum(r.gave_up for r in mine),
             "collisions": sum(r.collisions for r in mine),
             "mean_speed": float(np.mean([r.mean_speed for r in mine])),
+            # the time a route took, the safety driver's finish of an unfinished one included
+            "route_time": float(np.mean([r.total_time for r in mine])),
             "reasons": {k: sum(r.reasons.get(k, 0) for r in mine) for k in mine[0].reasons},
         })
     return rows
@@ -85,7 +87,7 @@ def table5_rows(tables: dict[str, list[dict]]) -> list[dict]:
             rows.append({"condition": condition, "driver": model, "source": "paper", "interventions_mean": m,
                          "interventions_std": s, "time_mean": t, "time_std": ts, "per_km": m / PAPER_ROUTE_KM,
                          "completed": None, "gave_up": None, "drives": 18, "collisions": None,
-                         "mean_speed": None})
+                         "mean_speed": None, "route_time": None})
     return rows
 
 
@@ -94,8 +96,8 @@ def table5_markdown(tables: dict[str, list[dict]]) -> str:
     lines = ["## Table 5 analogue (online test): interventions and their time per route, mean ± std over "
              "runs", "",
              "| Condition | Driver | Interventions / route | Time / route [s] | Interventions / km "
-             "| Completed | Collisions | Mean speed [m/s] |",
-             "|---|---|---|---|---|---|---|---|"]
+             "| Completed | Route time [s] | Collisions | Mean speed [m/s] |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for r in table5_rows(tables):
         paper = r["source"] == "paper"
         name = f"paper: {r['driver']}" if paper else r["driver"]
@@ -104,11 +106,13 @@ def table5_markdown(tables: dict[str, list[dict]]) -> str:
             f" ({r['gave_up']} given up)" if r.get("gave_up") else "")
         coll = "—" if paper else str(r["collisions"])
         speed = "—" if paper else f"{r['mean_speed']:.2f}"
+        route_time = "—" if paper or r.get("route_time") is None else f"{r['route_time']:.1f}"
         lines.append(f"| {r['condition']} | {name} | {r['interventions_mean']:.3f} ± "
                      f"{r['interventions_std']:.3f} | {r['time_mean']:.3f} ± {r['time_std']:.3f} | {per_km} "
-                     f"| {done} | {coll} | {speed} |")
+                     f"| {done} | {route_time} | {coll} | {speed} |")
     lines += ["", f"Paper per km estimated with its mean test-route length of {PAPER_ROUTE_KM * 1000:.0f} m. "
-              "Standard deviations are over the runs (population, as the paper's).", ""]
+              "Standard deviations are over the runs (population, as the paper's). Route time: the mean time "
+              "a route took, the safety driver's finish of an unfinished one included.", ""]
     return "\n".join(lines)
 
 

@@ -80,6 +80,16 @@ class SegmentationScore:
     ms_per_scan: float  # mean wall time of voxelisation + network + labels per scan [ms]
     range_accuracy: np.ndarray = field(default_factory=lambda: np.zeros(0))  # per RANGE_EDGES bin
 
+    def to_dict(self) -> dict:
+        """The score as plain values for a results file: confusion, per-class IoU (None where undefined),
+        mIoU, frames, points and the range accuracy; not the time per scan, which differs between runs."""
+        return {"miou": round(float(self.miou), 6), "frames": int(self.frames), "points": int(self.points),
+                "iou": {CLASS_NAMES[c]: (round(float(v), 6) if np.isfinite(v) else None)
+                        for c, v in enumerate(self.iou)},
+                "confusion": self.confusion.astype(int).tolist(),
+                "range_accuracy": [round(float(v), 6) if np.isfinite(v) else None
+                                   for v in self.range_accuracy]}
+
     def table(self) -> str:
         """Per-class IoU as text lines, one class a line, and the mIoU."""
         lines = [f"{CLASS_NAMES[c]:>14s}  {self.iou[c]:.3f}" for c in range(len(self.iou))

@@ -35,6 +35,7 @@ from ipclab.sim.actors import footprints
 from ipclab.sim.expert import EGO_FRONT, EGO_HALF_WIDTH, Expert, ExpertAction
 from ipclab.sim.geometry import rectangle_corners
 from ipclab.sim.lidar import Lidar, LidarConfig
+from ipclab.sim.roads import TRIM
 from ipclab.sim.sensors import IMU_RATE, SensorReadings, SensorSuite
 from ipclab.sim.situations import Situation, place_situations
 from ipclab.sim.traffic import Traffic
@@ -199,6 +200,12 @@ class CampusEnv:
         self._s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(self._path, axis=0).T))])
         seg = np.diff(self._path, axis=0)
         self._path_heading = np.arctan2(-seg[:, 0], seg[:, 1])  # heading of segment k -> k + 1
+        # path points inside an intersection: within TRIM of its centre, where lanes end and connectors run
+        nodes = np.asarray(self.world.nodes, dtype=np.float64).reshape(-1, 2)
+        gaps = np.hypot(self._path[:, None, 0] - nodes[None, :, 0],
+                        self._path[:, None, 1] - nodes[None, :, 1])
+        near_node = gaps.min(axis=1) if len(nodes) else np.full(len(self._path), np.inf)
+        self._junction = near_node < TRIM
         self._k = 0
         x, y, heading = route.start_pose
         self.state = VehicleState(x, y, heading, 0.0, 0.0, params=self.params)
@@ -336,6 +343,28 @@ class CampusEnv:
             dx, dy = s.x - self._path[j, 0], s.y - self._path[j, 1]
         lateral = -(dx * math.cos(h) + dy * math.sin(h))  # left normal of heading h is (-cos h, -sin h)
         return float(lateral), float(wrap_angle(s.heading - h))
+
+    def lane_extent(self, state: VehicleState | None = None) -> tuple[float, float, bool]:
+        """Where the footprint of ``state`` (default now) lies across the route's lane.
+
+        Returns
+        -------
+        (left, right, junction) : (float, float, bool)
+            The largest and the smallest signed offset of the footprint's four corners from the lane-centre
+            path [m], positive to the left (so ``right`` is negative for a footprint on the centre), and
+            whether the stretch of path beside the vehicle crosses an intersection (within
+            ``ipclab.sim.roads.TRIM`` of its centre). Outside an intersection the road's centreline lies at
+            ``-ipclab.sim.roads.LANE_OFFSET`` (left-hand traffic: the oncoming lane is on the right) and the
+            kerb at ``+LANE_OFFSET``.
+        """
+        s = self.state if state is None else state
+        k = self._nearest(s, self._k)
+        j = min(k, len(self._path_heading) - 1)
+        h = float(self._path_heading[j])
+        corners = rectangle_corners(*self.footprint(s), EGO_LENGTH, EGO_WIDTH)
+        dx, dy = corners[:, 0] - self._path[j, 0], corners[:, 1] - self._path[j, 1]
+        lateral = -(dx * math.cos(h) + dy * math.sin(h))  # left normal of heading h is (-cos h, -sin h)
+        return float(lateral.max()), float(lateral.min()), bool(self._junction[k])
 
     def off_road(self, state: VehicleState | None = None) -> bool:
         """Whether any corner of the footprint is on ground other than road (raw label 40)."""

@@ -2,11 +2,12 @@
 
 The campus is a jittered grid of two-lane roads (some edges removed, some bent into gentle curves) with
 sidewalks, parking lots, lawns, buildings, fences, hedges, trees (trunk and crown), street lights and traffic
-signs, in an east/north metre frame whose origin is the area's GNSS origin. Two areas exist, as in the paper:
-``train_val`` at ``ipclab.route.route_points.CAMPUS_ORIGIN`` and a separate ``test`` area about 1.2 km
-south-east with another layout. The ground is the plane z = 0, painted into a raster of materials (road 40,
-parking 44, sidewalk 48, terrain 72); everything above it is a [Primitives][ipclab.sim.geometry.Primitives]
-set.
+signs, in an east/north metre frame whose origin is the area's GNSS origin. Two areas are recorded, as in the
+paper: ``train_val`` at ``ipclab.route.geodesy.CAMPUS_ORIGIN`` and a separate ``test`` area about 1.2 km
+south-east with another layout; a third, ``online_val`` about 1.4 km north-west, is where the online test's
+validation drives choose epochs and gains, so that no selection ever drives the test's streets. The ground is
+the plane z = 0, painted into a raster of materials (road 40, parking 44, sidewalk 48, terrain 72); everything
+above it is a [Primitives][ipclab.sim.geometry.Primitives] set.
 
 Japan drives on the left: every road has one lane per direction and each lane's centreline runs
 ``LANE_OFFSET`` to the left of the road centreline. Routes ([Route][ipclab.sim.roads.Route]) follow lane
@@ -77,6 +78,11 @@ AREAS: dict[str, Area] = {
     # about 1.2 km south-east of the train-val area (1035 m east, 654 m south)
     "test": Area("test", (34.6950, 137.4200), cols=4, rows=4, block=(72.0, 84.0), rotation=np.radians(17.0),
                  jitter=6.0, curve_fraction=0.35, drop_fraction=0.1, block_weights=(0.45, 0.25, 0.2, 0.1)),
+    # the online test's validation drives (every selection: epochs, gains), apart from the test's streets:
+    # about 1.4 km north-west of the train-val area (1150 m west, 780 m north), another grid and scenery
+    "online_val": Area("online_val", (34.7079, 137.3961), cols=4, rows=5, block=(78.0, 74.0),
+                       rotation=np.radians(-11.0), jitter=5.5, curve_fraction=0.3, drop_fraction=0.12,
+                       block_weights=(0.4, 0.2, 0.25, 0.15)),
 }
 AREA_NAMES = tuple(AREAS)
 

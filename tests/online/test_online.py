@@ -15,7 +15,7 @@ from ipclab.control.vehicle import DT, VehicleState
 from ipclab.control.vehicle import step as vehicle_step
 from ipclab.online.campaign import ONLINE_ROOTS, plan_drives, run_online
 from ipclab.online.drive import DriveResult, drive_route
-from ipclab.online.drivers import DriverAction, ExpertDriver, RouteFollower
+from ipclab.online.drivers import ExpertDriver, RouteFollower, ScriptedDriver
 from ipclab.online.routes import drive_seed, online_routes
 from ipclab.online.safety import SafetyRule
 from ipclab.online.spec import DriverSpec, sensor_setup
@@ -27,25 +27,6 @@ from ipclab.sim.roads import Route
 from ipclab.sim.world import World
 
 WALL_FACE = 1.5  # [m] east of the lane centre: the wall's west face
-
-
-class ScriptedAgent:
-    """Keeps the lane from the true pose, except for ``swerve`` frames of hard right steering."""
-
-    name = "scripted"
-
-    def __init__(self, swerve=range(8, 16), throttle=1.0):
-        self.swerve, self.throttle = swerve, throttle
-
-    def start_route(self, lat, lon, env, seed=None):
-        self.frame = 0
-
-    def act(self, obs):
-        k, self.frame = self.frame, self.frame + 1
-        if k in self.swerve:
-            return DriverAction(-0.4, self.throttle)
-        steer = float(np.clip(-1.5 * obs.lateral_offset - 2.0 * obs.heading_error, -1, 1))
-        return DriverAction(steer, self.throttle)
 
 
 def _straight_route(world: World, length: float = 50.0) -> Route:
@@ -71,7 +52,7 @@ def test_swerve_into_a_wall_is_taken_over_on_the_right_frame_and_handed_back():
     rule = SafetyRule()
     free_world = _wall_world(False)
     free, free_log = drive_route(CampusEnv(free_world, scan=False), _straight_route(free_world),
-                                 ScriptedAgent(), seed=3, rule=SafetyRule(lateral_limit=10.0))
+                                 ScriptedDriver(range(8, 16)), seed=3, rule=SafetyRule(lane_half_width=10.0))
     # By hand: the first frame k whose command, held for the safety driver's 1 s foresight (the vehicle
     # model stepped from the logged state), brings the grown footprint to the wall's face x = WALL_FACE.
     def reaches(k: int) -> bool:
@@ -88,8 +69,8 @@ def test_swerve_into_a_wall_is_taken_over_on_the_right_frame_and_handed_back():
     assert free.interventions == 0 and expected_start > 8
 
     world = _wall_world(True)
-    result, log = drive_route(CampusEnv(world, scan=False), _straight_route(world), ScriptedAgent(), seed=3,
-                              rule=rule)
+    result, log = drive_route(CampusEnv(world, scan=False), _straight_route(world),
+                              ScriptedDriver(range(8, 16)), seed=3, rule=rule)
     assert result.interventions == 1 and result.collisions == 0 and result.completed
     event = result.events[0]
     assert (event["start"], event["reason"], event["cause"]) == (expected_start, "clearance", "static")
@@ -111,7 +92,7 @@ def test_the_safety_driver_gives_up_a_drive_it_cannot_resolve():
     world = World.custom(Primitives.from_rows([(BOX, 0.0, 14.0, math.pi / 2, 4.0, 0.1, 0.0, 2.0,
                                                 "concrete-wall", 1)]), ground="asphalt")
     rule = SafetyRule()
-    result, log = drive_route(CampusEnv(world, scan=False), _straight_route(world), ScriptedAgent(()), seed=0,
+    result, log = drive_route(CampusEnv(world, scan=False), _straight_route(world), ScriptedDriver(), seed=0,
                               rule=rule)
     event = result.events[0]
     assert (event["reason"], event["cause"], event["end"]) == ("clearance", "static", None)
@@ -124,7 +105,8 @@ def test_the_safety_driver_gives_up_a_drive_it_cannot_resolve():
 
 def test_a_driver_that_never_moves_is_taken_over_after_five_seconds():
     world = _wall_world(False)
-    result, log = drive_route(CampusEnv(world, scan=False), _straight_route(world), ScriptedAgent((), 0.0),
+    result, log = drive_route(CampusEnv(world, scan=False), _straight_route(world),
+                              ScriptedDriver(throttle=0.0),
                               seed=0, max_frames=30)
     assert result.events[0]["start"] == round(5.0 / DT)  # 20 frames of no progress on a clear road
     assert result.events[0]["reason"] == "stall"
@@ -262,6 +244,10 @@ def test_cli_refuses_bad_input_in_one_line(tmp_path, capsys):
     assert "invalid choice: 'dusk'" in error("online", "--driver", "expert", "--conditions", "dusk")
     assert "is a file" in error("online", "--driver", "expert", "--out", str(a_file))
     assert "exclude each other" in error("reproduce", "--online", "--online-quick")
+    assert "--lateral-limit belongs to the first release's rule" in error(
+        "online", "--driver", "expert", "--lateral-limit", "1.0")
+    assert "invalid choice: 3" in error("online", "--driver", "expert", "--rule", "3")
+    assert "invalid choice: 'val'" in error("online", "--driver", "expert", "--area", "val")
     assert not any(tmp_path.glob("*/online.yml"))  # nothing written by a refused command
 
 
@@ -272,6 +258,16 @@ def test_cli_online_quick_with_the_expert(tmp_path, capsys):
     assert main(["online", "--driver", "expert", "--quick", "--out", str(out), "--quiet"]) == 0
     printed = capsys.readouterr().out
     assert "| noon | expert | 0.000 ± 0.000 |" in printed and (out / "table5.csv").is_file()
+    settings = json.loads((out / "summary.json").read_text())["settings"]
+    assert settings["rule"]["version"] == 2 and settings["area"] == "test"
+    # the first release's rule and the online-validation area, asked for by name
+    val = tmp_path / "expert_val"
+    assert main(["online", "--driver", "expert", "--no-figures", "--out", str(val), "--quiet", "--rule", "1",
+                 "--lateral-limit", "2.5", "--area", "online_val", "--routes", "0", "--conditions", "noon",
+                 "--runs", "1"]) == 0
+    settings = json.loads((val / "summary.json").read_text())["settings"]
+    assert settings["rule"]["version"] == 1 and settings["rule"]["lateral_limit"] == 2.5
+    assert settings["area"] == "online_val" and settings["routes"][0]["route"] == "route00"
 
 
 def test_online_study_puts_three_drivers_in_one_table(tmp_path):
