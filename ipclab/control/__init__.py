@@ -5,7 +5,7 @@ python-control (paper Sec. III-A, Fig. 5, Algorithm 1; notebook 04).
 - [ipclab.control.vehicle][]: the exact unicycle step and the linear plants of both loops;
 - [ipclab.control.pid][]: both PID forms (the reference code's window PID and the standard one), the gain
   presets, Algorithm 1's PID branch (waypoints to steering and throttle), and
-  [controllers][ipclab.control.pid.controllers], the one resolver of a gains option;
+  [controllers][ipclab.control.gains.controllers], the one resolver of a gains option;
 - [ipclab.control.transfer][]: PIDs as transfer functions and the loops they close, with margins;
 - [ipclab.control.tuning][]: Ziegler-Nichols, closed loop (ultimate gain) and open loop (reaction curve);
 - [ipclab.control.gains][]: those rules applied to the WHILL's sampled loops, beside the published gains;

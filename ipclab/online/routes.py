@@ -34,9 +34,13 @@ ONLINE_CONDITIONS = TRAIN_CONDITIONS  # noon, evening, night (the paper's three)
 ROUTES = 6  # routes per condition (the paper's six)
 RUNS = 3  # runs of each route per condition (the paper's three)
 ROUTE_LENGTH = SIM_PRESETS["paper"].test_route_length  # [m] ~162 m: the paper's test recordings' length
-# the areas an online test drives -> the offset added to the seed for their routes: the test area's routes
-# differ from those ipclab simulate records with the same seed; the validation area's have seeds of their own
 ONLINE_AREAS = {"test": 1000, "online_val": 5000}
+"""The areas an online test drives, each with the offset added to the seed for its routes.
+
+``"test"`` gives the final figures; its routes differ from those ``ipclab simulate`` records with the same
+seed. ``"online_val"`` is a world area of its own (other streets, other seeds) on which every closed-loop
+selection is made: an epoch, a gain, a blend setting.
+"""
 CANDIDATES = 8  # candidate routes drawn per route wanted (ipclab.sim.world.World.make_balanced_routes)
 
 
