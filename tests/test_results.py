@@ -1,7 +1,9 @@
 """Every headline number reruns from a committed result (``results/README.md`` says which command wrote each).
 
-- The quick online test of the bundled ``seg_both`` (its MLP alone) is driven again and must give its
-  committed ``summary.json`` number for number: a change to the drive stack that moves a number fails here.
+- The quick online test of the bundled ``seg_both`` (blend and MLP alone), the route follower and the expert
+  are driven again by notebook 09, which ``tests/test_notebooks.py`` runs: each must give its committed
+  ``summary.json`` number for number (table and drives), so a change to the drive stack that moves a number
+  fails there; driving them twice per CI run would cost minutes.
 - The PolarNet lite score on the bundled test split is computed again and must equal its committed file.
 - Every Table 5 block of the README is what its committed summaries give (``docs_build/readme_tables.py``).
 """
@@ -16,26 +18,6 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "results"
-SEG_BOTH = "checkpoints/seg_both/best.pt"
-
-
-def _comparable(summary: dict) -> dict:
-    """A summary without what changes with every edit of the code (its fingerprint, the version)."""
-    settings = {k: v for k, v in summary["settings"].items() if k not in ("code", "ipclab_version")}
-    return {"settings": settings, "table": summary["table"], "drives": summary["drives"]}
-
-
-def test_the_quick_online_test_of_the_bundled_seg_both_gives_its_committed_summary(tmp_path, monkeypatch):
-    from ipclab.online.campaign import run_online
-    from ipclab.online.spec import DriverSpec
-
-    monkeypatch.chdir(ROOT)  # the committed summary names the checkpoint by its path in the repository
-    committed = json.loads((RESULTS / "online" / "quick" / "seg_both_mlp_only" / "summary.json").read_text())
-    run_online(DriverSpec("checkpoint", SEG_BOTH, mode="mlp"), tmp_path / "quick", quick=True, progress=False,
-               figures=False, animation=False)
-    fresh = json.loads((tmp_path / "quick" / "summary.json").read_text())
-    assert _comparable(fresh) == _comparable(committed)
-    assert committed["settings"]["rule"]["version"] == 2 and len(committed["drives"]) == 3
 
 
 def test_the_polarnet_lite_score_on_the_bundled_split_gives_its_committed_file():

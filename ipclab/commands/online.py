@@ -16,7 +16,7 @@ import argparse
 import math
 from pathlib import Path
 
-from ipclab.commands.options import UserError
+from ipclab.commands.options import UserError, check_gains_option
 
 ONLINE_OUT = Path("reports") / "online"
 
@@ -24,7 +24,7 @@ ONLINE_OUT = Path("reports") / "online"
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``online`` subcommand to the ``ipclab`` parser."""
     from ipclab.control.gains import gain_names
-    from ipclab.deepipcv2.blend import MODES
+    from ipclab.deepipcv2.blend import BLEND_KINDS, MODES
     from ipclab.online.routes import ONLINE_AREAS, ONLINE_CONDITIONS, ROUTES, RUNS
     from ipclab.online.safety import RULE_VERSIONS, SafetyRule
     from ipclab.online.spec import DRIVER_KINDS
@@ -46,9 +46,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--mode", choices=MODES,
                    help="a DeepIPCv2 checkpoint's controller: Algorithm 1's blend (default), or the MLP or "
                    "the PIDs alone")
-    p.add_argument("--gains", choices=gain_names(),
-                   help="PID gains: a preset or a Ziegler-Nichols rule tuned on the WHILL (default paper; "
-                   "reference, its authors', for a baseline checkpoint)")
+    p.add_argument("--gains", metavar="GAINS",
+                   help=f"PID gains: {', '.join(gain_names())} (a preset, a Ziegler-Nichols rule tuned on "
+                   "the WHILL, or tuned: ipclab's steering PD designed for its margins) or a steering design "
+                   "design:delay=D,gain=G,pm=P,gm=M,noise=N (default paper; reference, its authors', for a "
+                   "baseline checkpoint)")
+    p.add_argument("--blend", choices=BLEND_KINDS,
+                   help="how Algorithm 1 tells its steering cases apart: literal (the paper's hard 0.1, "
+                   "default), hysteresis or smooth; a DeepIPCv2 checkpoint in blend mode only")
     p.add_argument("--routes", nargs="+", metavar="ROUTE",
                    help=f"route indices 0..{ROUTES - 1} or names route00.. (default all {ROUTES})")
     p.add_argument("--conditions", nargs="+", choices=ONLINE_CONDITIONS, help="default noon evening night")
@@ -112,6 +117,8 @@ def run(args: argparse.Namespace) -> int:
     from ipclab.online.spec import DriverSpec, load_driver
     from ipclab.runs import peek_checkpoint
 
+    if args.gains is not None:
+        check_gains_option(args.gains)
     if args.quick and (args.routes or args.conditions or args.runs != RUNS):
         raise UserError("--quick drives its own three drives; leave out --routes, --conditions and --runs")
     routes = parse_routes(args.routes)
@@ -133,8 +140,10 @@ def run(args: argparse.Namespace) -> int:
             raise UserError(f"checkpoint not found: {args.checkpoint}")
         # the network a baseline checkpoint holds, read memory-mapped (None for a DeepIPCv2 checkpoint)
         baseline = peek_checkpoint(args.checkpoint).model if is_baseline_checkpoint(args.checkpoint) else None
-        if baseline is not None and (args.mode is not None or args.segmenter is not None):
-            given = " and ".join(o for o, v in (("--mode", args.mode), ("--segmenter", args.segmenter)) if v)
+        if baseline is not None and (args.mode is not None or args.segmenter is not None
+                                     or args.blend is not None):
+            given = " and ".join(o for o, v in (("--mode", args.mode), ("--segmenter", args.segmenter),
+                                                ("--blend", args.blend)) if v)
             raise UserError(f"{given}: for a DeepIPCv2 checkpoint only; {args.checkpoint} is a {baseline} "
                             "baseline, driven by its authors' PIDs alone and reading no per-point classes")
         if args.speed_input is not None and baseline is None:
@@ -142,11 +151,14 @@ def run(args: argparse.Namespace) -> int:
                             "DeepIPCv2 one")
         if args.speed_input is not None and not (math.isfinite(args.speed_input) and args.speed_input >= 0):
             raise UserError(f"--speed-input must be a finite wheel speed >= 0 rad/s, got {args.speed_input}")
+        if args.blend not in (None, "literal") and args.mode not in (None, "blend"):
+            raise UserError(f"--blend {args.blend}: a rule of Algorithm 1's blend; --mode {args.mode} drives "
+                            "one half alone")
         segmenter = args.segmenter or ORACLE
         resolve_labels(segmenter)  # a missing or foreign segmenter: one line, before the network loads
         gains = args.gains or (AUTHORS_GAINS if baseline else "paper")
         spec = DriverSpec("checkpoint", str(args.checkpoint), mode=args.mode or "blend", gains=gains,
-                          segmenter=segmenter, speed_input=args.speed_input)
+                          segmenter=segmenter, speed_input=args.speed_input, blend=args.blend or "literal")
         load_driver(spec, args.device)  # a foreign or broken file fails here, before anything is written
     else:
         if args.segmenter not in (None, ORACLE):
@@ -154,6 +166,8 @@ def run(args: argparse.Namespace) -> int:
         if args.speed_input is not None:
             raise UserError(f"--speed-input applies to a camera-LiDAR baseline checkpoint, not the "
                             f"{args.driver}")
+        if args.blend is not None:
+            raise UserError(f"--blend applies to a DeepIPCv2 --checkpoint driver, not the {args.driver}")
         spec = DriverSpec(args.driver, gains=args.gains or "paper")
     out = args.out or ONLINE_OUT / spec.label.replace(" ", "_").replace("(", "").replace(")", "")
     if out.exists() and not out.is_dir():

@@ -8,6 +8,9 @@ applies them to the WHILL's sampled steering and throttle loops (notebook 04):
 - [whill_gain_table][ipclab.control.gains.whill_gain_table]: those gains next to the paper's, the reference
   code's and TransFuser's, each loop closed and reported;
 - [zn_controllers][ipclab.control.gains.zn_controllers]: fresh standard PIDs for a rule name;
+- [tuned_steering][ipclab.control.gains.tuned_steering] and
+  [design_controllers][ipclab.control.gains.design_controllers]: ipclab's steering PD, designed for its
+  margins on the identified steering loop ([ipclab.control.steering_loop][]), with the paper's throttle PID;
 - [controllers][ipclab.control.gains.controllers]: the one resolver of a gains option (a preset, a
   ControllerGains or a rule), with [check_gains][ipclab.control.gains.check_gains] and
   [gain_names][ipclab.control.gains.gain_names], used by the command line, Algorithm 1's PID branch, the
@@ -17,6 +20,7 @@ applies them to the WHILL's sampled steering and throttle loops (notebook 04):
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import TYPE_CHECKING
 
 from ipclab.control.pid import (
@@ -30,6 +34,7 @@ from ipclab.control.pid import (
     make_controllers,
     standard_to_window,
 )
+from ipclab.control.steering_loop import DESIGN_PREFIX, TUNED_DESIGN, DesignChoice, SteeringDesign
 from ipclab.control.vehicle import DT, heading_plant, speed_plant
 from ipclab.control.whill import WHILL_C2, WhillC2
 
@@ -41,6 +46,9 @@ if TYPE_CHECKING:
 # that tune: python-control loads only when a rule is asked for, never for a drive with the published gains.
 
 TUNING_RULES = ("classic_pid", "pessen_integral", "some_overshoot", "no_overshoot")  # applied to the WHILL
+# ipclab's gains: the steering PD of ipclab.control.steering_loop.design_steering_pd on the WHILL's sampled
+# loop
+TUNED = "tuned"
 
 Controller = WindowPID | StandardPID  # either PID form of ipclab.control.pid, as Algorithm 1 steps them
 
@@ -120,6 +128,47 @@ def zn_controllers(rule: str, params: WhillC2 = WHILL_C2, dt: float = DT) -> tup
                         derivative_time_constant=throttle.td / DERIVATIVE_FILTER_N))
 
 
+def design_controllers(design: SteeringDesign, dt: float = DT) -> tuple[StandardPID, WindowPID]:
+    """Fresh controllers for a steering design: its PD as a [ipclab.control.pid.StandardPID][] on the
+    aim-point error in radians (derivative filtered, output clipped to [-1, 1]), and the paper's window
+    throttle PID (the speed loop does not weave; notebook 12).
+
+    Parameters
+    ----------
+    design : SteeringDesign
+        From [ipclab.control.steering_loop.design_steering_pd][].
+    dt : float
+        Control period [s].
+
+    Returns
+    -------
+    (steer_pid, throttle_pid) : tuple
+    """
+    steer = StandardPID(design.gains, dt, (-1.0, 1.0),
+                        derivative_time_constant=design.derivative_time_constant)
+    return steer, make_controllers("paper")[1]
+
+
+@lru_cache(maxsize=16)
+def designed_steering(choice: DesignChoice, params: WhillC2 = WHILL_C2, dt: float = DT) -> SteeringDesign:
+    """The steering PD of a design choice: [ipclab.control.steering_loop.design_steering_pd][] on the plant
+    it names (the WHILL's yaw gain and lag from ``params``, its delay and waypoint gain) with its margins and
+    noise gain. Computed once per choice, vehicle and period."""
+    from ipclab.control.steering_loop import SteeringPlant, design_steering_pd
+
+    plant = SteeringPlant(params.max_yaw_rate, params.motor_time_constant, choice.delay_frames,
+                          choice.waypoint_gain, dt)
+    return design_steering_pd(plant.aim_tf(), choice.phase_margin, choice.gain_margin,
+                              noise_gain=choice.noise_gain)
+
+
+def tuned_steering(params: WhillC2 = WHILL_C2, dt: float = DT) -> SteeringDesign:
+    """The steering PD of the ``"tuned"`` gains: [designed_steering][ipclab.control.gains.designed_steering]
+    of [ipclab.control.steering_loop.TUNED_DESIGN][] (the identified loop of the bundled network and the
+    candidate chosen on online-validation drives)."""
+    return designed_steering(TUNED_DESIGN, params, dt)
+
+
 @dataclass(frozen=True)
 class GainRow:
     """One line of the WHILL tuning table.
@@ -191,16 +240,18 @@ def whill_gain_table(params: WhillC2 = WHILL_C2, rules: tuple[str, ...] = TUNING
 
 def gain_names() -> tuple[str, ...]:
     """Every name a ``gains`` option takes: the published presets (``GAIN_PRESETS``), then the
-    Ziegler-Nichols rules ([ipclab.control.tuning][]'s ``ZN_RULES``) tuned on the WHILL's loops."""
+    Ziegler-Nichols rules ([ipclab.control.tuning][]'s ``ZN_RULES``) tuned on the WHILL's loops, then
+    ipclab's ``"tuned"`` ([tuned_steering][ipclab.control.gains.tuned_steering])."""
     from ipclab.control.tuning import ZN_RULES  # deferred: python-control loads only when rules are asked for
 
-    return (*GAIN_PRESETS, *ZN_RULES)
+    return (*GAIN_PRESETS, *ZN_RULES, TUNED)
 
 
 def check_gains(gains: str | ControllerGains, presets_only: bool = False, name: str = "gains"
                 ) -> str | ControllerGains:
     """``gains`` if it names PID gains: a ``GAIN_PRESETS`` name or a ControllerGains, or (unless
-    ``presets_only``, for the window PIDs of the camera-LiDAR baselines) a Ziegler-Nichols rule name.
+    ``presets_only``, for the window PIDs of the camera-LiDAR baselines) a Ziegler-Nichols rule name,
+    ``"tuned"`` or a steering design's name (``design:...``, [ipclab.control.steering_loop.DesignChoice][]).
 
     Raises
     ------
@@ -209,28 +260,41 @@ def check_gains(gains: str | ControllerGains, presets_only: bool = False, name: 
     """
     if isinstance(gains, ControllerGains) or gains in GAIN_PRESETS:
         return gains
+    if not presets_only and isinstance(gains, str) and gains.startswith(DESIGN_PREFIX):
+        DesignChoice.parse(gains)  # a malformed design says what a design looks like
+        return gains
     choices = tuple(GAIN_PRESETS) if presets_only else gain_names()
     if gains not in choices:
         raise ValueError(f"{name} must be one of {', '.join(choices)}, got {gains!r}")
     return gains
 
 
-def controllers(gains: str | ControllerGains = "paper", params: WhillC2 = WHILL_C2, dt: float = DT
-                ) -> tuple[WindowPID | StandardPID, WindowPID | StandardPID]:
+def controllers(gains: str | ControllerGains | SteeringDesign = "paper", params: WhillC2 = WHILL_C2,
+                dt: float = DT) -> tuple[WindowPID | StandardPID, WindowPID | StandardPID]:
     """Fresh (steering, throttle) PIDs for any ``gains`` option: the one place a gains name is resolved (the
     command line, Algorithm 1's PID branch, the route follower, the tracking drives and the baselines).
 
     A ``GAIN_PRESETS`` name or a ControllerGains gives the reference window PIDs
     ([ipclab.control.pid.make_controllers][]); a Ziegler-Nichols rule name gives standard
-    PIDs tuned on the WHILL's sampled loops ([zn_controllers][ipclab.control.gains.zn_controllers]; ``params``
-    and ``dt`` [s] are the vehicle and the control period it tunes for).
+    PIDs tuned on the WHILL's sampled loops ([zn_controllers][ipclab.control.gains.zn_controllers]);
+    ``"tuned"`` gives ipclab's margin-designed steering PD
+    ([tuned_steering][ipclab.control.gains.tuned_steering]), a ``design:...`` name
+    ([ipclab.control.steering_loop.DesignChoice][]) the PD of that design, and a SteeringDesign its own PD
+    ([design_controllers][ipclab.control.gains.design_controllers]). ``params`` and ``dt`` [s] are the
+    vehicle and the control period a rule or the design tunes for.
 
     Raises
     ------
     ValueError
         For a name that is neither ([check_gains][ipclab.control.gains.check_gains]).
     """
+    if isinstance(gains, SteeringDesign):
+        return design_controllers(gains, dt)
     check_gains(gains)
     if isinstance(gains, ControllerGains) or gains in GAIN_PRESETS:
         return make_controllers(gains)
+    if gains == TUNED:
+        return design_controllers(tuned_steering(params, dt), dt)
+    if gains.startswith(DESIGN_PREFIX):
+        return design_controllers(designed_steering(DesignChoice.parse(gains), params, dt), dt)
     return zn_controllers(gains, params, dt)

@@ -25,6 +25,7 @@ Frames as in [ipclab.control.vehicle][]: world x east, y north [m], heading coun
 from __future__ import annotations
 
 import math
+from collections import deque
 from dataclasses import dataclass
 
 import numpy as np
@@ -201,7 +202,7 @@ class TrackingResult:
 
 def track_route(steer_pid: Controller, throttle_pid: Controller, route: np.ndarray | None = None,
                 params: WhillC2 = WHILL_C2, dt: float = DT, speed: float = CRUISE_SPEED,
-                lateral_offset: float = 0.0) -> TrackingResult:
+                lateral_offset: float = 0.0, delay_frames: int = 0) -> TrackingResult:
     """Drive the nonlinear unicycle along ``route`` with the PID branch of Algorithm 1.
 
     Every ``dt`` the waypoints are the route points 1, 2 and 3 s ahead at ``speed``
@@ -224,6 +225,10 @@ def track_route(steer_pid: Controller, throttle_pid: Controller, route: np.ndarr
         Speed the waypoints are spaced for, and the initial speed [m/s].
     lateral_offset : float
         Start this far right of the route [m].
+    delay_frames : int
+        Control periods between a measurement and its command acting (0: the simulator's loop; 1: a robot
+        whose network needs most of a period); the first ``delay_frames`` periods hold steering 0 and the
+        initial throttle 1.
 
     Returns
     -------
@@ -231,6 +236,8 @@ def track_route(steer_pid: Controller, throttle_pid: Controller, route: np.ndarr
         The trajectory and its cross-track error (``.rms``, ``.max`` [m]).
     """
     route = turn_route() if route is None else np.asarray(route, dtype=float)
+    if int(delay_frames) != delay_frames or delay_frames < 0:
+        raise ValueError(f"delay_frames must be an integer >= 0, got {delay_frames!r}")
     if not (np.isfinite([dt, speed, lateral_offset]).all() and dt > 0 and speed > 0):
         raise ValueError(f"need finite dt > 0 [s], speed > 0 [m/s] and lateral_offset [m]; "
                          f"got {dt=}, {speed=}, {lateral_offset=}")
@@ -245,6 +252,7 @@ def track_route(steer_pid: Controller, throttle_pid: Controller, route: np.ndarr
     w = speed / params.wheel_radius
     state = VehicleState(start[0], start[1], float(direction_to_heading(*direction)), w, w, params)
     rows = []
+    pending = deque([(0.0, 1.0)] * int(delay_frames))  # commands computed, not yet acting
     for k in range(int(4 * total / (speed * dt))):
         s0 = _nearest(state.position[None], nodes)[1][0]
         if s0 + WAYPOINT_COUNT * spacing > total:
@@ -252,8 +260,10 @@ def track_route(steer_pid: Controller, throttle_pid: Controller, route: np.ndarr
         waypoints = route_waypoints(nodes, state, spacing)
         control = waypoints_to_control(waypoints, np.array([state.w_l, state.w_r]), steer_pid, throttle_pid,
                                        params.wheel_radius)
-        rows.append((k * dt, state.x, state.y, state.heading, control.steering, control.throttle, state.v))
-        state = step(state, control.steering, control.throttle, dt, params)
+        pending.append((control.steering, control.throttle))
+        steering, throttle = pending.popleft()
+        rows.append((k * dt, state.x, state.y, state.heading, steering, throttle, state.v))
+        state = step(state, steering, throttle, dt, params)
     data = np.array(rows)
     return TrackingResult(data[:, 0], data[:, 1:3], data[:, 3], data[:, 4], data[:, 5], data[:, 6],
                        cross_track_error(data[:, 1:3], nodes))

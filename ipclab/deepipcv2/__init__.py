@@ -5,7 +5,8 @@ the offline metrics (paper Sec. III-A to III-D, Fig. 2-3, Eq. 7-8 and 13-15, Alg
 - [ipclab.deepipcv2.mgn][]: the multi-task loss and Modified Gradient Normalization (Eq. 8);
 - [ipclab.deepipcv2.training][]: a training run, its options and its checkpoints;
 - [ipclab.deepipcv2.distributed][]: the same run on several processes (DistributedDataParallel);
-- [ipclab.deepipcv2.blend][]: Algorithm 1's blend of the MLP's and the PIDs' controls;
+- [ipclab.deepipcv2.blend][]: Algorithm 1's blend of the MLP's and the PIDs' controls, and the rules that
+  tell its cases apart (literal, hysteresis, smooth);
 - [ipclab.deepipcv2.policy][]: the control policy and ``DeepIPCv2Driver``, a trained network ready to
   drive;
 - [ipclab.deepipcv2.export][]: the deployment network as ONNX, and a runner for ONNX Runtime;
@@ -28,7 +29,8 @@ from ipclab._lazy import lazy_face
 
 # name -> the module of this package that defines it (loaded on first use, PEP 562)
 __getattr__, __dir__, __all__ = lazy_face(__name__, {
-    "blend_betas": "blend", "MODES": "blend",
+    "BLEND_KINDS": "blend", "blend_betas": "blend", "Blender": "blend", "BlendRule": "blend",
+    "MODES": "blend",
     "evaluate_checkpoint": "evaluate", "evaluate_driver": "evaluate", "replay_driver": "evaluate",
     "export_checkpoint": "export", "OnnxRunner": "export",
     "EvaluationResult": "metrics", "METRICS": "metrics", "PAPER_TABLE3": "metrics", "PAPER_TABLE4": "metrics",

@@ -27,10 +27,10 @@ from ipclab.deepipcv2.blend import (
     BRANCH_PID,
     MODES,
     STEERING_LIMITS,
-    THRESHOLD,
     THROTTLE_LIMITS,
     Blend,
-    blend,
+    Blender,
+    BlendRule,
     blend_betas,
 )
 from ipclab.deepipcv2.network import PRECISIONS, DeepIPCv2, fuse_for_inference
@@ -39,8 +39,6 @@ from ipclab.route.route_points import RouteFollowing, RouteTracker, route_comman
 
 # what runs DeepIPCv2Driver's network: PyTorch, or ONNX Runtime (the extra "onnx")
 BACKENDS = ("torch", "onnx")
-
-
 
 
 @dataclass(frozen=True)
@@ -69,12 +67,11 @@ class ControlPolicy:
     loss_weights : array_like, shape (3,)
         MGN loss weights (a0, a1, a2) of the trained model; they set the betas.
     gains : str or ControllerGains
-        PID gains: a ``ipclab.control.pid.GAIN_PRESETS`` name or a Ziegler-Nichols rule
+        PID gains: a ``ipclab.control.pid.GAIN_PRESETS`` name, a Ziegler-Nichols rule or ``"tuned"``
         ([`controllers`][ipclab.control.gains.controllers]); "paper" by default.
-    threshold : float
-        Algorithm 1's 0.1.
-    literal : bool
-        See [blend][ipclab.deepipcv2.blend.blend].
+    blend : BlendRule or str
+        How the steering cases are told apart ([BlendRule][ipclab.deepipcv2.blend.BlendRule]): ``"literal"``
+        (Algorithm 1's hard 0.1, the default), ``"hysteresis"`` or ``"smooth"``.
     wheel_radius : float
         r [m] for the measured speed nu.
     mode : str
@@ -83,20 +80,22 @@ class ControlPolicy:
     """
 
     def __init__(self, loss_weights: Any, gains: str | ControllerGains = "paper",
-                 threshold: float = THRESHOLD, literal: bool = False,
-                 wheel_radius: float = WHEEL_RADIUS, mode: str = "blend") -> None:
+                 blend: BlendRule | str = "literal", wheel_radius: float = WHEEL_RADIUS,
+                 mode: str = "blend") -> None:
         if mode not in MODES:
             raise ValueError(f"mode must be one of {MODES}, got {mode!r}")
         self.mode = mode
         self.betas = blend_betas(loss_weights)
+        self.blender = Blender(self.betas, blend)
         self.loss_weights = np.asarray(loss_weights, dtype=np.float64).copy()
         self.steer_pid, self.throttle_pid = controllers(gains)
-        self.threshold, self.literal, self.wheel_radius = float(threshold), literal, float(wheel_radius)
+        self.wheel_radius = float(wheel_radius)
 
     def reset(self) -> None:
-        """Clear both PIDs' memories (start of a recording or a drive)."""
+        """Clear both PIDs' memories and the blend's (start of a recording or a drive)."""
         self.steer_pid.reset()
         self.throttle_pid.reset()
+        self.blender.reset()
 
     def act(self, waypoints: np.ndarray, mlp_steering: float, mlp_throttle: float,
             wheel_speeds: np.ndarray) -> PolicyOutput:
@@ -118,8 +117,7 @@ class ControlPolicy:
         elif self.mode == "pid":
             out = Blend(pid.steering, pid.throttle, BRANCH_PID)
         else:
-            out = blend(mlp_steering, mlp_throttle, pid.steering, pid.throttle, self.betas, self.threshold,
-                        self.literal)
+            out = self.blender(mlp_steering, mlp_throttle, pid.steering, pid.throttle)
         steering = min(max(out.steering, STEERING_LIMITS[0]), STEERING_LIMITS[1])
         throttle = min(max(out.throttle, THROTTLE_LIMITS[0]), THROTTLE_LIMITS[1])
         return PolicyOutput(steering, throttle, float(mlp_steering), float(mlp_throttle), pid.steering,
@@ -213,12 +211,15 @@ class DeepIPCv2Driver(RouteFollowing):
         Keep each frame's projected views in what [act][ipclab.deepipcv2.policy.DeepIPCv2Driver.act]
         returns (for animations; costs memory); [step][ipclab.deepipcv2.policy.DeepIPCv2Driver.step] always
         returns them.
+    blend : BlendRule or str
+        How Algorithm 1 tells its steering cases apart ([BlendRule][ipclab.deepipcv2.blend.BlendRule]).
     """
 
     def __init__(self, model: DeepIPCv2, loss_weights: Any, projection: ProjectionConfig | None = None,
                  gains: str | ControllerGains = "paper", device: str = "cpu", fuse: bool = True,
                  mode: str = "blend", segmenter=None, backend: str = "torch",
-                 precision: str = "fp32", name: str = "deepipcv2", keep_bev: bool = False) -> None:
+                 precision: str = "fp32", name: str = "deepipcv2", keep_bev: bool = False,
+                 blend: BlendRule | str = "literal") -> None:
         if not isinstance(model, DeepIPCv2):
             raise TypeError(f"model must be a DeepIPCv2, got {type(model).__name__}")
         if backend not in BACKENDS or (backend == "onnx" and torch.device(device).type != "cpu"):
@@ -244,7 +245,7 @@ class DeepIPCv2Driver(RouteFollowing):
             )
 
             self.model = OnnxRunner.from_model(self.model)
-        self.policy = ControlPolicy(loss_weights, gains, mode=mode)
+        self.policy = ControlPolicy(loss_weights, gains, blend=blend, mode=mode)
         self.labels = resolve_labels(segmenter, device)
         self.tracker: RouteTracker | None = None
 
@@ -252,14 +253,15 @@ class DeepIPCv2Driver(RouteFollowing):
     def from_checkpoint(cls, path: str | Path, gains: str | ControllerGains = "paper", device: str = "cpu",
                         projection: ProjectionConfig | None = None, mode: str = "blend",
                         segmenter=None, backend: str = "torch", precision: str = "fp32",
-                        name: str = "deepipcv2", keep_bev: bool = False) -> DeepIPCv2Driver:
+                        name: str = "deepipcv2", keep_bev: bool = False,
+                        blend: BlendRule | str = "literal") -> DeepIPCv2Driver:
         """Build a driver from an ``ipclab train`` checkpoint (model, loss weights and projection config)."""
         from ipclab.deepipcv2.training import load_checkpoint
 
         ckpt = load_checkpoint(path, device=device)
         return cls(ckpt.model, ckpt.loss_weights, projection if projection is not None else ckpt.projection,
                    gains=gains, device=device, mode=mode, segmenter=segmenter, backend=backend,
-                   precision=precision, name=name, keep_bev=keep_bev)
+                   precision=precision, name=name, keep_bev=keep_bev, blend=blend)
 
     def _restart_controllers(self) -> None:
         self.policy.reset()

@@ -11,7 +11,9 @@ safety driver beside it (notebook 09).
 - [ipclab.online.campaign][]: every route, condition and run, resumable, with the Table 5 analogue;
 - [ipclab.online.tables][] and [ipclab.online.figures][]: the table, trajectories over the map, an
   animation;
-- [ipclab.online.report][]: Table 5's drivers side by side, for ``ipclab reproduce --online``.
+- [ipclab.online.report][]: Table 5's drivers side by side, for ``ipclab reproduce --online``;
+- [ipclab.online.steering][]: Algorithm 1's steering loop measured on drives (the waypoints' response,
+  the vehicle's, the blend's switching; notebook 12).
 """
 
 from ipclab._lazy import lazy_face
@@ -26,5 +28,7 @@ __getattr__, __dir__, __all__ = lazy_face(__name__, {
     "drive_seed": "routes", "ONLINE_AREAS": "routes", "online_routes": "routes",
     "SafetyDriver": "safety", "SafetyRule": "safety",
     "DriverSpec": "spec", "load_driver": "spec",
+    "aim_angles": "steering", "branch_statistics": "steering", "waypoint_response": "steering",
+    "yaw_response": "steering",
     "table5_markdown": "tables",
 })

@@ -37,7 +37,7 @@ from tqdm.auto import tqdm
 import ipclab
 from ipclab._atomic import atomic_write
 from ipclab._hash import import_closure, sha256_file, source_fingerprint
-from ipclab.online.drive import DriveLog, DriveResult, drive_route
+from ipclab.online.drive import DIGITS, DriveLog, DriveResult, drive_route
 from ipclab.online.drivers import ExpertDriver
 from ipclab.online.routes import (
     ONLINE_AREAS,
@@ -187,6 +187,8 @@ def run_online(spec: DriverSpec, out: str | Path, seed: int = 0,
     driver_info = asdict(spec)
     if spec.speed_input is None:
         del driver_info["speed_input"]  # manifests written before the option existed stay valid
+    if spec.blend == "literal":
+        del driver_info["blend"]  # the same for Algorithm 1's own blend rule
     if spec.kind == "checkpoint":
         driver_info["sha256"] = sha256_file(spec.checkpoint)
     if getattr(driver, "uses_camera", False):
@@ -300,13 +302,15 @@ def write_animation(report: OnlineReport, spec: DriverSpec, test_routes, env, dr
                          title=f"{_label(report.settings['driver'])}, {name}:")
 
 
-def _rounded(x):
+def rounded_json(x):
+    """``x`` (JSON-ready: dicts, lists, numbers, strings) with every float rounded to ``DIGITS`` decimals, so
+    that summaries are byte-identical across platforms."""
     if isinstance(x, float):
-        return round(x, 6)
+        return round(x, DIGITS)
     if isinstance(x, dict):
-        return {k: _rounded(v) for k, v in x.items()}
+        return {k: rounded_json(v) for k, v in x.items()}
     if isinstance(x, list):
-        return [_rounded(v) for v in x]
+        return [rounded_json(v) for v in x]
     return x
 
 
@@ -316,7 +320,7 @@ def write_summary(report: OnlineReport) -> None:
                "drives": sorted((r.to_dict() for r in report.results),
                                 key=lambda d: (d["condition"], d["route"]))}
     with atomic_write(report.out_dir / SUMMARY, "w") as f:
-        json.dump(_rounded(summary), f, indent=1, sort_keys=True)
+        json.dump(rounded_json(summary), f, indent=1, sort_keys=True)
         f.write("\n")
     name = _label(report.settings["driver"])
     with atomic_write(report.out_dir / "table5.md", "w") as f:

@@ -64,6 +64,11 @@ class DriveLog:
         Algorithm 1's command (-1 when the driver has none).
     wheels : ndarray, shape (T, 2)
         True wheel speeds (w_l, w_r) [rad/s].
+    mlp_steering, pid_steering : ndarray, shape (T,)
+        A DeepIPCv2 driver's two steerings before Algorithm 1 blends them (NaN for other drivers, and on
+        the last frame).
+    branch : ndarray of str, shape (T,)
+        The case of Algorithm 1 the driver took (``ipclab.deepipcv2.blend.BRANCH_*``; "" when it has none).
     bev : list of ndarray
         The BEV inputs, when the driver keeps them (``keep_bev``).
     """
@@ -82,10 +87,22 @@ class DriveLog:
     waypoints: np.ndarray
     command: np.ndarray
     wheels: np.ndarray
+    mlp_steering: np.ndarray | None = None
+    pid_steering: np.ndarray | None = None
+    branch: np.ndarray | None = None
     bev: list = field(default_factory=list, repr=False)
 
     ARRAYS = ("xy", "heading", "speed", "lateral", "progress", "steering", "throttle", "proposed_steering",
-              "proposed_throttle", "expert_drives", "collision", "waypoints", "command", "wheels")
+              "proposed_throttle", "expert_drives", "collision", "waypoints", "command", "wheels",
+              "mlp_steering", "pid_steering", "branch")
+
+    def __post_init__(self) -> None:
+        frames = len(self.xy)
+        for name in ("mlp_steering", "pid_steering"):
+            if getattr(self, name) is None:
+                setattr(self, name, np.full(frames, np.nan))
+        if self.branch is None:
+            self.branch = np.full(frames, "", dtype="<U32")
 
     def save(self, path) -> None:
         """Write the arrays (not the BEV images) as an ``.npz`` file, atomically."""
@@ -96,8 +113,10 @@ class DriveLog:
 
     @classmethod
     def load(cls, path) -> DriveLog:
+        """Read a log [save][ipclab.online.drive.DriveLog.save] wrote (one without the controllers' split
+        gets NaN and "" there)."""
         with np.load(path) as data:
-            return cls(**{k: data[k] for k in cls.ARRAYS})
+            return cls(**{k: data[k] for k in cls.ARRAYS if k in data.files})
 
 
 @dataclass
@@ -228,7 +247,7 @@ def drive_route(env: CampusEnv, route, driver, condition: str = "noon0",
     limit = frame_limit(route.length, env.params.max_speed)
     if max_frames is not None:
         limit = min(limit, int(max_frames))
-    rows, bev = [], []
+    rows, bev, split = [], [], []
     bar = tqdm(total=round(route.length), desc=route.name, unit="m", leave=False, disable=not progress)
     while True:
         bar.update(round(obs.progress) - bar.n)
@@ -237,6 +256,7 @@ def drive_route(env: CampusEnv, route, driver, condition: str = "noon0",
                bool(obs.collision), s.w_l, s.w_r]
         if obs.done or obs.frame >= limit or safety.gave_up():
             rows.append((row, np.full((3, 2), np.nan), -1))
+            split.append((math.nan, math.nan, ""))
             if not shadow:
                 safety.finish(obs, completed=bool(obs.done))
             break
@@ -247,6 +267,8 @@ def drive_route(env: CampusEnv, route, driver, condition: str = "noon0",
         row[6:11] = steering, throttle, act.steering, act.throttle, takeover
         wp = np.full((3, 2), np.nan) if act.waypoints is None else np.asarray(act.waypoints, float)[:3]
         rows.append((row, wp, act.command))
+        split.append((float(getattr(act, "mlp_steering", math.nan)),
+                      float(getattr(act, "pid_steering", math.nan)), str(getattr(act, "branch", ""))))
         if act.bev is not None:
             bev.append(act.bev)
         obs = env.step(steering, throttle)
@@ -258,7 +280,9 @@ def drive_route(env: CampusEnv, route, driver, condition: str = "noon0",
                    expert_drives=table[:, 10].astype(bool), collision=table[:, 11].astype(bool),
                    waypoints=np.stack([w for _, w, _ in rows]),
                    command=np.array([c for _, _, c in rows], dtype=np.int64), wheels=table[:, 12:14],
-                   bev=bev)
+                   mlp_steering=np.array([m for m, _, _ in split]), pid_steering=np.array([p for _, p,
+                                                                                           _ in split]),
+                   branch=np.array([b for _, _, b in split], dtype="<U32"), bev=bev)
     remaining = 0.0 if obs.done or safety.rule.version < 2 else route.length - obs.progress
     return summarize_drive(log, safety, route.name, condition, getattr(driver, "name", type(driver).__name__),
                            completed=bool(obs.done), gave_up=safety.gave_up(), remaining=remaining), log

@@ -18,6 +18,7 @@ import numpy as np
 
 from ipclab.control.gains import check_gains
 from ipclab.dataset.labels import ORACLE
+from ipclab.deepipcv2.blend import BLEND_KINDS
 from ipclab.online.drivers import ExpertDriver, RouteFollower
 from ipclab.sim.lidar import LidarConfig
 
@@ -49,6 +50,9 @@ class DriverSpec:
     speed_input : float or None
         A camera-LiDAR baseline only: the wheel speed [rad/s] its network reads instead of the measured one
         ([BaselineDriver][ipclab.baselines.driver.BaselineDriver]); None (default) for the measured one.
+    blend : str
+        A DeepIPCv2 checkpoint in ``blend`` mode only: how Algorithm 1 tells its steering cases apart
+        (``ipclab.deepipcv2.blend.BLEND_KINDS``; [BlendRule][ipclab.deepipcv2.blend.BlendRule]).
     """
 
     kind: str = "checkpoint"
@@ -58,8 +62,15 @@ class DriverSpec:
     name: str = ""
     segmenter: str = ORACLE
     speed_input: float | None = None
+    blend: str = "literal"
 
     def __post_init__(self) -> None:
+        if self.blend not in BLEND_KINDS:
+            raise ValueError(f"blend must be one of {BLEND_KINDS}, got {self.blend!r}")
+        if self.blend != "literal" and (self.kind != "checkpoint" or self.mode != "blend"):
+            raise ValueError(f"a blend rule applies to a checkpoint driving Algorithm 1's blend (mode "
+                             f"'blend'); got blend {self.blend!r} for a {self.kind} driver in mode "
+                             f"{self.mode!r}")
         if self.kind not in DRIVER_KINDS:
             raise ValueError(f"driver kind must be one of {DRIVER_KINDS}, got {self.kind!r}")
         if self.kind == "checkpoint" and not self.checkpoint:
@@ -78,6 +89,8 @@ class DriverSpec:
         if self.kind == "checkpoint":
             stem = Path(self.checkpoint).parent.name or Path(self.checkpoint).stem
             notes = ([] if self.mode == "blend" else [f"{self.mode} only"]) + (
+                [] if self.gains in ("paper", "reference") else [f"{self.gains} gains"]) + (
+                [] if self.blend == "literal" else [f"{self.blend} blend"]) + (
                 [] if self.segmenter == ORACLE else ["PolarNet labels"]) + (
                 [] if self.speed_input is None else [f"speed input {self.speed_input:g} rad/s"])
             return f"{stem} ({', '.join(notes)})" if notes else stem
@@ -108,7 +121,8 @@ def load_driver(spec: DriverSpec, device: str = "cpu", keep_bev: bool = False):
                          "checkpoint")
     ckpt = load_checkpoint(spec.checkpoint, device=device)
     driver = DeepIPCv2Driver(ckpt.model, ckpt.loss_weights, ckpt.projection, gains=spec.gains, device=device,
-                             mode=spec.mode, segmenter=spec.segmenter, name=spec.label, keep_bev=keep_bev)
+                             mode=spec.mode, segmenter=spec.segmenter, name=spec.label, keep_bev=keep_bev,
+                             blend=spec.blend)
     return driver, ckpt.sensor
 
 

@@ -67,11 +67,11 @@ def test_algorithm1_cases(controls, expected):
     assert blend_controls(*controls, BETAS) == (out.steering, out.throttle)
 
 
-def test_literal_nesting_overwrites_the_mlp_steering_case():
+def test_printed_nesting_overwrites_the_mlp_steering_case():
     # As printed, the second "if ... else" runs after the first "if", so the MLP-only case ends in the blend.
-    out = blend(0.5, 0.5, 0.05, 0.2, BETAS, literal=True)
+    out = blend(0.5, 0.5, 0.05, 0.2, BETAS, printed_nesting=True)
     assert out.steering == pytest.approx(0.8 * 0.5 + 0.2 * 0.05) and out.branch == BRANCH_BLEND
-    assert blend(0.05, 0.5, -0.4, 0.2, BETAS, literal=True).steering == -0.4  # the PID case is unaffected
+    assert blend(0.05, 0.5, -0.4, 0.2, BETAS, printed_nesting=True).steering == -0.4  # PID case unaffected
 
 
 def test_blend_rejects_nan():

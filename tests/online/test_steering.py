@@ -1,0 +1,84 @@
+"""Algorithm 1's steering loop measured on drive logs (ipclab.online.steering) and the selection's rules
+(ipclab.study.steering), on logs whose answers a hand computation gives."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from ipclab.control.steering_loop import DesignChoice
+from ipclab.deepipcv2.blend import BRANCH_BLEND, BRANCH_BLEND_PID_STEER
+from ipclab.online.drive import DriveLog
+from ipclab.online.steering import aim_angles, branch_statistics, waypoint_response
+from ipclab.study.steering import MARGIN_LADDER, CandidateScore, achievable_design, best
+
+ROUTE = np.stack([np.zeros(401), np.arange(401) * 0.5], axis=1)  # 200 m north
+
+
+def straight_log(frames: int, lateral: np.ndarray, waypoints: np.ndarray, branch=None, command=None,
+                 expert=None) -> DriveLog:
+    """A drive north along x = 0 at 1.25 m/s, ``lateral`` m left of it (x = -lateral), heading north."""
+    w = 1.25 / 0.15
+    y = 10.0 + np.arange(frames) * 1.25 * 0.25
+    xy = np.stack([-lateral, y], axis=1)
+    return DriveLog(xy=xy, heading=np.zeros(frames), speed=np.full(frames, 1.25), lateral=lateral,
+                    progress=y, steering=np.zeros(frames), throttle=np.ones(frames),
+                    proposed_steering=np.zeros(frames), proposed_throttle=np.ones(frames),
+                    expert_drives=np.zeros(frames, bool) if expert is None else expert,
+                    collision=np.zeros(frames, bool), waypoints=waypoints,
+                    command=np.zeros(frames, np.int64) if command is None else command,
+                    wheels=np.full((frames, 2), w), branch=branch)
+
+
+def test_aim_angles_by_hand():
+    # 0.5 m left of the lane centre, heading along it: perfect waypoints 1.25 and 2.5 m ahead lie 0.5 m to the
+    # right, so the aim point (0.5, 1.875) in the ego frame (x right) is atan2(1.875, 0.5) - 90 deg away
+    frames = 20
+    lateral = np.full(frames, 0.5)
+    predicted = np.tile(np.array([[0.25, 1.25], [0.25, 2.5], [0.25, 3.75]]), (frames, 1, 1))
+    p, q, usable = aim_angles(straight_log(frames, lateral, predicted), ROUTE)
+    assert q[0] == pytest.approx(math.atan2(1.875, 0.5) - math.pi / 2)  # -0.2606 rad: steer right
+    assert p[0] == pytest.approx(math.atan2(1.875, 0.25) - math.pi / 2)  # half the offset, half the angle
+    assert usable.all()
+
+
+def test_waypoint_response_over_drives_sees_half_a_deviation_a_frame_late():
+    frames = 120
+    rng = np.random.default_rng(3)
+    lateral = np.convolve(rng.normal(0, 0.4, frames), np.ones(6) / 6, mode="same")
+    shown = np.concatenate([[0.0], lateral[:-1]]) * 0.5  # the previous frame's offset, halved
+    waypoints = np.stack([np.stack([shown, np.full(frames, d)], axis=1) for d in (1.25, 2.5, 3.75)], axis=1)
+    log = straight_log(frames, lateral, waypoints)
+    fit = waypoint_response([(log, ROUTE), (log, ROUTE)])
+    assert fit.lag == 1 and fit.gain == pytest.approx(0.5, abs=0.03)
+    assert fit.samples == 2 * (frames - 1)  # no pair spans the two drives
+
+
+def test_branch_statistics_count_switches_on_straights_only():
+    frames = 9
+    nan = np.full((frames, 3, 2), np.nan)
+    blend, pid = BRANCH_BLEND, BRANCH_BLEND_PID_STEER
+    branch = np.array([blend, pid, blend, blend, pid, pid, blend, blend, ""])
+    command = np.array([0, 0, 0, 0, 1, 1, 0, 0, -1])  # frames 4 and 5 turn left
+    stats = branch_statistics([straight_log(frames, np.zeros(frames), nan, branch, command)])
+    # straights: frames 0-3 and 6-7 (the turn breaks the sequence): changes 0->1, 1->2 and none in 6-7
+    assert stats.frames == 8 and stats.switches_per_minute == pytest.approx(2 / (6 * 0.25 / 60))
+    assert stats.share == {BRANCH_BLEND: 5 / 8, BRANCH_BLEND_PID_STEER: 3 / 8}
+    assert stats.straight_share == {BRANCH_BLEND: 5 / 6, BRANCH_BLEND_PID_STEER: 1 / 6}
+    with pytest.raises(ValueError, match="reports Algorithm 1's case"):
+        branch_statistics([straight_log(frames, np.zeros(frames), nan)])
+
+
+def test_the_ladder_takes_the_strictest_margins_a_plant_allows():
+    assert achievable_design(0, 1.0, 3.0) == DesignChoice(0, 1.0, *MARGIN_LADDER[0], 3.0)
+    two_frames = achievable_design(2, 0.5, 5.0)
+    assert (two_frames.phase_margin, two_frames.gain_margin) == (40.0, 2.0)  # 50 and 45 deg are out of reach
+
+
+def test_the_selection_rule_is_per_km_then_offset():
+    def s(name, per_km, rms):
+        return CandidateScore(name, "pid", "paper", "literal", 18, 18, 0, 0, 0.0, per_km, rms, 0.0, math.nan)
+
+    assert best([s("a", 3.0, 0.1), s("b", 2.0, 0.3), s("c", 2.0, 0.2)]).name == "c"
