@@ -267,8 +267,9 @@ def drive_route(env: CampusEnv, route, driver, condition: str = "noon0",
         row[6:11] = steering, throttle, act.steering, act.throttle, takeover
         wp = np.full((3, 2), np.nan) if act.waypoints is None else np.asarray(act.waypoints, float)[:3]
         rows.append((row, wp, act.command))
-        split.append((float(getattr(act, "mlp_steering", math.nan)),
-                      float(getattr(act, "pid_steering", math.nan)), str(getattr(act, "branch", ""))))
+        mlp, pid = (getattr(act, name, None) for name in ("mlp_steering", "pid_steering"))
+        split.append((math.nan if mlp is None else float(mlp), math.nan if pid is None else float(pid),
+                      str(getattr(act, "branch", "") or "")))
         if act.bev is not None:
             bev.append(act.bev)
         obs = env.step(steering, throttle)

@@ -82,3 +82,38 @@ def test_the_selection_rule_is_per_km_then_offset():
         return CandidateScore(name, "pid", "paper", "literal", 18, 18, 0, 0, 0.0, per_km, rms, 0.0, math.nan)
 
     assert best([s("a", 3.0, 0.1), s("b", 2.0, 0.3), s("c", 2.0, 0.2)]).name == "c"
+
+
+def test_a_drive_logs_both_steerings_of_whatever_has_them():
+    from dataclasses import dataclass
+
+    from ipclab.online.drive import drive_route
+    from ipclab.online.drivers import ScriptedDriver
+    from ipclab.sim.env import CampusEnv
+    from ipclab.sim.roads import Route
+    from ipclab.sim.world import World
+
+    @dataclass
+    class Output:  # a camera-LiDAR baseline's: no MLP, its PIDs' steering
+        steering: float
+        throttle: float
+        waypoints: None = None
+        command: int = -1
+        branch: str = "PID"
+        bev: None = None
+        mlp_steering: None = None
+        pid_steering: float = 0.0
+
+    class Baseline(ScriptedDriver):
+        def act(self, obs):
+            a = super().act(obs)
+            return Output(a.steering, a.throttle, pid_steering=a.steering)
+
+    road = World.custom(ground="asphalt")
+    y = np.arange(0.0, 20.5, 0.5)
+    route = Route("straight", np.column_stack([np.zeros_like(y), y]), (), (), road.origin)
+    _, log = drive_route(CampusEnv(road, scan=False), route, Baseline(), seed=0, max_frames=12)
+    assert np.isnan(log.mlp_steering).all() and log.branch[0] == "PID" and log.branch[-1] == ""
+    np.testing.assert_array_equal(log.pid_steering[:-1], log.proposed_steering[:-1])
+    _, plain = drive_route(CampusEnv(road, scan=False), route, ScriptedDriver(), seed=0, max_frames=12)
+    assert np.isnan(plain.pid_steering).all() and plain.branch[0] == "lane"
