@@ -6,9 +6,16 @@ A block in ``README.md`` reads::
     ...the generated table...
     <!-- /table5 -->
 
-``python docs_build/readme_tables.py`` rewrites every such block from the ``summary.json`` of each folder
-named (ipclab's drivers in the order given, the paper's two models after them, per condition, as
-``ipclab online`` prints it); ``tests/test_results.py`` fails when a block is not what its files give.
+and is rebuilt from the ``summary.json`` of each folder named (ipclab's drivers in the order given, the
+paper's two models after them, per condition, as ``ipclab online`` prints it). Two more kinds:
+
+- ``<!-- scores: results/steering/comparison-test.json -->``: the scores of Algorithm 1's halves and blends
+  (``python -m ipclab.study.steering --score``): interventions, RMS offset, steering rate, jerk;
+- ``<!-- rules: results/online/test-rule1 results/online/test-rule2 expert seg_both-mlp -->``: the same
+  drivers under two safety rules, per condition.
+
+``python docs_build/readme_tables.py`` rewrites every block; ``tests/test_results.py`` fails when a block is
+not what its files give.
 """
 
 from __future__ import annotations
@@ -19,7 +26,8 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-BLOCK = re.compile(r"(<!-- table5: (?P<folders>[^>]*?) -->\n)(?P<body>.*?)(<!-- /table5 -->)", re.S)
+BLOCK = re.compile(r"(<!-- (?P<kind>table5|scores|rules): (?P<folders>[^>]*?) -->\n)(?P<body>.*?)"
+                   r"(<!-- /(?P=kind) -->)", re.S)
 
 
 def driver_label(settings: dict) -> str:
@@ -42,9 +50,47 @@ def render(folders: list[str], root: Path = ROOT) -> str:
     return "\n".join(line for line in lines if not line.startswith("## ")).strip("\n") + "\n"
 
 
+def render_scores(path: str, root: Path = ROOT) -> str:
+    """The table of a ``--score`` file: one row per online test, in the file's order."""
+    scores = json.loads((root / path).read_text(encoding="utf-8"))["scores"]
+    lines = ["| Driver | Steering | Gains | Blend | Interventions / route | Interventions / km | Completed | "
+             "Collisions | RMS offset [m] | Steering rate [1/s] | Lateral jerk [m/s³] | Case changes / min |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for s in scores:
+        blend = s["blend"] if s["mode"] == "blend" else "—"
+        gains = "—" if s["mode"] == "mlp" else s["gains"]
+        switches = "—" if s["switches_per_minute"] is None else f"{s['switches_per_minute']:.1f}"
+        jerk = "—" if s["jerk"] is None else f"{s['jerk']:.3f}"
+        lines.append(f"| {s['name']} | {s['mode']} | {gains} | {blend} | {s['per_route']:.3f} | "
+                     f"{s['per_km']:.2f} | {s['completed']}/{s['drives']} | {s['collisions']} | "
+                     f"{s['rms_lateral']:.3f} | {s['steering_rate']:.3f} | {jerk} | {switches} |")
+    return "\n".join(lines) + "\n"
+
+
+def render_rules(args: list[str], root: Path = ROOT) -> str:
+    """Per driver and condition, interventions per route and per km and completion under two rules."""
+    old, new, *drivers = args
+    lines = ["| Driver | Condition | Rule 1: per route | per km | completed | Rule 2: per route | per km | "
+             "completed | Rule 2: the reasons |", "|---|---|---|---|---|---|---|---|---|"]
+    for driver in drivers:
+        rows = [{r["condition"]: r for r in json.loads((root / folder / driver / "summary.json").read_text(
+            encoding="utf-8"))["table"]} for folder in (old, new)]
+        for condition in rows[1]:
+            a, b = rows[0][condition], rows[1][condition]
+            reasons = ", ".join(f"{k} {v}" for k, v in b["reasons"].items() if v) or "—"
+            lines.append(f"| {driver} | {condition} | {a['interventions_mean']:.3f} | {a['per_km']:.2f} | "
+                         f"{a['completed']}/{a['drives']} | {b['interventions_mean']:.3f} | {b['per_km']:.2f} | "
+                         f"{b['completed']}/{b['drives']} | {reasons} |")
+    return "\n".join(lines) + "\n"
+
+
+RENDER = {"table5": render, "scores": lambda args, root: render_scores(args[0], root), "rules": render_rules}
+
+
 def expected(text: str, root: Path = ROOT) -> str:
-    """``text`` with every table5 block regenerated."""
-    return BLOCK.sub(lambda m: m.group(1) + render(m.group("folders").split(), root) + m.group(4), text)
+    """``text`` with every block regenerated."""
+    return BLOCK.sub(lambda m: m.group(1) + RENDER[m.group("kind")](m.group("folders").split(), root)
+                     + f"<!-- /{m.group('kind')} -->", text)
 
 
 def main() -> int:

@@ -165,9 +165,13 @@ _DESIGN_NAME = re.compile(DESIGN_PREFIX + r"delay=([0-9]+),gain=" + _NUMBER + r"
                           + _NUMBER + r",noise=" + _NUMBER)
 
 
-# The design of ipclab's "tuned" gains (ipclab.control.gains.tuned_steering): the loop identified on the
-# bundled seg_both's online-validation drives and the candidate chosen there (results/steering/README.md)
-TUNED_DESIGN = DesignChoice(delay_frames=1, waypoint_gain=0.5, noise_gain=5.0)
+# The design of ipclab's "tuned" gains (ipclab.control.gains.tuned_steering): the candidate chosen on
+# the bundled seg_both's online-validation drives (ipclab.study.steering, results/steering/selection.json).
+# The PD designed on the nominal plant (perfect waypoints, no lag) drove best there, by a hair over the one
+# designed on the identified plant with noise gain 5 (8.16 against 8.17 interventions per km: 24
+# interventions in 18 drives each)
+TUNED_DESIGN = DesignChoice(delay_frames=0, waypoint_gain=1.0, phase_margin=50.0, gain_margin=2.5,
+                            noise_gain=3.0)
 
 
 @dataclass(frozen=True)

@@ -19,7 +19,8 @@ World and LiDAR:
 Sensors, expert, stepping and recording: [ipclab.sim.sensors][], [ipclab.sim.expert][],
 [ipclab.sim.env][] (``reset``, ``step`` and the expert's rollout), [ipclab.sim.presets][],
 [ipclab.sim.recording][] and [ipclab.sim.record][]; recovery data (the recorder perturbs what the vehicle
-executes, the expert's correction is the label): [ipclab.sim.recovery][]; staged encounters along a route
+executes, the expert's correction is the label): [ipclab.sim.recovery][], and what its waypoint labels
+show against the expert's intended path: [ipclab.sim.intended][]; staged encounters along a route
 for the online test: [ipclab.sim.situations][]; the bundled test split's windows: [ipclab.sim.windows][] and
 [ipclab.sim.cut][].
 """
@@ -32,6 +33,7 @@ __getattr__, __dir__, __all__ = lazy_face(__name__, {
     "luma": "camera_light",
     "DENSITY": "density",
     "CampusEnv": "env", "expert_rollout": "env",
+    "intended_waypoints": "intended", "label_gap": "intended", "LabelGap": "intended",
     "Lidar": "lidar", "LidarConfig": "lidar", "LidarScan": "lidar",
     "get_preset": "presets", "SIM_PRESETS": "presets",
     "plan_recordings": "record", "simulate": "record",

@@ -50,7 +50,7 @@ from ipclab.control.vehicle import DT
 
 if TYPE_CHECKING:  # the simulator is imported when a drive starts: presets and the CLI stay light
     from ipclab.sim.env import CampusEnv, Observation
-    from ipclab.sim.expert import ExpertAction
+    from ipclab.sim.expert import Expert, ExpertAction
     from ipclab.sim.situations import Situation
 
 RECOVERY_STREAM = 7_001  # spawn-key word of the perturbation's stream (SeedSequence.spawn uses 0, 1, ...)
@@ -330,6 +330,9 @@ class RolloutFrame:
         The episode acting on it (``"drift"``, ``"lag"``, ``"kick"``) or ``""``.
     lateral_offset : float
         Distance of the vehicle from the expert's lane-centre path [m], positive left.
+    expert : Expert
+        The expert driving the rollout, as it is after deciding ``action`` (live: it goes on deciding; copy it
+        to look ahead, as [intended_waypoints][ipclab.sim.intended.intended_waypoints] does).
     """
 
     obs: Observation
@@ -337,6 +340,7 @@ class RolloutFrame:
     executed: tuple[float, float]
     perturbation: str
     lateral_offset: float
+    expert: Expert
 
 
 def recovery_rollout(env: CampusEnv, route, condition: str = "noon", seed: int | np.random.SeedSequence = 0,
@@ -380,7 +384,7 @@ def recovery_rollout(env: CampusEnv, route, condition: str = "noon", seed: int |
                                           remaining=expert.length - action.progress,
                                           obstacle=action.obstacle is not None)
         kind = perturbation.kind if perturbation is not None else ""
-        yield RolloutFrame(obs, action, executed, kind, offset)
+        yield RolloutFrame(obs, action, executed, kind, offset, expert)
         if obs.done:
             return
         obs = env.step(*executed)

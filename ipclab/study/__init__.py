@@ -10,8 +10,10 @@ paper's, and the report ``ipclab reproduce`` writes (notebook 08).
   and the report folder;
 - [ipclab.study.light][]: how far the time of day moves each driver's waypoints at the same poses (the
   camera baselines beside DeepIPCv2, notebook 11).
-
-- [ipclab.study.steering][]: Algorithm 1's tuning chosen on online-validation drives (notebook 12).
+- [ipclab.study.steering][]: Algorithm 1's tuning chosen on online-validation drives, and the scores of any
+  online test of the network (notebook 12);
+- [ipclab.study.labels][]: how much of a deviation the recorded and the intended waypoint labels show
+  (notebook 12).
 
 The online part of ``ipclab reproduce --online`` is [ipclab.online.report][].
 """
@@ -26,7 +28,8 @@ __getattr__, __dir__, __all__ = lazy_face(__name__, {
     "data_fingerprint": "offline", "EVAL_CACHE": "offline", "evaluate_runs": "offline",
     "reproduce": "offline",
     "summary_text": "report",
-    "select_steering": "steering", "SELECTION": "steering",
+    "label_response": "labels", "label_study": "labels",
+    "score_folder": "steering", "select_steering": "steering", "SELECTION": "steering",
     "conditions": "tables",
     "evaluation_dataset": "variants", "load_variant": "variants", "VariantRun": "variants",
     "VARIANTS": "variants",

@@ -31,12 +31,13 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
+import yaml
 
 from ipclab._atomic import atomic_write
 from ipclab.control.gains import designed_steering
 from ipclab.control.steering_loop import DESIGN_GAIN_MARGIN, DESIGN_PHASE_MARGIN, DesignChoice
 from ipclab.control.vehicle import DT
-from ipclab.online.campaign import DRIVES, rounded_json, run_online
+from ipclab.online.campaign import DRIVES, ONLINE_MANIFEST, rounded_json, run_online
 from ipclab.online.drive import DriveLog
 from ipclab.online.routes import ONLINE_CONDITIONS, ROUTES, online_routes
 from ipclab.online.spec import DriverSpec
@@ -119,6 +120,9 @@ class CandidateScore:
         how smooth the commands are.
     switches_per_minute : float
         Algorithm 1's case changes on straights per minute (NaN for one half alone).
+    jerk : float
+        RMS lateral jerk where the driver drove [m/s^3]: the change per second of the lateral acceleration
+        v times the yaw rate, what a rider feels of a weave.
     """
 
     name: str
@@ -134,6 +138,12 @@ class CandidateScore:
     rms_lateral: float
     steering_rate: float
     switches_per_minute: float
+    jerk: float = math.nan
+
+
+def _rms(parts: list[np.ndarray]) -> float:
+    values = np.concatenate(parts) if parts else np.zeros(0)
+    return float(np.sqrt(np.mean(values**2))) if len(values) else math.nan
 
 
 def score(candidate: Candidate, folder: Path) -> CandidateScore:
@@ -145,18 +155,38 @@ def score(candidate: Candidate, folder: Path) -> CandidateScore:
     km = sum(r["distance"] + r["credited_distance"] for r in results) / 1000.0
     interventions = sum(r["interventions"] for r in results)
     lateral = np.concatenate([log.lateral for log in logs])
-    rates = []
+    rates, jerks = [], []
     for log in logs:
-        driven = ~log.expert_drives[:-1]
+        driven = ~log.expert_drives[:-1]  # the driver's command held from frame k to k + 1
         both = driven[1:] & driven[:-1]
         rates.append((np.diff(log.steering[:-1]) / DT)[both])
-    rate = np.concatenate(rates)
-    switches = (branch_statistics(logs).switches_per_minute if candidate.mode == "blend" else math.nan)
+        yaw_rate = np.angle(np.exp(1j * np.diff(log.heading))) / DT  # frame k to k + 1 [rad/s]
+        accel = log.speed[:-1] * yaw_rate  # lateral acceleration over each frame [m/s^2]
+        jerks.append((np.diff(accel) / DT)[both])
+    reported = any((log.branch != "").any() for log in logs)  # logs older than ipclab 0.2 hold no case
+    switches = (branch_statistics(logs).switches_per_minute if candidate.mode == "blend" and reported
+                else math.nan)
     return CandidateScore(candidate.name, candidate.mode, candidate.gains, candidate.blend, len(results),
                           sum(bool(r["completed"]) for r in results), interventions,
                           sum(r["collisions"] for r in results), interventions / len(results),
                           interventions / km if km > 0 else math.nan, float(np.sqrt(np.mean(lateral**2))),
-                          float(np.sqrt(np.mean(rate**2))) if len(rate) else math.nan, switches)
+                          _rms(rates), switches, _rms(jerks))
+
+
+def score_folder(folder: str | Path) -> CandidateScore:
+    """[score][ipclab.study.steering.score] of any finished online-test folder of a DeepIPCv2 checkpoint,
+    its candidate read from the folder's manifest (named after the folder)."""
+    folder = Path(folder)
+    path = folder / ONLINE_MANIFEST
+    if not path.is_file():
+        raise FileNotFoundError(f"{folder} is not an online-test folder (no {ONLINE_MANIFEST})")
+    driver = yaml.safe_load(path.read_text())["driver"]
+    if driver.get("kind") != "checkpoint":
+        raise ValueError(f"{folder} was driven by {driver.get('kind')!r}; scores are for DeepIPCv2 "
+                         "checkpoints")
+    candidate = Candidate(folder.name, driver.get("mode", "blend"), driver.get("gains", "paper"),
+                          driver.get("blend", "literal"))
+    return score(candidate, folder)
 
 
 def best(scores: list[CandidateScore]) -> CandidateScore:
@@ -230,14 +260,27 @@ def select_steering(out: str | Path, checkpoint: str = CHECKPOINT, seed: int = 0
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m ipclab.study.steering --out DIR``: run the selection, print what it chose."""
+    """``python -m ipclab.study.steering --out DIR``: run the selection, print what it chose;
+    ``--score FOLDER ... --out FILE``: the scores of finished online tests, written to a JSON file."""
     parser = argparse.ArgumentParser(prog="python -m ipclab.study.steering",
                                      description=__doc__.split("\n")[0])
     parser.add_argument("--out", type=Path, required=True,
-                        help="folder for the candidates and selection.json")
+                        help="folder for the candidates and selection.json (with --score: the JSON file)")
     parser.add_argument("--checkpoint", default=CHECKPOINT, help=f"default {CHECKPOINT}")
+    parser.add_argument("--score", type=Path, nargs="+", metavar="FOLDER",
+                        help="score these finished online-test folders instead of selecting")
     parser.add_argument("--quiet", action="store_true")
     args = parser.parse_args(argv)
+    if args.score:
+        scores = [{k: None if isinstance(v, float) and math.isnan(v) else v  # JSON has no NaN
+                   for k, v in asdict(score_folder(f)).items()} for f in args.score]
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        with atomic_write(args.out, "w") as f:
+            json.dump(rounded_json({"folders": [str(p) for p in args.score], "scores": scores}), f, indent=1)
+        for s in scores:
+            print(f"{s['name']}: {s['per_route']:.3f}/route {s['per_km']:.2f}/km "
+                  f"RMS {s['rms_lateral']:.3f} m jerk {s['jerk']:.3f} m/s^3")
+        return 0
     import torch
 
     torch.set_num_threads(1)

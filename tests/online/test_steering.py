@@ -117,3 +117,39 @@ def test_a_drive_logs_both_steerings_of_whatever_has_them():
     np.testing.assert_array_equal(log.pid_steering[:-1], log.proposed_steering[:-1])
     _, plain = drive_route(CampusEnv(road, scan=False), route, ScriptedDriver(), seed=0, max_frames=12)
     assert np.isnan(plain.pid_steering).all() and plain.branch[0] == "lane"
+
+
+def test_a_folder_s_score_by_hand(tmp_path):
+    import json
+
+    import yaml
+
+    from ipclab.study.steering import score_folder
+
+    # 40 frames north at 1.25 m/s weaving with heading 0.1 sin(2 pi 0.25 t): the yaw rate and the lateral
+    # acceleration v * yaw rate are known, so is their change per second
+    frames, dt = 40, 0.25
+    t = np.arange(frames) * dt
+    log = straight_log(frames, 0.2 * np.sin(2 * np.pi * 0.25 * t), np.zeros((frames, 3, 2)))
+    log.heading[:] = 0.1 * np.sin(2 * np.pi * 0.25 * t)
+    log.steering[:] = 0.05 * t  # a ramp: the steering rate is 0.05 per second
+    folder = tmp_path / "seg_both-pid-tuned"
+    (folder / "drives").mkdir(parents=True)
+    log.save(folder / "drives" / "route00_noon0.npz")
+    result = {"distance": 150.0, "credited_distance": 50.0, "interventions": 3, "completed": True,
+              "collisions": 0}
+    (folder / "drives" / "route00_noon0.json").write_text(json.dumps(result))
+    (folder / "online.yml").write_text(yaml.safe_dump({"driver": {"kind": "checkpoint", "mode": "pid",
+                                                                  "gains": "tuned"}}))
+    s = score_folder(folder)
+    assert (s.name, s.mode, s.gains, s.blend) == ("seg_both-pid-tuned", "pid", "tuned", "literal")
+    assert s.per_route == 3 and s.per_km == pytest.approx(3 / 0.2)  # 200 m driven and credited
+    assert s.rms_lateral == pytest.approx(np.sqrt(np.mean(log.lateral**2)))
+    assert s.steering_rate == pytest.approx(0.05)
+    accel = 1.25 * np.diff(log.heading) / dt
+    jerk = np.diff(accel)[: frames - 2] / dt
+    assert s.jerk == pytest.approx(np.sqrt(np.mean(jerk**2)))
+    assert math.isnan(s.switches_per_minute)
+    (folder / "online.yml").write_text(yaml.safe_dump({"driver": {"kind": "expert"}}))
+    with pytest.raises(ValueError, match="DeepIPCv2 checkpoints"):
+        score_folder(folder)
