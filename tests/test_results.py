@@ -67,3 +67,16 @@ def test_every_bundled_checkpoint_says_what_it_was_selected_on():
         assert "selected_on" in provenance, command
     seg_both = yaml.safe_load((ROOT / "checkpoints" / "seg_both" / "command.txt").read_text())
     assert "test area" in seg_both["selected_on"] and "online_val" in seg_both["selected_on"]
+
+
+def test_the_tuned_gains_are_the_design_the_steering_selection_chose():
+    from ipclab.control.steering_loop import TUNED_DESIGN, DesignChoice
+
+    selection = json.loads((RESULTS / "steering" / "selection.json").read_text())
+    assert selection["area"] == "online_val"  # chosen apart from the test
+    assert DesignChoice.parse(selection["gains"]["chosen"]) == TUNED_DESIGN
+    for stage in ("gains", "blend"):  # the rule picked what the file says it picked
+        rows = selection[stage]["candidates"]
+        winner = min(rows, key=lambda r: (round(r["per_km"], 9), r["rms_lateral"]))
+        assert winner[stage] == selection[stage]["chosen"]
+        assert all(r["drives"] == selection["drives_per_candidate"] == 18 for r in rows)

@@ -164,8 +164,8 @@ def designed_steering(choice: DesignChoice, params: WhillC2 = WHILL_C2, dt: floa
 
 def tuned_steering(params: WhillC2 = WHILL_C2, dt: float = DT) -> SteeringDesign:
     """The steering PD of the ``"tuned"`` gains: [designed_steering][ipclab.control.gains.designed_steering]
-    of [ipclab.control.steering_loop.TUNED_DESIGN][] (the identified loop of the bundled network and the
-    candidate chosen on online-validation drives)."""
+    of ``TUNED_DESIGN`` in [ipclab.control.steering_loop][] (the candidate chosen on the bundled network's
+    online-validation drives, [ipclab.study.steering][])."""
     return designed_steering(TUNED_DESIGN, params, dt)
 
 

@@ -173,6 +173,11 @@ def score(candidate: Candidate, folder: Path) -> CandidateScore:
                           _rms(rates), switches, _rms(jerks))
 
 
+def score_record(score: CandidateScore) -> dict:
+    """``score`` as a JSON-ready dict (NaN, which JSON lacks, as None)."""
+    return {k: None if isinstance(v, float) and math.isnan(v) else v for k, v in asdict(score).items()}
+
+
 def score_folder(folder: str | Path) -> CandidateScore:
     """[score][ipclab.study.steering.score] of any finished online-test folder of a DeepIPCv2 checkpoint,
     its candidate read from the folder's manifest (named after the folder)."""
@@ -249,9 +254,9 @@ def select_steering(out: str | Path, checkpoint: str = CHECKPOINT, seed: int = 0
             "yaw_gain": yaw.plant.yaw_gain, "time_constant": yaw.plant.time_constant,
             "delay_frames": yaw.plant.delay_frames, "samples": yaw.samples},
             "design_plant": {"delay_frames": response.lag, "waypoint_gain": round(gain, 2)}},
-        "gains": {"candidates": [asdict(s) for s in gain_scores], "chosen": gains.gains},
-        "blend": {"candidates": [asdict(s) for s in blend_scores], "chosen": best(blend_scores).blend},
-        "references": [asdict(mlp_score), asdict(reference)],
+        "gains": {"candidates": [score_record(s) for s in gain_scores], "chosen": gains.gains},
+        "blend": {"candidates": [score_record(s) for s in blend_scores], "chosen": best(blend_scores).blend},
+        "references": [score_record(mlp_score), score_record(reference)],
         "rule": "fewest interventions per km, then the smaller RMS offset from the lane centre",
     }
     with atomic_write(out / SELECTION, "w") as f:
@@ -272,8 +277,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--quiet", action="store_true")
     args = parser.parse_args(argv)
     if args.score:
-        scores = [{k: None if isinstance(v, float) and math.isnan(v) else v  # JSON has no NaN
-                   for k, v in asdict(score_folder(f)).items()} for f in args.score]
+        scores = [score_record(score_folder(f)) for f in args.score]
         args.out.parent.mkdir(parents=True, exist_ok=True)
         with atomic_write(args.out, "w") as f:
             json.dump(rounded_json({"folders": [str(p) for p in args.score], "scores": scores}), f, indent=1)
