@@ -10,6 +10,8 @@ What a drive's log ([DriveLog][ipclab.online.drive.DriveLog]) says about the loo
   [identify_waypoint_response][ipclab.control.steering_loop.identify_waypoint_response]), and
   [yaw_response][ipclab.online.steering.yaw_response]: the vehicle's steering -> yaw-rate lag from the same
   logs ([identify_steering_plant][ipclab.control.steering_loop.identify_steering_plant]);
+- [waypoint_noise][ipclab.online.steering.waypoint_noise]: the spectrum of what that fit leaves, the
+  disturbance the PID's derivative sees;
 - [branch_statistics][ipclab.online.steering.branch_statistics]: Algorithm 1's switching as a hybrid
   system, how often the case changes on straights and how long each case drives.
 """
@@ -109,6 +111,95 @@ def waypoint_response(drives: Iterable[tuple[DriveLog, np.ndarray]], max_lag: in
     """
     predicted, ideal, usable = _joined((aim_angles(log, xy) for log, xy in drives), max_lag + 1)
     return identify_waypoint_response(predicted, ideal, max_lag, usable)
+
+
+@dataclass(frozen=True)
+class WaypointNoise:
+    """The spectrum of the predicted aim-point angle's residual:
+    [waypoint_noise][ipclab.online.steering.waypoint_noise].
+
+    Attributes
+    ----------
+    frequency : ndarray, shape (F,)
+        0 .. the Nyquist frequency 1 / (2 DT) [Hz].
+    psd : ndarray, shape (F,)
+        One-sided power spectral density [rad^2/Hz].
+    rms : float
+        RMS of the residual [rad].
+    high_share : float
+        Share of its power at ``cutoff`` Hz or above [-]: what changes from frame to frame, which a derivative
+        amplifies most.
+    cutoff : float
+        [Hz].
+    segments : int
+        Stretches of ``segment`` usable frames averaged.
+    """
+
+    frequency: np.ndarray
+    psd: np.ndarray
+    rms: float
+    high_share: float
+    cutoff: float
+    segments: int
+
+
+def waypoint_noise(predicted: np.ndarray, ideal: np.ndarray, response: WaypointResponse,
+                   mask: np.ndarray | None = None, segment: int = 32, cutoff: float = 0.5) -> WaypointNoise:
+    """Welch's estimate of the spectrum of predicted_k - g ideal_{k - lag} - bias (``response``'s fit).
+
+    The residual is cut into stretches of ``segment`` frames usable at k and k - lag, each under a Hann
+    window; their periodograms are averaged (no overlap) and scaled to a one-sided density, so that its sum
+    times the bin width is the residual's mean square.
+
+    Parameters
+    ----------
+    predicted, ideal : ndarray, shape (T,)
+        Aim-point angle errors [rad] ([aim_angles][ipclab.online.steering.aim_angles]).
+    response : WaypointResponse
+        The fit whose residual this is.
+    mask : ndarray of bool, shape (T,), optional
+        Usable frames (all by default).
+    segment : int
+        Frames per stretch, >= 8.
+    cutoff : float
+        [Hz], in (0, 1 / (2 DT)).
+
+    Returns
+    -------
+    WaypointNoise
+    """
+    p, q = np.asarray(predicted, np.float64), np.asarray(ideal, np.float64)
+    ok = np.ones(p.shape, bool) if mask is None else np.asarray(mask, bool)
+    if p.ndim != 1 or p.shape != q.shape or ok.shape != p.shape:
+        raise ValueError(f"predicted, ideal and mask must be 1-D of one length, got {p.shape}, {q.shape}, "
+                         f"{ok.shape}")
+    nyquist = 0.5 / DT
+    if segment < 8 or not 0 < cutoff < nyquist:
+        raise ValueError(f"need segment >= 8 and 0 < cutoff < {nyquist} Hz, got {segment}, {cutoff}")
+    lag = response.lag
+    residual = p[lag:] - response.gain * q[: len(q) - lag] - response.bias
+    good = ok[lag:] & ok[: len(ok) - lag] & np.isfinite(residual)
+    window = np.hanning(segment)
+    spectra, pieces = [], []
+    start = 0
+    while start + segment <= len(residual):
+        if good[start:start + segment].all():
+            piece = residual[start:start + segment]
+            pieces.append(piece)
+            spectra.append(np.abs(np.fft.rfft(piece * window)) ** 2)
+            start += segment
+        else:
+            start += 1
+    if not spectra:
+        raise ValueError(f"no stretch of {segment} usable frames to estimate a spectrum from")
+    psd = np.mean(spectra, axis=0) * DT / np.sum(window**2)
+    psd[1:] *= 2.0  # one-sided: every bin but 0 Hz, and the Nyquist bin of an even segment, counts twice
+    if segment % 2 == 0:
+        psd[-1] /= 2.0
+    frequency = np.fft.rfftfreq(segment, DT)
+    high = frequency >= cutoff
+    return WaypointNoise(frequency, psd, float(np.sqrt(np.mean(np.concatenate(pieces) ** 2))),
+                         float(psd[high].sum() / psd.sum()), float(cutoff), len(spectra))
 
 
 def yaw_response(logs: Iterable[DriveLog], max_delay: int = MAX_DELAY_FRAMES) -> Identification:

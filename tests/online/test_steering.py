@@ -153,3 +153,30 @@ def test_a_folder_s_score_by_hand(tmp_path):
     (folder / "online.yml").write_text(yaml.safe_dump({"driver": {"kind": "expert"}}))
     with pytest.raises(ValueError, match="DeepIPCv2 checkpoints"):
         score_folder(folder)
+
+
+def test_waypoint_noise_integrates_to_the_variance_and_finds_a_fast_wobble():
+    from ipclab.control.steering_loop import WaypointResponse
+    from ipclab.online.steering import waypoint_noise
+
+    rng = np.random.default_rng(0)
+    t = np.arange(4096) * 0.25
+    ideal = 0.1 * np.sin(2 * np.pi * 0.05 * t)
+    wobble = 0.02 * np.sin(2 * np.pi * 1.5 * t)  # 1.5 Hz: six frames per period
+    predicted = np.empty_like(ideal)
+    predicted[1:] = 0.5 * ideal[:-1] + 0.01 + wobble[1:]
+    predicted[0] = 0.0
+    fit = WaypointResponse(0.5, 1, 0.01, 0.0, 1.0, len(t))
+    noise = waypoint_noise(predicted, ideal, fit, segment=32)
+    df = noise.frequency[1] - noise.frequency[0]
+    assert noise.frequency[-1] == pytest.approx(2.0) and df == pytest.approx(0.125)
+    # the residual is the wobble alone: a sinusoid of amplitude a has variance a^2 / 2, all at 1.5 Hz
+    assert noise.rms == pytest.approx(0.02 / math.sqrt(2), rel=0.02)
+    assert noise.psd.sum() * df == pytest.approx(0.02**2 / 2, rel=0.05)
+    assert noise.high_share > 0.99 and noise.frequency[np.argmax(noise.psd)] == pytest.approx(1.5)
+    white = waypoint_noise(rng.normal(0, 0.01, 8192), np.zeros(8192), WaypointResponse(0, 0, 0, 0, 0, 8192))
+    assert white.psd.sum() * (white.frequency[1] - white.frequency[0]) == pytest.approx(1e-4, rel=0.05)
+    # flat: bins 0.5 .. 1.875 Hz count twice, 0 and 2 Hz once, of 1 + 2 x 15 + 1
+    assert white.high_share == pytest.approx(25 / 32, abs=0.02)
+    with pytest.raises(ValueError, match="no stretch"):
+        waypoint_noise(predicted, ideal, fit, mask=np.arange(len(t)) % 10 != 0)
