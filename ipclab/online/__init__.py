@@ -29,6 +29,6 @@ __getattr__, __dir__, __all__ = lazy_face(__name__, {
     "SafetyDriver": "safety", "SafetyRule": "safety",
     "DriverSpec": "spec", "load_driver": "spec",
     "aim_angles": "steering", "branch_statistics": "steering", "waypoint_response": "steering",
-    "yaw_response": "steering",
+    "waypoint_noise": "steering", "WaypointNoise": "steering", "yaw_response": "steering",
     "table5_markdown": "tables",
 })
