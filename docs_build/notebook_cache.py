@@ -3,8 +3,8 @@
 The notebooks in ``notebooks/`` are committed without outputs. ``tests/test_notebooks.py`` runs each one top
 to bottom through ``executed``, which writes the executed copy (outputs and figures included) to
 ``.cache/notebooks/``; the docs build (``docs_build/hooks.py``) shows that copy. The copy is keyed on
-everything its outputs depend on: the notebook itself, ipclab's source, the bundled data and checkpoints, and
-the versions of Python and of the numerical libraries. A change to any of them makes a new copy; an unchanged
+everything its outputs depend on: the notebook itself, ipclab's source, the bundled data and checkpoints, the
+committed results, and the versions of Python and of the numerical libraries. A change to any of them makes a new copy; an unchanged
 tree reuses it, so a docs rebuild after the tests, or a second test run, executes nothing.
 """
 
@@ -22,7 +22,7 @@ ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = ROOT / "notebooks"
 CACHE = ROOT / ".cache" / "notebooks"
 # What a notebook's outputs depend on besides its own cells.
-INPUT_DIRS = ("ipclab", "data_samples", "checkpoints")
+INPUT_DIRS = ("ipclab", "data_samples", "checkpoints", "results")  # notebooks 09 and 12 read results/
 PACKAGES = ("numpy", "torch", "matplotlib", "control", "filterpy")
 CELL_TIMEOUT_S = 600
 
@@ -37,7 +37,8 @@ def _tree_digest(h: hashlib._Hash, folder: Path) -> None:
 
 
 def inputs_digest() -> str:
-    """SHA-256 (hex) over ipclab's source, the bundled data and checkpoints, and the library versions."""
+    """SHA-256 (hex) over ipclab's source, the bundled data and checkpoints, the committed results and the
+    library versions."""
     h = hashlib.sha256()
     for name in INPUT_DIRS:
         _tree_digest(h, ROOT / name)
