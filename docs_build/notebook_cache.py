@@ -4,8 +4,9 @@ The notebooks in ``notebooks/`` are committed without outputs. ``tests/test_note
 to bottom through ``executed``, which writes the executed copy (outputs and figures included) to
 ``.cache/notebooks/``; the docs build (``docs_build/hooks.py``) shows that copy. The copy is keyed on
 everything its outputs depend on: the notebook itself, ipclab's source, the bundled data and checkpoints, the
-committed results, and the versions of Python and of the numerical libraries. A change to any of them makes a new copy; an unchanged
-tree reuses it, so a docs rebuild after the tests, or a second test run, executes nothing.
+committed results, and the versions of Python and of the numerical libraries. A change to any of them makes
+a new copy; an unchanged tree reuses it, so a docs rebuild after the tests, or a second test run, executes
+nothing.
 """
 
 from __future__ import annotations

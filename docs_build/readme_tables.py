@@ -68,19 +68,23 @@ def render_scores(path: str, root: Path = ROOT) -> str:
 
 
 def render_rules(args: list[str], root: Path = ROOT) -> str:
-    """Per driver and condition, interventions per route and per km and completion under two rules."""
+    """Per driver and condition, under two rules: interventions per route and per km, completion, the
+    safety driver's time per route and the route's time."""
     old, new, *drivers = args
-    lines = ["| Driver | Condition | Rule 1: per route | per km | completed | Rule 2: per route | per km | "
-             "completed | Rule 2: the reasons |", "|---|---|---|---|---|---|---|---|---|"]
+    per_rule = "per route | per km | completed | time / route [s] | route time [s]"
+    lines = [f"| Driver | Condition | Rule 1: {per_rule} | Rule 2: {per_rule} | Rule 2: the reasons |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for driver in drivers:
         rows = [{r["condition"]: r for r in json.loads((root / folder / driver / "summary.json").read_text(
             encoding="utf-8"))["table"]} for folder in (old, new)]
         for condition in rows[1]:
-            a, b = rows[0][condition], rows[1][condition]
-            reasons = ", ".join(f"{k} {v}" for k, v in b["reasons"].items() if v) or "—"
-            lines.append(f"| {driver} | {condition} | {a['interventions_mean']:.3f} | {a['per_km']:.2f} | "
-                         f"{a['completed']}/{a['drives']} | {b['interventions_mean']:.3f} | {b['per_km']:.2f} | "
-                         f"{b['completed']}/{b['drives']} | {reasons} |")
+            cells = []
+            for r in (rows[0][condition], rows[1][condition]):
+                done = f"{r['completed']}/{r['drives']}"
+                cells += [f"{r['interventions_mean']:.3f}", f"{r['per_km']:.2f}", done,
+                          f"{r['time_mean']:.2f}", f"{r['route_time']:.1f}"]
+            reasons = ", ".join(f"{k} {v}" for k, v in rows[1][condition]["reasons"].items() if v) or "—"
+            lines.append(f"| {driver} | {condition} | " + " | ".join(cells) + f" | {reasons} |")
     return "\n".join(lines) + "\n"
 
 
