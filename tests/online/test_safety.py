@@ -166,6 +166,58 @@ def test_a_deadlock_given_up_credits_the_rest_of_the_route_to_the_safety_driver(
     assert result.intervention_time == pytest.approx(driven + remaining / CRUISE_SPEED, abs=1e-6)
 
 
+def _pedestrian_at(world: World, route: Route, situations, rule: SafetyRule, frames: int):
+    """Drive the lane-keeper ``frames`` frames; the environment then holds that frame's traffic."""
+    env = CampusEnv(world, scan=False)
+    drive_route(env, route, ScriptedDriver(), seed=0, situations=situations, rule=rule, max_frames=frames)
+    (person,) = [a for a in env.traffic.actors if a.kind == "person"]
+    return env, (person.x, person.y)
+
+
+def test_clearance_sees_a_pedestrian_where_it_will_be_not_where_it_is():
+    from ipclab.sim.situations import CROSS_SPEED, Situation
+
+    # a lane-keeper that never brakes, and a pedestrian who steps out from the far sidewalk at s = 30 m
+    world = World.custom(ground="asphalt")
+    route = _route(world, 60.0)
+    crossing = (Situation("crossing", 30.0),)
+    rule = SafetyRule()
+    result, log = drive_route(CampusEnv(world, scan=False), route, ScriptedDriver(), seed=0,
+                              situations=crossing, rule=rule)
+    first = result.events[0]
+    assert (first["reason"], first["cause"]) == ("clearance", "person")
+    assert result.collisions == 0 and result.completed and result.interventions == 1
+    k = first["start"]
+    env, now = _pedestrian_at(world, route, crossing, rule, k)
+    assert env.obstacle_within(rule.clearance) is None  # at the takeover nobody is within 0.5 m yet ...
+    assert env.obstacle_within(2.0) is not None  # ... but the pedestrian is close, and walking
+    _, later = _pedestrian_at(world, route, crossing, rule, k + 1)
+    assert math.hypot(later[0] - now[0], later[1] - now[1]) == pytest.approx(CROSS_SPEED * DT, rel=0.05)
+    # without the second of foresight the same pedestrian is seen later
+    blind, _ = drive_route(CampusEnv(world, scan=False), route, ScriptedDriver(), seed=0, situations=crossing,
+                           rule=SafetyRule(foresight=0.0))
+    assert blind.events[0]["start"] > k
+
+
+def test_the_handback_waits_until_nothing_is_about_to_be_reached():
+    # handback_time 0, so only the state decides: on the lane, aligned, nothing within the clearance, and
+    # the expert's next obstacle further than handback_gap (5 m) ahead
+    driver = SafetyDriver(SafetyRule(handback_time=0.0))
+    env = SimpleNamespace(obstacle_within=lambda clearance, *pose: None)
+    on_lane = SimpleNamespace(lateral_offset=0.0, heading_error=0.0)
+    ahead = lambda d: SimpleNamespace(obstacle=None if d is None else SimpleNamespace(distance=d))  # noqa: E731
+    assert [driver.may_hand_back(env, on_lane, ahead(d)) for d in (None, 5.1, 5.0, 4.9, 0.5)] == [
+        True, True, False, False, False]
+    off = SimpleNamespace(lateral_offset=0.31, heading_error=0.0)  # handback_lateral 0.3 m
+    askew = SimpleNamespace(lateral_offset=0.0, heading_error=math.radians(11))  # handback_heading 10 deg
+    assert not driver.may_hand_back(env, off, ahead(None))
+    assert not driver.may_hand_back(env, askew, ahead(None))
+    crowded = SimpleNamespace(obstacle_within=lambda clearance, *pose: "person")
+    assert not driver.may_hand_back(crowded, on_lane, ahead(None))
+    no_gap = SafetyDriver(SafetyRule(handback_time=0.0, handback_gap=0.0))
+    assert no_gap.may_hand_back(env, on_lane, ahead(0.5))
+
+
 def test_the_rule_is_checked_on_construction():
     with pytest.raises(ValueError, match="version must be one of"):
         SafetyRule(version=3)
