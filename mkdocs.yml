@@ -66,4 +66,5 @@ nav:
       - The online test: notebooks/09_online_test.ipynb
       - PolarNet, the segmenter: notebooks/10_polarnet.ipynb
       - The camera and TransFuser: notebooks/11_camera_and_transfuser.ipynb
+      - Algorithm 1 in closed loop: notebooks/12_algorithm1_closed_loop.ipynb
   - API reference: []  # generated from the package tree by docs_build/hooks.py
