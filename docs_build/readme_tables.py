@@ -10,7 +10,8 @@ and is rebuilt from the ``summary.json`` of each folder named (ipclab's drivers 
 paper's two models after them, per condition, as ``ipclab online`` prints it). Two more kinds:
 
 - ``<!-- scores: results/steering/comparison-test.json -->``: the scores of Algorithm 1's halves and blends
-  (``python -m ipclab.study.steering --score``): interventions, RMS offset, steering rate, jerk;
+  (``python -m ipclab.study.steering --score``, or the candidates of its ``selection.json``): interventions,
+  RMS offset, steering rate, jerk;
 - ``<!-- rules: results/online/test-rule1 results/online/test-rule2 expert seg_both-mlp -->``: the same
   drivers under two safety rules, per condition.
 
@@ -51,8 +52,13 @@ def render(folders: list[str], root: Path = ROOT) -> str:
 
 
 def render_scores(path: str, root: Path = ROOT) -> str:
-    """The table of a ``--score`` file: one row per online test, in the file's order."""
-    scores = json.loads((root / path).read_text(encoding="utf-8"))["scores"]
+    """The table of a ``--score`` file (one row per online test, in the file's order) or of the steering
+    selection's ``selection.json`` (every candidate of its stages, then its references)."""
+    data = json.loads((root / path).read_text(encoding="utf-8"))
+    if "scores" in data:
+        scores = data["scores"]
+    else:
+        scores = data["gains"]["candidates"] + data["blend"]["candidates"] + data["references"]
     lines = ["| Driver | Steering | Gains | Blend | Interventions / route | Interventions / km | Completed | "
              "Collisions | RMS offset [m] | Steering rate [1/s] | Lateral jerk [m/s³] | Case changes / min |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
