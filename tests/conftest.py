@@ -20,6 +20,16 @@ SYNTH_POINTS = 800  # ground points per synthetic scan: enough to fill the views
 TRAIN_EPOCHS = 2
 
 
+def pytest_collection_modifyitems(config, items):
+    """The notebooks first, the later (longer) ones first of all: each takes 15 s to 3 minutes where most
+    tests take under a second, so starting them early lets the workers of ``-n auto`` (pytest-xdist hands
+    tests out in this order) finish together instead of one running the longest notebook alone at the end."""
+    is_notebook = [item.nodeid.startswith("tests/test_notebooks.py::test_notebook_runs[") for item in items]
+    notebooks = [item for item, yes in zip(items, is_notebook) if yes]
+    rest = [item for item, yes in zip(items, is_notebook) if not yes]
+    items[:] = sorted(notebooks, key=lambda item: item.nodeid, reverse=True) + rest
+
+
 @pytest.fixture(scope="session", autouse=True)
 def _one_thread():
     torch.set_num_threads(1)
