@@ -40,7 +40,7 @@ def test_the_readme_tables_are_generated_from_the_committed_results():
         sys.path.pop(0)
     text = (ROOT / "README.md").read_text(encoding="utf-8")
     blocks = readme_tables.BLOCK.findall(text)
-    assert len(blocks) >= 1
+    assert len(blocks) >= 6  # quick, the full test, its scores, the other drivers, online_val, the two rules
     assert readme_tables.expected(text) == text, "run: python docs_build/readme_tables.py"
 
 
