@@ -27,6 +27,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import sys
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -277,7 +278,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--quiet", action="store_true")
     args = parser.parse_args(argv)
     if args.score:
-        scores = [score_record(score_folder(f)) for f in args.score]
+        try:
+            scores = [score_record(score_folder(f)) for f in args.score]
+        except (OSError, ValueError, KeyError) as exc:  # not a finished online test: one line, no traceback
+            print(f"python -m ipclab.study.steering: {exc}", file=sys.stderr)
+            return 2
         args.out.parent.mkdir(parents=True, exist_ok=True)
         with atomic_write(args.out, "w") as f:
             json.dump(rounded_json({"folders": [str(p) for p in args.score], "scores": scores}), f, indent=1)

@@ -180,3 +180,12 @@ def test_waypoint_noise_integrates_to_the_variance_and_finds_a_fast_wobble():
     assert white.high_share == pytest.approx(25 / 32, abs=0.02)
     with pytest.raises(ValueError, match="no stretch"):
         waypoint_noise(predicted, ideal, fit, mask=np.arange(len(t)) % 10 != 0)
+
+
+def test_score_refuses_a_folder_that_is_not_an_online_test_in_one_line(tmp_path, capsys):
+    from ipclab.study.steering import main
+
+    assert main(["--score", str(tmp_path / "nothing"), "--out", str(tmp_path / "scores.json")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "is not an online-test folder" in err[0]
+    assert not (tmp_path / "scores.json").exists()
