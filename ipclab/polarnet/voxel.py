@@ -2,11 +2,15 @@
 the segmenter of the DeepIPCv2 paper, Sec. III-A).
 
 A scan is read in the sensor frame of the PCD files (x forward, y left, z up, metres; the KITTI frame, see
-[Conventions: frames][conventions-frames]). Each point becomes polar coordinates (rho, phi, z) with
-rho = sqrt(x^2 + y^2) and phi = atan2(y, x). The grid covers a fixed volume, rho 3..50 m, phi -pi..pi and
+[Conventions: frames][conventions-frames]). Each point becomes polar coordinates (rho, phi, z) with the
+released data loader's formulas (PolarSeg ``dataloader/dataset.py``, ``cart2polar`` in
+``spherical_dataset``): rho = sqrt(x^2 + y^2) and phi = arctan2(y, x), computed in the scan's own dtype, so
+float32 for the float32 scans that PCD and KITTI ``.bin`` files hold (a float64 scan stays float64; integers
+and other float widths are taken as float64). The grid covers a fixed volume, rho 3..50 m, phi -pi..pi and
 z -3..1.5 m in the released model, split into (480, 360, 32) cells. As in the released PolarNet code the
 cell size along each axis is range / (N - 1), not range / N, and a point outside the volume is clipped onto
-its edge before its cell is taken, so every point gets a cell:
+its edge before its cell is taken, so every point gets a cell. The clip and the division are in float64
+(the loader's bounds are float64 arrays, and numpy promotes the float32 coordinates to them):
 
     index = floor((clip(q, lower, upper) - lower) / cell_size),   cell_size = (upper - lower) / (N - 1)
 
@@ -14,11 +18,15 @@ A point exactly on a cell's lower edge belongs to that cell. Because of the N - 
 axis can only hold points at the upper bound (or clipped onto it), and whether even those reach it depends
 on float rounding of range / (range / (N - 1)): on the released grid that quotient is 478.99999999999994
 along rho and 30.999999999999996 along z, so every point at or past 50 m lands in rho cell 478 and every point
-at or above 1.5 m in z cell 30 (cells 479 and 31 stay empty), while along phi it is 359.00000000000006 and
-the points at phi = +pi exactly (atan2 of a point straight behind with y = +0) do land in cell 359. ipclab
-computes the index the same way, in float64, so it puts every point in the released code's cell. Phi just
-below +pi falls in cell N - 2, phi just above -pi in cell 0; the U-Net's circular padding makes cells 0 and
-N - 1 along phi neighbours, so the seam behind the vehicle is seen from both sides.
+at or above 1.5 m in z cell 30 (cells 479 and 31 stay empty), while along phi it is 359.00000000000006, so
+the points at phi = +pi land in cell 359. In float32 those are not only the points straight behind with
+y = +0: a phi less than 3.2e-8 rad below +pi rounds to float32 pi = 3.14159274, which is 8.7e-8 above the
+float64 pi and is clipped onto it, so it lands in cell 359 too, where a float64 phi would say 358. Near any
+other cell edge a float32 rho or phi can likewise round across the edge. Computing the coordinates as the
+loader does, ipclab puts every point in the released loader's cell (the weights were trained on that
+binning). Phi just below +pi (by more than that rounding) falls in cell N - 2, phi just above -pi in cell 0;
+the U-Net's circular padding makes cells 0 and N - 1 along phi neighbours, so the seam behind the vehicle is
+seen from both sides.
 
 The 9 features of a point (the released data loader's order) are its offset from its cell's centre in
 (rho, phi, z), its (rho, phi, z), its (x, y), and its remission (the PCD's intensity). The offset uses the
@@ -112,7 +120,24 @@ class PolarVoxels(NamedTuple):
 
 
 def check_points(points: np.ndarray) -> np.ndarray:
-    """``points`` as an (N, 4) float64 array (x, y, z [m], remission), N >= 1, all finite, else ValueError."""
+    """Check a scan and give it in the dtype its polar coordinates are computed in.
+
+    Parameters
+    ----------
+    points : ndarray, shape (N, 4)
+        x, y, z [m], remission; N >= 1, all finite.
+
+    Returns
+    -------
+    ndarray, shape (N, 4)
+        ``points`` itself when it is float32 or float64 (the released loader computes rho and phi in the
+        scan's own dtype), else a float64 copy (integers, float16, long double).
+
+    Raises
+    ------
+    ValueError
+        If ``points`` is not (N, 4), not real numbers, empty, or holds NaN or infinite values.
+    """
     points = np.asarray(points)
     if points.ndim != 2 or points.shape[1] != 4:
         raise ValueError(f"points must have shape (N, 4) (x, y, z, remission), got {points.shape}")
@@ -120,7 +145,7 @@ def check_points(points: np.ndarray) -> np.ndarray:
         raise ValueError(f"points must be real numbers, got dtype {points.dtype}")
     if len(points) == 0:
         raise ValueError("the scan is empty: PolarNet needs at least one point, got shape (0, 4)")
-    points = points.astype(np.float64, copy=False)
+    points = points.astype(polar_dtype(points.dtype), copy=False)
     finite = np.isfinite(points)
     if not finite.all():
         row = int(np.nonzero(~finite.all(axis=1))[0][0])
@@ -129,10 +154,32 @@ def check_points(points: np.ndarray) -> np.ndarray:
     return points
 
 
+def polar_dtype(dtype: np.dtype | type) -> np.dtype:
+    """The dtype a scan of ``dtype`` has its (rho, phi, z) computed in: float32 and float64 keep theirs, any
+    other number type becomes float64."""
+    dtype = np.dtype(dtype)
+    return dtype if dtype in (np.dtype(np.float32), np.dtype(np.float64)) else np.dtype(np.float64)
+
+
 def cart_to_polar(xyz: np.ndarray) -> np.ndarray:
-    """(rho, phi, z) of points (N, >=3) given as x, y, z [m]: rho = hypot(x, y), phi = atan2(y, x), (N, 3)."""
-    xyz = np.asarray(xyz, dtype=np.float64)
-    return np.stack([np.hypot(xyz[:, 0], xyz[:, 1]), np.arctan2(xyz[:, 1], xyz[:, 0]), xyz[:, 2]], axis=1)
+    """(rho, phi, z) of points given as x, y, z [m], with the released loader's formulas in their own dtype.
+
+    Parameters
+    ----------
+    xyz : ndarray, shape (N, >=3)
+        x, y, z [m] (further columns are ignored).
+
+    Returns
+    -------
+    ndarray, shape (N, 3)
+        rho = sqrt(x^2 + y^2) [m], phi = arctan2(y, x) [rad], z [m], in ``xyz``'s dtype when it is float32
+        or float64 ([polar_dtype][ipclab.polarnet.voxel.polar_dtype]), so a float32 scan gets the float32
+        values PolarSeg's ``cart2polar`` gives, rounding included.
+    """
+    xyz = np.asarray(xyz)
+    xyz = xyz.astype(polar_dtype(xyz.dtype), copy=False)
+    x, y = xyz[:, 0], xyz[:, 1]
+    return np.stack([np.sqrt(x ** 2 + y ** 2), np.arctan2(y, x), xyz[:, 2]], axis=1)
 
 
 def grid_index(polar: np.ndarray, grid: PolarGrid) -> np.ndarray:
@@ -141,7 +188,8 @@ def grid_index(polar: np.ndarray, grid: PolarGrid) -> np.ndarray:
     Parameters
     ----------
     polar : ndarray, shape (N, 3)
-        (rho [m], phi [rad], z [m]).
+        (rho [m], phi [rad], z [m]), any float dtype; taken to float64 (exactly, for float32) before the clip,
+        as numpy does in the released loader.
     grid : PolarGrid
 
     Returns
@@ -161,7 +209,8 @@ def polar_voxelize(points: np.ndarray, grid: PolarGrid | None = None) -> PolarVo
     Parameters
     ----------
     points : ndarray, shape (N, 4)
-        x, y, z [m] in the sensor frame (x forward, y left, z up) and remission, N >= 1, all finite.
+        x, y, z [m] in the sensor frame (x forward, y left, z up) and remission, N >= 1, all finite. Its
+        (rho, phi, z) are computed in its own dtype (float32 for a PCD's points; see the module docstring).
     grid : PolarGrid, optional
         Defaults to the released model's grid, ``PolarGrid()``.
 
