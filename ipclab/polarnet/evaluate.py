@@ -18,8 +18,8 @@ from tqdm.auto import tqdm
 
 from ipclab.dataset.layout import list_recordings
 from ipclab.perception.classes import CLASS_NAMES, NUM_CLASSES
-from ipclab.perception.scans import read_lidseg, read_pcd
-from ipclab.polarnet.segment import Segmenter, scan_frames
+from ipclab.perception.scans import read_lidseg
+from ipclab.polarnet.segment import Segmenter, read_scan, scan_frames
 
 IGNORED = (0,)  # unlabeled
 RANGE_EDGES = (0.0, 5.0, 10.0, 20.0, 30.0, 50.0, np.inf)  # [m] distance bins of accuracy_by_range
@@ -158,7 +158,7 @@ def evaluate_segmenter(segmenter: Segmenter, root, split: str = "test_routes", e
     correct = total = np.zeros(len(RANGE_EDGES) - 1, dtype=np.int64)
     seconds, points = 0.0, 0
     for recording, frame in tqdm(jobs, desc=f"evaluate {split}", disable=not progress, leave=False):
-        scan, truth = read_pcd(recording.pcd_path(frame)), read_lidseg(recording.lidseg_path(frame))
+        scan, truth = read_scan(recording.pcd_path(frame)), read_lidseg(recording.lidseg_path(frame))
         if len(truth) != len(scan):
             raise ValueError(f"{recording.lidseg_path(frame)}: {len(truth)} labels for {len(scan)} points")
         start = time.perf_counter()

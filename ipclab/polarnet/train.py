@@ -33,14 +33,14 @@ import ipclab
 from ipclab._config import PlainConfig, is_seed
 from ipclab.dataset.layout import Recording, list_recordings, sensor_settings
 from ipclab.perception.classes import CLASS_NAMES, NUM_CLASSES
-from ipclab.perception.scans import read_lidseg, read_pcd
+from ipclab.perception.scans import read_lidseg
 from ipclab.polarnet.checkpoint import POLARNET_FORMAT, POLARNET_FORMAT_VERSION, read_polarnet_state
 from ipclab.polarnet.evaluate import class_iou, confusion_matrix, mean_iou
 from ipclab.polarnet.keymap import learning_to_network
 from ipclab.polarnet.losses import segmentation_loss
 from ipclab.polarnet.network import PolarNet, collate
 from ipclab.polarnet.presets import POLARNET_PRESETS, PolarNetConfig
-from ipclab.polarnet.segment import predict_voxels, scan_frames
+from ipclab.polarnet.segment import predict_voxels, read_scan, scan_frames
 from ipclab.polarnet.voxel import polar_voxelize, voxel_labels
 from ipclab.runs import (
     LAST,
@@ -119,7 +119,7 @@ class ScanDataset(torch.utils.data.Dataset):
 
     def __getitem__(self, i: int) -> dict:
         recording, frame = self.items[i]
-        points, labels = read_pcd(recording.pcd_path(frame)), read_lidseg(recording.lidseg_path(frame))
+        points, labels = read_scan(recording.pcd_path(frame)), read_lidseg(recording.lidseg_path(frame))
         if len(points) != len(labels):
             raise ValueError(f"{recording.lidseg_path(frame)}: {len(labels)} labels for {len(points)} points")
         if self.flip and np.random.random() < 0.5:  # noqa: NPY002 (seeded by seed_everything / the worker)
