@@ -18,9 +18,14 @@ What a sample is ([Sample][ipclab.dataset.driving.Sample], the waypoint ground t
 [waypoint_targets][ipclab.dataset.driving.waypoint_targets]) is defined at the top of this module; a toy data
 set for tests and notebooks is written by [ipclab.dataset.synthetic][].
 
-Projections are cached on disk, one compressed ``.npz`` per frame and view, under a folder named by a hash
-of the projection config, the input set and a format version (and, with PolarNet labels, the SHA-256 of the
-segmenter's checkpoint), so a changed config or segmenter gets its own cache. Each
+Projections are cached on disk, one ``.npz`` per frame and view, under a folder named by a hash of the
+projection config, the input set and a format version (and, with PolarNet labels, the SHA-256 of the
+segmenter's checkpoint), so a changed config or segmenter gets its own cache. A view is stored as what it is:
+its 0/1 class channels as packed bits in (row, column, channel) order, its log-depth channel as float32
+(the same values bit for bit, about 30 times smaller than the float32 array and read without inflating
+anything). [DrivingDataset.batch][ipclab.dataset.driving.DrivingDataset.batch] unpacks a whole batch at once
+into channels-last memory, the layout the network's convolutions run in; one item
+(``dataset[i]``) comes back as an NCHW float32 tensor as always. Each
 file name carries a stamp of its source files' content (SHA-256 of their bytes, taken once when the dataset
 is built), so a changed scan or label file is projected again, whatever its size and modification time.
 Files are written atomically; an interrupted build keeps the finished frames and resumes. The
@@ -56,6 +61,7 @@ from ipclab.dataset.layout import (
     read_route,
 )
 from ipclab.perception.projection import (
+    DEPTH_CHANNEL,
     INPUT_SETS,
     VIEWS,
     ProjectionConfig,
@@ -137,7 +143,8 @@ def waypoint_targets(
     return out
 
 
-CACHE_VERSION = 1  # bump when the cached file format or the index computation changes (so does a release)
+CACHE_VERSION = 2  # bump when the cached file format or the index computation changes (so does a release)
+# 2: views as packed class bits and float32 depth (1: compressed float32 arrays)
 
 
 def _stamp(paths: Iterable[Path]) -> str:
@@ -203,6 +210,39 @@ def index_recording(recording: Recording, reach_radius: float = REACH_RADIUS,
     command = np.array([route_command(rp[i, 0], rp[i, 1]) for i in range(n)], dtype=np.int64)
     return _RecordingIndex(frames[:n], rp[:n, 0], rp[:n, 1], command, waypoints, wheels[:n], controls[:n, 0],
                            controls[:n, 1], skipped=n_all - n)
+
+
+def _class_channels(inputs: str) -> int:
+    """How many leading 0/1 class channels a view of ``inputs`` has (the rest is the log-depth channel)."""
+    return 0 if inputs == "dep" else DEPTH_CHANNEL
+
+
+def _pack_view(view: np.ndarray, inputs: str, where: str) -> dict[str, np.ndarray]:
+    """A (C, H, W) float32 view as stored: class bits packed in (H, W, C) order, depth as float32 (H, W)."""
+    k = _class_channels(inputs)
+    out = {"shape": np.asarray(view.shape, dtype=np.int64)}
+    if k:
+        classes = view[:k]
+        bits = classes != 0
+        if not np.array_equal(classes, bits):
+            raise ValueError(f"{where}: class channels must hold only 0 and 1 to be packed as bits")
+        out["bits"] = np.packbits(bits.transpose(1, 2, 0), axis=None)
+    if view.shape[0] > k:
+        out["depth"] = np.ascontiguousarray(view[k], dtype=np.float32)
+    return out
+
+
+def _unpack_views(stored: list[dict[str, np.ndarray]], inputs: str) -> torch.Tensor:
+    """Stored views of one shape (C, H, W) -> a float32 (B, C, H, W) batch in channels-last memory."""
+    c, h, w = (int(v) for v in stored[0]["shape"])
+    k = _class_channels(inputs)
+    out = torch.empty((len(stored), h, w, c), dtype=torch.float32)  # NHWC, returned as an NCHW view
+    if k:
+        bits = np.unpackbits(np.stack([z["bits"] for z in stored]), axis=1, count=h * w * k)
+        out[..., :k] = torch.from_numpy(bits).view(len(stored), h, w, k)
+    if c > k:
+        out[..., k] = torch.from_numpy(np.stack([z["depth"] for z in stored]))
+    return out.permute(0, 3, 1, 2)
 
 
 class DrivingDataset(Dataset):
@@ -388,52 +428,91 @@ class DrivingDataset(Dataset):
                 if path.is_file():
                     continue
                 with atomic_write(path) as f:
-                    np.savez_compressed(f, x=views[v])
+                    np.savez(f, **_pack_view(views[v], self.inputs, f"{self.samples[i].recording}: frame "
+                                             f"{self.samples[i].frame}"))
                 built += 1
                 for old in path.parent.glob(f"{self.samples[i].frame}-*.npz"):
                     if old != path:
                         old.unlink(missing_ok=True)
         return built
 
-    def _views(self, index: int) -> dict[str, np.ndarray]:
-        sample = self.samples[index]
+    def _stored(self, index: int, view: str) -> dict[str, np.ndarray]:
+        """One cached view as stored (see the module docstring)."""
+        path = self._view_path(index, view)
+        try:
+            with np.load(path) as z:
+                stored = {k: z[k] for k in z.files}
+        except FileNotFoundError:
+            raise FileNotFoundError(f"projection cache file missing: {path}; call build_cache() "
+                                    "or construct the dataset again") from None
+        except (OSError, ValueError, KeyError, EOFError) as exc:
+            raise ValueError(f"corrupt projection cache file {path} ({exc}); delete it to rebuild") from exc
+        if "shape" not in stored:
+            raise ValueError(f"corrupt projection cache file {path} (no shape); delete it to rebuild")
+        return stored
+
+    def _views(self, index: int) -> dict[str, torch.Tensor]:
         if not self.cache:
-            return self.project(sample)
-        out = {}
-        for v in self.view_names:
-            path = self._view_path(index, v)
-            try:
-                with np.load(path) as z:
-                    out[v] = z["x"]
-            except FileNotFoundError:
-                raise FileNotFoundError(f"projection cache file missing: {path}; call build_cache() "
-                                        "or construct the dataset again") from None
-            except (OSError, ValueError, KeyError) as exc:
-                raise ValueError(
-                    f"corrupt projection cache file {path} ({exc}); delete it to rebuild"
-                ) from exc
-        return out
+            return {v: torch.from_numpy(np.ascontiguousarray(x, dtype=np.float32))
+                    for v, x in self.project(self.samples[index]).items()}
+        return {v: _unpack_views([self._stored(index, v)], self.inputs)[0].contiguous()
+                for v in self.view_names}
+
+    def _fields(self, indices: list[int]) -> dict[str, torch.Tensor]:
+        """The non-view fields of items ``indices``, batched."""
+        f32 = torch.float32
+        return dict(rp1=torch.as_tensor(self.rp1[indices], dtype=f32),
+                    rp2=torch.as_tensor(self.rp2[indices], dtype=f32),
+                    wheels=torch.as_tensor(self.wheels[indices], dtype=f32),
+                    command=torch.as_tensor(self.command[indices], dtype=torch.int64),
+                    waypoints=torch.as_tensor(self.waypoints[indices], dtype=f32),
+                    steering=torch.as_tensor(self.steering[indices], dtype=f32),
+                    throttle=torch.as_tensor(self.throttle[indices], dtype=f32),
+                    index=torch.as_tensor(indices, dtype=torch.int64))
+
+    def _check_index(self, index: int) -> int:
+        if not -len(self) <= index < len(self):
+            raise IndexError(f"index {index} out of range for a dataset of {len(self)} samples")
+        return int(index) % len(self)
+
+    def batch(self, indices: Iterable[int]) -> dict[str, torch.Tensor]:
+        """Items ``indices`` as one batch: what a ``DataLoader`` with the default collation gives, faster.
+
+        The views are unpacked from the cache straight into one tensor per view, in channels-last memory
+        (the values are those of ``dataset[i]`` bit for bit); a dataset built with ``cache=False`` projects
+        each item and stacks it.
+
+        Parameters
+        ----------
+        indices : iterable of int
+            Item positions, each in ``-len(self) .. len(self) - 1``; at least one.
+
+        Returns
+        -------
+        dict of Tensor
+            ``front`` (B, C, 64, 512) and/or ``bev`` (B, C, 128, 256) float32, ``rp1``, ``rp2``, ``wheels``
+            (B, 2), ``command`` (B,) int64, ``waypoints`` (B, 3, 2), ``steering``, ``throttle`` (B,),
+            ``index`` (B,) int64.
+        """
+        indices = [self._check_index(i) for i in indices]
+        if not indices:
+            raise ValueError("a batch needs at least one index, got none")
+        if self.cache:
+            views = {v: _unpack_views([self._stored(i, v) for i in indices], self.inputs)
+                     for v in self.view_names}
+        else:
+            items = [self._views(i) for i in indices]
+            views = {v: torch.stack([item[v] for item in items]) for v in self.view_names}
+        return {**views, **self._fields(indices)}
 
     # -------------------------------------------------------------------------------------- Dataset
     def __len__(self) -> int:
         return len(self.samples)
 
     def __getitem__(self, index: int) -> dict[str, torch.Tensor]:
-        if not -len(self) <= index < len(self):
-            raise IndexError(f"index {index} out of range for a dataset of {len(self)} samples")
-        index = int(index) % len(self)
-        item = {v: torch.from_numpy(np.ascontiguousarray(x, dtype=np.float32))
-                for v, x in self._views(index).items()}
-        f32 = torch.float32
-        item.update(rp1=torch.as_tensor(self.rp1[index], dtype=f32),
-                    rp2=torch.as_tensor(self.rp2[index], dtype=f32),
-                    wheels=torch.as_tensor(self.wheels[index], dtype=f32),
-                    command=torch.as_tensor(self.command[index], dtype=torch.int64),
-                    waypoints=torch.as_tensor(self.waypoints[index], dtype=f32),
-                    steering=torch.as_tensor(self.steering[index], dtype=f32),
-                    throttle=torch.as_tensor(self.throttle[index], dtype=f32),
-                    index=torch.as_tensor(index, dtype=torch.int64))
-        return item
+        index = self._check_index(index)
+        fields = {k: v[0] for k, v in self._fields([index]).items()}
+        return {**self._views(index), **fields}
 
     def recording_slices(self) -> list[tuple[Recording, slice]]:
         """The item range of each recording, in order (for per-recording evaluation and PID resets)."""

@@ -36,6 +36,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from ipclab.deepipcv2.sparse import SparseInputConv2d
 from ipclab.perception.projection import INPUT_SETS, VIEWS, input_channels
 
 POOL_TYPES = ("avg", "max")
@@ -233,7 +234,11 @@ class DeepIPCv2Output(NamedTuple):
 
 
 class Encoder(nn.Sequential):
-    """One view's encoder: per block (conv, BN, ReLU) x 2 then pooling. (B, C, H, W) -> (B, 384, 3, 7)."""
+    """One view's encoder: per block (conv, BN, ReLU) x 2 then pooling. (B, C, H, W) -> (B, 384, 3, 7).
+
+    The first conv is a [SparseInputConv2d][ipclab.deepipcv2.sparse.SparseInputConv2d]: ``nn.Conv2d`` with a
+    training gradient that skips the view's empty pixels.
+    """
 
     def __init__(self, config: DeepIPCv2Config, view: str) -> None:
         pools = config.front_pools if view == "front" else config.bev_pools
@@ -244,7 +249,9 @@ class Encoder(nn.Sequential):
         for c_out, k, d, p, n, kind, pool in specs:
             layers: list[nn.Module] = []
             for _ in range(n):
-                conv = nn.Conv2d(c_in, c_out, k, padding=p, dilation=d)
+                # the first conv reads the sparse view: its weight gradient skips the empty pixels
+                conv_type = SparseInputConv2d if not blocks and not layers else nn.Conv2d
+                conv = conv_type(c_in, c_out, k, padding=p, dilation=d)
                 layers += [conv, nn.BatchNorm2d(c_out), nn.ReLU(inplace=True)]
                 c_in = c_out
             layers.append(nn.AvgPool2d(pool) if kind == "avg" else nn.MaxPool2d(pool))

@@ -36,7 +36,7 @@ from pathlib import Path
 import numpy as np
 import torch
 from torch.nn.parallel import DistributedDataParallel
-from torch.utils.data import DataLoader
+from torch.utils.data import DataLoader, Dataset
 from tqdm.auto import tqdm
 
 import ipclab
@@ -213,6 +213,21 @@ def _check_warm_start(source: Checkpoint, config: DeepIPCv2Config) -> None:
                          f"({config}); a warm start needs the same preset, inputs and views")
 
 
+class _Batches(Dataset):
+    """The batches of an epoch, each fetched whole by
+    [DrivingDataset.batch][ipclab.dataset.driving.DrivingDataset.batch] (one unpacking of the cached views per
+    batch instead of one per item and a collation)."""
+
+    def __init__(self, dataset: DrivingDataset, batches: list[list[int]]) -> None:
+        self.dataset, self.batches = dataset, batches
+
+    def __len__(self) -> int:
+        return len(self.batches)
+
+    def __getitem__(self, k: int) -> dict[str, torch.Tensor]:
+        return self.dataset.batch(self.batches[k])
+
+
 class Trainer:
     """One training run: datasets, model, AdamW, plateau scheduler, MGN, checkpoints and the CSV log.
 
@@ -322,16 +337,19 @@ class Trainer:
     def _loader(self, dataset: DrivingDataset, shuffle: bool) -> DataLoader:
         # (seed, epoch) -> a 64-bit generator seed; the modulo only matters for seeds above 1.8e14
         seed = (self.config.seed * 100_003 + self.epoch) % 2**64
-        kw = dict(num_workers=self.config.num_workers, worker_init_fn=seed_worker,
-                  generator=torch.Generator().manual_seed(seed), pin_memory=self.device.type == "cuda")
-        if not self.ctx.enabled:
-            return DataLoader(dataset, batch_size=self.config.batch_size, shuffle=shuffle, **kw)
-        if shuffle:  # this process's share of every batch of the one-process order
-            part = distributed.shard_indices(distributed.epoch_order(len(dataset), seed),
-                                             self.config.batch_size, self.ctx)
-        else:  # validation: every sample once, summed over the processes
-            part = list(range(self.ctx.rank, len(dataset), self.ctx.world_size))
-        return DataLoader(distributed.shard(dataset, part), batch_size=self.local_batch, **kw)
+        if shuffle:  # the order of a shuffling DataLoader with this generator, what every epoch always took
+            order = distributed.epoch_order(len(dataset), seed)
+            if self.ctx.enabled:  # this process's share of every batch of the one-process order
+                order = distributed.shard_indices(order, self.config.batch_size, self.ctx)
+        elif self.ctx.enabled:  # validation: every sample once, summed over the processes
+            order = list(range(self.ctx.rank, len(dataset), self.ctx.world_size))
+        else:
+            order = list(range(len(dataset)))
+        size = self.local_batch if self.ctx.enabled else self.config.batch_size
+        batches = _Batches(dataset, [order[i:i + size] for i in range(0, len(order), size)])
+        return DataLoader(batches, batch_size=None, num_workers=self.config.num_workers,
+                          worker_init_fn=seed_worker, generator=torch.Generator().manual_seed(seed),
+                          pin_memory=self.device.type == "cuda")
 
     def _forward(self, batch: dict) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         batch = {k: v.to(self.device, non_blocking=True) for k, v in batch.items()}
