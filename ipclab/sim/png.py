@@ -59,12 +59,40 @@ def write_png(path: str | Path, image: np.ndarray) -> None:
 
 
 def read_png(path: str | Path, bgr: bool = False) -> np.ndarray:
-    """Read a camera frame as uint8 (H, W, 3): RGB, or BGR (OpenCV's order, which the authors' code reads)."""
+    """Read a camera frame as uint8 (H, W, 3): RGB, or BGR (OpenCV's order, which the authors' code reads).
+
+    Parameters
+    ----------
+    path : str or Path
+        A PNG file (``stereolabs/rgb/<frame>.png``); any image Pillow reads is converted to RGB.
+    bgr : bool
+        Give the channels in BGR order.
+
+    Returns
+    -------
+    ndarray, shape (H, W, 3), uint8
+
+    Raises
+    ------
+    FileNotFoundError
+        If the file does not exist.
+    ValueError
+        If it is not a readable image (truncated, corrupt, not an image), as ``<path>: ...``: Pillow's own
+        messages (``image file is truncated``) do not name the file.
+    """
     from PIL import Image  # Pillow comes with matplotlib
 
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"camera image not found: {path}")
-    with Image.open(path) as im:
-        rgb = np.asarray(im.convert("RGB"))
+    with open(path, "rb") as handle:  # a PermissionError names the file as it is
+        try:
+            with Image.open(handle) as im:
+                rgb = np.asarray(im.convert("RGB"))
+        except (OSError, SyntaxError, ValueError, struct.error, zlib.error,
+                Image.DecompressionBombError) as exc:  # what Pillow raises on damaged data
+            reason = ("no image format recognised" if isinstance(exc, Image.UnidentifiedImageError)
+                      else str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__)
+            raise ValueError(f"{path}: not a readable camera image, expected a PNG file "
+                             f"({path.stat().st_size} bytes; {reason})") from exc
     return np.ascontiguousarray(rgb[..., ::-1]) if bgr else rgb

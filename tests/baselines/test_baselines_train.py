@@ -184,6 +184,18 @@ def test_cli_trains_late_fusion_one_epoch(camera_root, tmp_path, capsys):
     assert type(loaded.model).__name__ == "LateFusion" and math.isfinite(loaded.best_val)
 
 
+def test_a_truncated_camera_frame_stops_training_with_its_file_name(camera_root, tmp_path, capsys):
+    data = tmp_path / "data"
+    shutil.copytree(camera_root, data)
+    frame = sorted((data / "train_routes").glob("*/*/stereolabs/rgb/*.png"))[2]
+    frame.write_bytes(frame.read_bytes()[:frame.stat().st_size // 2])
+    rc = cli.main(["train", "--model", "latefusion", "--data", str(data), "--out", str(tmp_path / "run"),
+                   "--epochs", "1", "--preset", "lite", "--quiet"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert rc == 2 and len(err) == 1
+    assert str(frame) in err[0] and "image file is truncated" in err[0]
+
+
 def test_cli_errors_are_one_line_exit_2(camera_root, tmp_path, capsys):
     no_camera = tmp_path / "no_camera"
     shutil.copytree(camera_root / "val_routes", no_camera / "val_routes")

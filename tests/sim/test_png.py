@@ -66,3 +66,17 @@ def test_bad_images_are_refused_in_one_line(tmp_path, bad):
     with pytest.raises(ValueError, match=r"uint8 of shape \(H, W, 3\)"):
         write_png(tmp_path / "x.png", bad)
     assert not (tmp_path / "x.png").exists()
+
+
+@pytest.mark.parametrize("cut", ["half", "signature only", "empty", "not a png"])
+def test_a_damaged_frame_is_refused_by_its_file_name(tmp_path, cut):
+    data = encode_png(np.random.default_rng(0).integers(0, 256, (40, 60, 3), dtype=np.uint8))
+    damaged = {"half": data[:len(data) // 2], "signature only": data[:8], "empty": b"",
+               "not a png": b"GIF89a, or anything else"}[cut]
+    path = tmp_path / "00007.png"
+    path.write_bytes(damaged)
+    with pytest.raises(ValueError, match="not a readable camera image") as caught:
+        read_png(path)
+    assert str(caught.value).startswith(f"{path}: ") and f"({len(damaged)} bytes; " in str(caught.value)
+    if cut == "half":
+        assert "image file is truncated" in str(caught.value)  # Pillow's reason, kept
