@@ -28,7 +28,6 @@ ignored.
 from __future__ import annotations
 
 import math
-import os
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -46,6 +45,7 @@ from ipclab.dataset.layout import (
     list_recordings,
     read_meta,
     read_route,
+    symlink_cycle_message,
 )
 from ipclab.perception import scans
 
@@ -357,12 +357,10 @@ def check_dataset(root: str | Path, read_scans: bool = True, progress: bool = Fa
     """
     root = Path(root)
     report = DatasetReport(root)
-    recordings = list_recordings(root)
+    recordings = list_recordings(root, cycles="skip")  # each cycle is reported below, once
     report.recordings = len(recordings)
     for link in symlink_cycles(root):
-        target = os.readlink(link)
-        report.problems.append(f"{link.relative_to(root).as_posix()}: symbolic link cycle (-> {target}, back "
-                               "to a folder that holds it); not followed")
+        report.problems.append(symlink_cycle_message(link, root))
     if not recordings:
         report.problems.append(f"{root}: no recordings found (expected {'/, '.join(SPLITS)}/ with "
                                "<condition>/<route>/ folders)")

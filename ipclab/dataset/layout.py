@@ -24,6 +24,7 @@ Conventions fixed here (the paper does not state them; ipclab's simulator writes
 from __future__ import annotations
 
 import math
+import os
 import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -106,37 +107,70 @@ class Recording:
         return f"{self.split}/{self.condition}/{self.route}"
 
 
-def list_recordings(root: str | Path, splits: Iterable[str] = SPLITS) -> list[Recording]:
+def list_recordings(root: str | Path, splits: Iterable[str] = SPLITS,
+                    cycles: str = "refuse") -> list[Recording]:
     """All recordings under ``root`` in a stable order (split, condition, route).
 
-    Hidden folders and symbolic links that lead back to a folder above them
-    ([`is_symlink_cycle`][ipclab.dataset.layout.is_symlink_cycle]) are left out.
+    Hidden folders are left out. A symbolic link among the folders this walks (a split, a condition or a
+    route folder) that leads back to a folder holding it
+    ([`is_symlink_cycle`][ipclab.dataset.layout.is_symlink_cycle], ``test_routes/night9 -> ../test_routes``)
+    is refused: the data set is damaged, and every command that reads it says so in one line, as
+    ``ipclab check-dataset`` does (a cycle deeper inside a recording is never walked by the readers).
+
+    Parameters
+    ----------
+    root : str or Path
+        Data set folder holding ``train_routes/``, ``val_routes/`` and/or ``test_routes/``.
+    splits : iterable of str
+        Which of ``SPLITS`` to list.
+    cycles : {"refuse", "skip"}
+        ``"refuse"``: a cycle is a ValueError naming the link. ``"skip"``: it is left out (for
+        [check_dataset][ipclab.dataset.check.check_dataset], which reports every cycle itself).
 
     Raises
     ------
     FileNotFoundError
         If ``root`` is not a folder.
     ValueError
-        If a split name is not one of ``SPLITS``.
+        If a split name is not one of ``SPLITS``, or a link among the walked folders is a cycle (with
+        ``cycles="refuse"``), in the words of
+        [symlink_cycle_message][ipclab.dataset.layout.symlink_cycle_message].
     """
+    if cycles not in ("refuse", "skip"):
+        raise ValueError(f"cycles must be 'refuse' or 'skip', got {cycles!r}")
     root = Path(root)
     if not root.is_dir():
         raise FileNotFoundError(f"dataset folder not found: {root}")
+
+    def visible(path: Path) -> bool:  # a cycle is refused or skipped before is_dir() can follow it
+        if path.name.startswith("."):
+            return False
+        if is_symlink_cycle(path):
+            if cycles == "refuse":
+                raise ValueError(symlink_cycle_message(path))
+            return False
+        return path.is_dir()
+
     recordings = []
     for split in splits:
         if split not in SPLITS:
             raise ValueError(f"split must be one of {SPLITS}, got {split!r}")
         split_dir = root / split
-        if not split_dir.is_dir() or is_symlink_cycle(split_dir):
+        if not visible(split_dir):
             continue
-        for cond_dir in sorted(p for p in split_dir.iterdir() if _visible_dir(p)):
-            for route_dir in sorted(p for p in cond_dir.iterdir() if _visible_dir(p)):
+        for cond_dir in sorted(p for p in split_dir.iterdir() if visible(p)):
+            for route_dir in sorted(p for p in cond_dir.iterdir() if visible(p)):
                 recordings.append(Recording(root, split, cond_dir.name, route_dir.name))
     return recordings
 
 
-def _visible_dir(path: Path) -> bool:
-    return path.is_dir() and not path.name.startswith(".") and not is_symlink_cycle(path)
+def symlink_cycle_message(link: str | Path, root: str | Path | None = None) -> str:
+    """The one line that names a symbolic link cycle: ``<link>: symbolic link cycle (-> <target>, back to a
+    folder that holds it); not followed``, the link relative to ``root`` when given."""
+    link = Path(link)
+    name = link.relative_to(root).as_posix() if root is not None else str(link)
+    return (f"{name}: symbolic link cycle (-> {os.readlink(link)}, back to a folder that holds it); "
+            "not followed")
 
 
 def is_symlink_cycle(path: str | Path) -> bool:
@@ -173,6 +207,8 @@ def read_route(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
         lon = np.asarray(points["longitude"], dtype=np.float64)
     except (KeyError, TypeError) as exc:
         raise ValueError(f"{path}: expected route_point: {{latitude: [...], longitude: [...]}}") from exc
+    except ValueError as exc:  # numpy's "could not convert string to float" names no file
+        raise ValueError(f"{path}: route points must be numbers ({str(exc).splitlines()[0]})") from exc
     if lat.ndim != 1 or lat.shape != lon.shape or lat.size == 0:
         raise ValueError(f"{path}: latitude and longitude must be equal-length non-empty lists, "
                          f"got {lat.shape} and {lon.shape}")
@@ -310,6 +346,9 @@ def _read_yaml(path: str | Path):
         raise
     except yaml.YAMLError as exc:
         raise ValueError(f"{path}: not valid YAML ({str(exc).splitlines()[0]})") from exc
+    except UnicodeDecodeError as exc:  # a ValueError whose message does not name the file
+        raise ValueError(f"{path}: not valid YAML, expected UTF-8 text ({exc.reason} at byte {exc.start})") \
+            from exc
 
 
 def _plain(value):

@@ -38,7 +38,12 @@ from ipclab._hash import code_digest, import_closure
 from ipclab.baselines.evaluate import camera_note, evaluate_baselines, find_baselines
 from ipclab.dataset.driving import resolve_split
 from ipclab.dataset.labels import resolve_labels
-from ipclab.dataset.layout import list_recordings, simulation_manifest
+from ipclab.dataset.layout import (
+    is_symlink_cycle,
+    list_recordings,
+    simulation_manifest,
+    symlink_cycle_message,
+)
 from ipclab.deepipcv2.evaluate import evaluate_checkpoint
 from ipclab.deepipcv2.metrics import EvaluationResult
 from ipclab.runs import BEST
@@ -111,8 +116,15 @@ def check_split(data_root: str | Path, split: str = "test") -> str:
 def recording_files(data_root: str | Path, split: str = "test") -> list[Path]:
     """The visible files of every recording of a split: recordings in layout order, files sorted by path.
 
-    Symlinked folders inside a recording are followed once (a link back to a folder already walked, a
-    cycle, is not); hidden names (caches, leftover ``.tmp`` files) are left out.
+    Symlinked folders inside a recording are followed once; a link that leads back to a folder holding it
+    (a cycle, [`is_symlink_cycle`][ipclab.dataset.layout.is_symlink_cycle]) is refused, as
+    [`list_recordings`][ipclab.dataset.layout.list_recordings] refuses one among the recordings and
+    ``ipclab check-dataset`` reports it. Hidden names (caches, leftover ``.tmp`` files) are left out.
+
+    Raises
+    ------
+    ValueError
+        If a visible link inside a recording (or among the recordings) is a cycle; the message names it.
     """
     files = []
     for rec in list_recordings(Path(data_root), [resolve_split(split)]):
@@ -124,6 +136,9 @@ def recording_files(data_root: str | Path, split: str = "test") -> list[Path]:
                 continue
             walked.add(real)
             subfolders[:] = sorted(d for d in subfolders if not d.startswith("."))
+            for d in subfolders:
+                if is_symlink_cycle(Path(folder, d)):
+                    raise ValueError(symlink_cycle_message(Path(folder, d)))
             files += [Path(folder, n) for n in sorted(names)
                       if not n.startswith(".") and os.path.isfile(os.path.join(folder, n))]
     return files

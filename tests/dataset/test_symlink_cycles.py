@@ -1,0 +1,93 @@
+"""A symbolic link cycle in a data set (``test_routes/night9 -> ../test_routes``) is refused in one line that
+names the link by every command that lists recordings, as ``ipclab check-dataset`` reports it; and the
+data-set readers' other errors name their file."""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import os
+
+import pytest
+
+from ipclab import cli
+from ipclab.dataset.check import check_dataset
+from ipclab.dataset.layout import list_recordings, read_meta, read_route
+from ipclab.study.offline import recording_files
+
+CYCLE = "symbolic link cycle (-> ../test_routes, back to a folder that holds it); not followed"
+
+
+def _cli(*argv) -> tuple[int, str, str]:
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        rc = cli.main([str(a) for a in argv])
+    return rc, out.getvalue(), err.getvalue()
+
+
+@pytest.mark.parametrize("where, target", [
+    ("test_routes/night9", "../test_routes"),  # a condition that is the split again
+    ("test_routes/noon0/route_loop", ".."),  # a route that is its condition again
+    ("val_routes/noon/self", "self"),  # a link to itself
+])
+def test_list_recordings_refuses_a_cycle_by_the_links_name(synthetic_copy, where, target):
+    link = synthetic_copy / where
+    os.symlink(target, link)
+    with pytest.raises(ValueError) as caught:
+        list_recordings(synthetic_copy)
+    message = str(caught.value)
+    assert message.startswith(f"{link}: symbolic link cycle (-> {target}, back to a folder that holds it)")
+    assert "\n" not in message
+    # check-dataset walks past it (the six recordings of the synthetic set) and reports it, in the same words
+    assert len(list_recordings(synthetic_copy, cycles="skip")) == 6
+    problems = check_dataset(synthetic_copy, read_scans=False).problems
+    assert f"{where}: symbolic link cycle (-> {target}, back to a folder that holds it); not followed" \
+        in problems
+
+
+def test_reproduce_refuses_the_cycle_in_one_line(synthetic_copy, tmp_path):
+    os.symlink("../test_routes", synthetic_copy / "test_routes" / "night9")
+    (tmp_path / "checkpoints").mkdir()
+    rc, out, err = _cli("reproduce", "--checkpoints", tmp_path / "checkpoints", "--data", synthetic_copy,
+                        "--out", tmp_path / "report", "--quiet")
+    assert rc == 2 and out == ""
+    link = synthetic_copy / "test_routes" / "night9"
+    assert err == f"ipclab reproduce: error: {link}: {CYCLE}\n", err
+    assert not (tmp_path / "report").exists()
+    rc, out, err = _cli("check-dataset", synthetic_copy, "--quiet", "--names-only")
+    assert rc == 2 and out.splitlines()[0].startswith("test_routes/night9: symbolic link cycle")
+
+
+def test_segment_and_train_refuse_the_cycle_too(synthetic_copy, tmp_path):
+    link = synthetic_copy / "train_routes" / "noon" / "again"
+    os.symlink("..", link)
+    dummy = tmp_path / "polarnet.pt"
+    dummy.write_bytes(b"not read: the data set is refused first")
+    for argv in (["segment", synthetic_copy, "--checkpoint", dummy, "--overwrite", "--quiet"],
+                 ["train", "--data", synthetic_copy, "--out", tmp_path / "run", "--epochs", "1", "--quiet"]):
+        rc, _, err = _cli(*argv)
+        assert rc == 2 and err.count("\n") == 1, err
+        assert f"{link}: symbolic link cycle (-> .., back to a folder that holds it)" in err, err
+
+
+def test_a_cycle_inside_a_recording_is_refused_by_reproduces_reader(synthetic_copy):
+    recording = list_recordings(synthetic_copy, ["test_routes"])[0]
+    link = recording.path / "velodyne" / "again"
+    os.symlink("../..", link)
+    with pytest.raises(ValueError, match=f"^{link}: symbolic link cycle \\(-> \\.\\./\\.\\.,"):
+        recording_files(synthetic_copy, "test")
+
+
+@pytest.mark.parametrize("content, expected", [
+    (b"\xff\xfe not text", "not valid YAML, expected UTF-8 text (invalid start byte at byte 0)"),
+    (b"route_point: {latitude: [north, 1.0], longitude: [1.0, 2.0]}", "route points must be numbers"),
+])
+def test_yaml_readers_name_their_file(tmp_path, content, expected):
+    path = tmp_path / "route_01_routepoint_list.yml"
+    path.write_bytes(content)
+    with pytest.raises(ValueError) as caught:
+        read_route(path)
+    assert str(caught.value).startswith(f"{path}: ") and expected in str(caught.value)
+    if b"\xff" in content:
+        with pytest.raises(ValueError, match=f"^{path}: not valid YAML"):
+            read_meta(path)
