@@ -10,7 +10,8 @@ frame first. [check_dataset][ipclab.dataset.check.check_dataset] walks
 - a condition folder that the split does not use (noon/evening/night for train and val, noon0..night2 for
   test), or one that holds no route folder;
 - a symbolic link anywhere under the root that leads back to a folder holding it (a cycle): one line per
-  link, which is then not followed (the layout's readers skip it too);
+  link, which is then not followed (every command that lists recordings refuses such a data set in the same
+  words, [list_recordings][ipclab.dataset.layout.list_recordings]);
 - a recording with no frames, or frame numbers that skip (waypoint labels are taken 4, 8, 12 frames ahead);
 - frames present in one of ``meta/``, ``velodyne/lidar/``, ``velodyne/lidseg/`` (and ``velodyne/labels/``
   when there is one) but missing from another (except meta-only frames at the end of a recording, within the
