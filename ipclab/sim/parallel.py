@@ -3,17 +3,19 @@
 Every recording of a preset is seeded on its own (``numpy.random.SeedSequence(seed, spawn_key=(area, route,
 condition))``, [ipclab.sim.record][]), so which process records it, and in which order, cannot change a byte
 of what it writes. [map_unordered][ipclab.sim.parallel.map_unordered] hands independent jobs to ``workers``
-fresh processes (``spawn``: nothing of the parent's state leaks in) and yields each result as it finishes;
+fresh processes (``spawn``: nothing of the parent's state leaks in; each dies with the parent, however the
+parent dies: [worker_pool][ipclab._workers.worker_pool]) and yields each result as it finishes;
 each job writes its own files and its done marker before it returns, so an interrupted run keeps every
 finished recording and resumes like a serial one.
 """
 
 from __future__ import annotations
 
-import multiprocessing
 import os
 from collections.abc import Callable, Iterator, Sequence
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures import FIRST_COMPLETED, wait
+
+from ipclab._workers import worker_pool
 
 RECORD_WORKER_THREADS = "1"  # BLAS/OpenMP threads of each worker process: the processes are the parallelism
 
@@ -53,9 +55,7 @@ def map_unordered(fn: Callable, jobs: Sequence[tuple], workers: int) -> Iterator
         for i, job in enumerate(jobs):
             yield i, fn(*job)
         return
-    context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=min(workers, len(jobs)), mp_context=context,
-                             initializer=_init_worker) as pool:
+    with worker_pool(min(workers, len(jobs)), initializer=_init_worker) as pool:
         pending = {pool.submit(fn, *job): i for i, job in enumerate(jobs)}
         try:
             while pending:

@@ -5,7 +5,8 @@ CPU core busy; the five variants of Tables 3 and 4 are independent, so on a mach
 them can run side by side. Variants that read the same projections (the same input set and projection
 config: ``seg_both``, ``seg_front`` and ``seg_bev``) go to the same process, one after another, so each
 projection cache ([DrivingDataset][ipclab.dataset.driving.DrivingDataset]) is built once and by one process.
-The processes are started fresh (``spawn``), each with one torch thread, and every variant is scored by
+The processes are started fresh (``spawn``) and end with the parent however it ends
+([worker_pool][ipclab._workers.worker_pool]), each with one torch thread, and every variant is scored by
 [evaluate_checkpoint][ipclab.deepipcv2.evaluate.evaluate_checkpoint] exactly as in one process: the results
 are the same to the bit.
 """
@@ -13,11 +14,10 @@ are the same to the bit.
 from __future__ import annotations
 
 import json
-import multiprocessing
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict
 from pathlib import Path
 
+from ipclab._workers import worker_pool
 from ipclab.deepipcv2.evaluate import evaluate_checkpoint
 from ipclab.deepipcv2.metrics import EvaluationResult
 from ipclab.study.variants import VariantRun
@@ -69,9 +69,8 @@ def evaluate_parallel(runs: list[VariantRun], data_root: str | Path, split: str 
         Variant name -> EvaluationResult, in the order of ``runs``.
     """
     groups = input_groups(runs)
-    context = multiprocessing.get_context("spawn")
     results: dict[str, EvaluationResult] = {}
-    with ProcessPoolExecutor(max_workers=max(1, min(jobs, len(groups))), mp_context=context) as pool:
+    with worker_pool(max(1, min(jobs, len(groups)))) as pool:
         futures = [pool.submit(_evaluate_group, [(r.name, str(r.path)) for r in group], str(data_root), split,
                                device, batch_size, gains, None if cache_dir is None else str(cache_dir),
                                segmenter)
