@@ -12,17 +12,24 @@ The sensor side, then the estimators, then their evaluation:
 - [ipclab.heading.complementary][]: the complementary filter, the baseline it is measured against;
 - [ipclab.heading.course][]: GNSS course over ground as a heading measurement;
 - [ipclab.heading.batch][]: the EKF run over a whole recorded drive;
-- [ipclab.heading.trace][]: a simulated IMU trace of a scripted campus drive, in a matched or a
-  mis-specified world;
-- [ipclab.heading.evaluation][]: every heading method on such a trace: RMSE, gate and NIS consistency.
+- [ipclab.heading.trace][]: a simulated IMU trace of a scripted campus drive, in a matched, a
+  mis-specified or a drawn world;
+- [ipclab.heading.evaluation][]: every heading method on such a trace: RMSE, gate and NIS consistency;
+- the adaptive filter for an IMU it was not told about: [ipclab.heading.datasheet][] (the noise figures it
+  starts from), [ipclab.heading.standstill][] (bias and noise measured before the vehicle moves),
+  [ipclab.heading.tilt][] (a tilt that turns do not bend), [ipclab.heading.disturbance][] (the field's length
+  and dip), and [ipclab.heading.adaptive][], which puts them in front of the EKF.
 """
 
 from ipclab._lazy import lazy_face
 
 # name -> the module of this package that defines it (loaded on first use, PEP 562)
 __getattr__, __dir__, __all__ = lazy_face(__name__, {
+    "AdaptiveHeadingConfig": "adaptive", "adaptive_inputs": "adaptive", "run_adaptive_heading": "adaptive",
     "run_heading_ekf": "batch",
     "ComplementaryFilter": "complementary",
+    "BMX160": "datasheet", "ImuDatasheet": "datasheet",
+    "FieldCheck": "disturbance", "field_disturbed": "disturbance",
     "HeadingEKF": "ekf", "HeadingEKFConfig": "ekf",
     "evaluate_filters": "evaluation", "evaluate_heading": "evaluation",
     "earth_field_enu": "field", "earth_field_ned": "field",
@@ -32,5 +39,7 @@ __getattr__, __dir__, __all__ = lazy_face(__name__, {
     "magnetometer_heading": "measurements",
     "distortion_to_residual": "residual",
     "CAMPUS_TRACE_DISTURBANCES": "trace", "HeadingWorld": "trace", "MATCHED_WORLD": "trace",
-    "MISSPECIFIED_WORLD": "trace", "simulate_imu_trace": "trace",
+    "MISSPECIFIED_WORLD": "trace", "draw_world": "trace", "simulate_imu_trace": "trace",
+    "measure_standstill": "standstill", "Standstill": "standstill",
+    "TiltConfig": "tilt", "TiltFilter": "tilt",
 })

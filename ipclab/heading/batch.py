@@ -140,8 +140,9 @@ def run_heading_ekf(gyro: ArrayLike, accel: ArrayLike, mag: ArrayLike | None, dt
     u, r, p, z, hz = (a.tolist() for a in (inputs.yaw_rate, inputs.roll, inputs.pitch, inputs.mag_heading,
                                             inputs.mag_horizontal))
     dl, tl = d.tolist(), t.tolist()
+    flagged = [False] * n if inputs.disturbed is None else np.asarray(inputs.disturbed, bool).tolist()
     for k in range(n):
-        ekf.advance(dl[k], u[k], r[k], p[k], z[k], hz[k], tl[k])
+        ekf.advance(dl[k], u[k], r[k], p[k], z[k], hz[k], tl[k], flagged[k])
         for course, variance, turn, elapsed, weight in schedule.get(k, ()):
             phi, dphi = chord_offset(turn, elapsed, weight, float(ekf.x[1]))
             ekf.course_update(course, variance, phi, dphi, tl[k])

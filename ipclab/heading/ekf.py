@@ -29,6 +29,7 @@ covariance and NIS out) and [ipclab.heading.evaluation.evaluate_heading][] uses 
 from __future__ import annotations
 
 import math
+from collections import deque
 from dataclasses import dataclass
 
 import numpy as np
@@ -91,6 +92,19 @@ class HeadingEKFConfig:
         [rad] prior standard deviation of a heading given without a magnetometer.
     course_gate : float
         NIS threshold of the GNSS course updates.
+    adapt_mag_noise : bool
+        Measure the magnetometer heading's noise from the filter's own innovations instead of trusting
+        ``mag_noise_std`` and ``heading_floor`` alone: the windowed innovation covariance of Mehra ("On
+        the identification of variances and adaptive Kalman filtering", IEEE TAC 15(2), 1970) in the
+        unbiased form of Myers & Tapley ("Adaptive sequential estimation with unknown noise statistics",
+        IEEE TAC 21(4), 1976), ``R_hat = 1/(N-1) sum (nu_j^2 - (N-1)/N H P_j^- H^T)`` over the last N
+        accepted updates (the innovations' mean taken as zero), used as a scale on the configured R (whose
+        length dependence ``1 / |m_h|^2`` it keeps). Off: the paper's fixed R.
+    adaptation_window : int
+        N, accepted updates in the window (10 s at 10 Hz: R known to about 14 %).
+    adaptation_range : float
+        The adapted R stays within ``[R / range, R * range]`` of the configured one, so a run of
+        disturbances the gate let in cannot open it without limit.
     """
 
     gyro_noise_density: float = _IMU.gyro_noise_density
@@ -108,6 +122,9 @@ class HeadingEKFConfig:
     residual_random_walk: float = math.radians(0.002)  # [rad/sqrt(s)] 0.04 deg in 5 minutes: slow drift
     initial_heading_std: float = math.radians(30.0)  # [rad] "roughly this way" when no magnetometer is there
     course_gate: float = CHI2_1DOF_99
+    adapt_mag_noise: bool = False  # the paper's filter: a fixed R
+    adaptation_window: int = 100  # [updates] 10 s at 10 Hz
+    adaptation_range: float = 10.0  # [-] a factor of 10 either way: from a datasheet to a part 3x noisier
 
     def __post_init__(self) -> None:
         for name in ("gyro_noise_density", "gyro_bias_random_walk", "initial_bias_std", "mag_noise_std",
@@ -120,6 +137,12 @@ class HeadingEKFConfig:
             if not getattr(self, name) > 0:
                 raise ValueError(f"HeadingEKFConfig.{name} must be > 0, got {getattr(self, name)}")
         residual_names(self.residual_harmonics, self.residual_offset)  # raises on a bad model
+        if self.adaptation_window < 2:
+            raise ValueError(f"HeadingEKFConfig.adaptation_window must be >= 2 updates, got "
+                             f"{self.adaptation_window}")
+        if not (math.isfinite(self.adaptation_range) and self.adaptation_range >= 1):
+            raise ValueError(f"HeadingEKFConfig.adaptation_range must be finite and >= 1, got "
+                             f"{self.adaptation_range}")
 
     @property
     def state_names(self) -> tuple[str, ...]:
@@ -159,7 +182,10 @@ class HeadingEKF:
     last_nis : float
         NIS ``nu^2 / S`` of the last magnetometer update (accepted or not); NaN before the first.
     rejected : bool
-        Whether the gate threw out the last magnetometer update.
+        Whether the gate (or the disturbance detector) threw out the last magnetometer update.
+    mag_noise_scale : float
+        Factor on the configured magnetometer R that the innovations measured (``adapt_mag_noise``; 1 until
+        the window is full, and without adaptation).
     nis_log, course_log : list of (t, nis, accepted)
         Every magnetometer and every GNSS-course update so far, for consistency checks.
     """
@@ -193,6 +219,8 @@ class HeadingEKF:
         self.rejected = False
         self.nis_log: list[tuple[float, float, bool]] = []
         self.course_log: list[tuple[float, float, bool]] = []
+        self._window: deque[tuple[float, float, float]] = deque(maxlen=cfg.adaptation_window)
+        self.mag_noise_scale = 1.0
 
     @property
     def heading(self) -> float:
@@ -240,7 +268,7 @@ class HeadingEKF:
                             float(inp.mag_heading[0]), float(inp.mag_horizontal[0]), float(sample.t))
 
     def advance(self, dt: float, yaw_rate: float, roll: float, pitch: float, mag_heading: float,
-                mag_horizontal: float, t: float) -> float:
+                mag_horizontal: float, t: float, disturbed: bool = False) -> float:
         """One sample of precomputed inputs ([ipclab.heading.measurements.heading_inputs][]): start, or
         predict and update with the magnetometer when one is due. [step][ipclab.heading.ekf.HeadingEKF.step]
         and the batch filter both go through here.
@@ -259,6 +287,9 @@ class HeadingEKF:
             Horizontal field [uT].
         t : float
             Sample time [s] (for the logs).
+        disturbed : bool
+            A disturbance detector flagged this magnetometer reading ([ipclab.heading.disturbance][]): an
+            update due now is rejected before the gate.
 
         Returns
         -------
@@ -278,7 +309,7 @@ class HeadingEKF:
             self._since_mag += dt
             if self._since_mag + 1e-9 >= self.config.mag_period:
                 self._since_mag = 0.0
-                self.mag_update(mag_heading, self._mag_variance(mag_horizontal), t)
+                self.mag_update(mag_heading, self._mag_variance(mag_horizontal), t, disturbed)
         return self.heading
 
     def _mag_variance(self, horizontal: float) -> float:
@@ -338,23 +369,27 @@ class HeadingEKF:
         a = self._eye - np.outer(k, h)
         self.P = a @ self.P @ a.T + r * np.outer(k, k)
 
-    def mag_update(self, z: float, r: float, t: float = math.nan) -> bool:
+    def mag_update(self, z: float, r: float, t: float = math.nan, disturbed: bool = False) -> bool:
         """Gated update with one magnetometer heading, ``h(x) = psi + g(psi)``.
 
         ``g`` is the residual's Fourier series ([ipclab.heading.residual.residual_basis][]) evaluated at the
         linearisation heading (the gyro's heading, pulled towards the estimate with
         ``RESIDUAL_LINEARISATION_TIME``; see [ipclab.heading.residual][]), so ``H = [1, 0, basis]``. The
         residual ``nu = wrap(z - h(x))``, ``S = H P H^T + R``; rejected when ``nu^2 / S`` passes the gate (the
-        paper's filter, without a residual, is the case ``H = [1, 0]``).
+        paper's filter, without a residual, is the case ``H = [1, 0]``) or a detector flagged the reading.
+        With ``adapt_mag_noise`` R is the configured one times the scale the last accepted innovations
+        measured (see [HeadingEKFConfig][ipclab.heading.ekf.HeadingEKFConfig]).
 
         Parameters
         ----------
         z : float
             Magnetometer heading [rad].
         r : float
-            Its variance R [rad^2].
+            Its configured variance R [rad^2].
         t : float
             Time [s] for the log.
+        disturbed : bool
+            Reject it whatever its NIS (a disturbance detector flagged it), unless the filter re-acquires.
 
         Returns
         -------
@@ -362,6 +397,7 @@ class HeadingEKF:
             Whether the update was accepted.
         """
         cfg, x, p = self.config, self.x, self.P
+        r_configured, r = r, r * self.mag_noise_scale
         psi = float(x[0])
         if self._n > 2:
             basis = residual_basis(self._psi_lin + cfg.declination, self._harmonics, self._offset)[0]
@@ -373,7 +409,7 @@ class HeadingEKF:
         ph = p @ h
         s = float(h @ ph) + r
         self.last_nis = nu * nu / s
-        self.rejected = self.last_nis > cfg.gate and self._rejected_for < cfg.max_rejected_time
+        self.rejected = (self.last_nis > cfg.gate or disturbed) and self._rejected_for < cfg.max_rejected_time
         self.nis_log.append((t, self.last_nis, not self.rejected))
         if self.rejected:
             self._rejected_for += cfg.mag_period
@@ -387,10 +423,24 @@ class HeadingEKF:
             self._rejected_for = 0.0
             return True
         self._rejected_for = 0.0
+        if cfg.adapt_mag_noise:
+            self._adapt(nu * nu, s - r, r_configured)
         self._update(h, nu, ph, s, r)
         pull = min(1.0, cfg.mag_period / RESIDUAL_LINEARISATION_TIME)
         self._psi_lin += wrap_angle(float(x[0]) - self._psi_lin) * pull
         return True
+
+    def _adapt(self, nu2: float, hph: float, r_configured: float) -> None:
+        """Myers-Tapley's windowed estimate of R from accepted innovations, as a scale on the configured R."""
+        w = self._window
+        w.append((nu2, hph, r_configured))
+        n = len(w)
+        if n < w.maxlen:
+            return
+        r_hat = sum(a - (n - 1) / n * b for a, b, _ in w) / (n - 1)
+        scale = r_hat / (sum(c for _, _, c in w) / n)
+        rng = self.config.adaptation_range
+        self.mag_noise_scale = min(max(scale, 1.0 / rng), rng)
 
     def course_update(self, course: float, variance: float, offset: float = 0.0,
                       offset_bias_jacobian: float = 0.0, t: float = math.nan) -> bool:

@@ -204,6 +204,9 @@ class HeadingInputs:
         Length of the levelled horizontal field [uT]; NaN without a magnetometer.
     speed : ndarray or None, shape (N,)
         Forward speed [m/s], if known.
+    disturbed : ndarray of bool or None, shape (N,)
+        Magnetometer readings a disturbance detector flagged ([ipclab.heading.disturbance][]); the EKF
+        rejects them before its gate sees them. None: no detector.
     """
 
     dt: np.ndarray
@@ -213,6 +216,7 @@ class HeadingInputs:
     mag_heading: np.ndarray
     mag_horizontal: np.ndarray
     speed: np.ndarray | None
+    disturbed: np.ndarray | None = None
 
     def __len__(self) -> int:
         return len(self.dt)
@@ -337,6 +341,49 @@ def checked_heading_inputs(gyro: np.ndarray, accel: np.ndarray, mag: np.ndarray 
     cal = MagCalibration() if calibration is None else calibration
     m = (mag - cal.offset) @ cal.matrix.T
     mx, my = _level(m, roll, pitch)
+    z = wrap_angle(-np.arctan2(my, mx) - declination)
+    return HeadingInputs(d, roll, pitch, rate, z, np.hypot(mx, my), v)
+
+
+def inputs_with_tilt(gyro: np.ndarray, mag: np.ndarray | None, d: np.ndarray, roll: np.ndarray,
+                     pitch: np.ndarray, v: np.ndarray | None, calibration: MagCalibration | None,
+                     declination: float = CAMPUS_DECLINATION) -> HeadingInputs:
+    """[HeadingInputs][ipclab.heading.measurements.HeadingInputs] with a tilt estimated elsewhere (for
+    example by [ipclab.heading.tilt.TiltFilter][]) instead of the accelerometer's.
+
+    The heading rate and the magnetometer heading are those of
+    [heading_inputs][ipclab.heading.measurements.heading_inputs], levelled with the given roll and pitch.
+
+    Parameters
+    ----------
+    gyro : ndarray, shape (N, 3)
+        Body rate [rad/s].
+    mag : ndarray, shape (N, 3), or None
+        Raw field [uT].
+    d : ndarray, shape (N,)
+        [s].
+    roll, pitch : ndarray, shape (N,)
+        [rad].
+    v : ndarray, shape (N,), or None
+        Forward speed [m/s] (kept in the result).
+    calibration : MagCalibration, optional
+    declination : float
+        [rad].
+
+    Returns
+    -------
+    HeadingInputs
+    """
+    roll, pitch = np.asarray(roll, float), np.asarray(pitch, float)
+    if roll.shape != (len(d),) or pitch.shape != (len(d),):
+        raise ValueError(f"inputs_with_tilt: roll and pitch must have shape ({len(d)},), got {roll.shape}, "
+                         f"{pitch.shape}")
+    rate = _yaw_rate(gyro, roll, pitch)
+    if mag is None:
+        nan = np.full(len(d), np.nan)
+        return HeadingInputs(d, roll, pitch, rate, nan, nan.copy(), v)
+    cal = MagCalibration() if calibration is None else calibration
+    mx, my = _level((mag - cal.offset) @ cal.matrix.T, roll, pitch)
     z = wrap_angle(-np.arctan2(my, mx) - declination)
     return HeadingInputs(d, roll, pitch, rate, z, np.hypot(mx, my), v)
 

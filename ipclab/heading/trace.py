@@ -186,6 +186,75 @@ MISSPECIFIED_WORLD = HeadingWorld(
 )
 
 
+# Ranges of draw_world's mis-specifications (fixed before any filter was run on a drawn world):
+DRAWN_NOISE_SCALE = (1.5, 3.0)  # [-] gyro, accelerometer and magnetometer white noise x this
+DRAWN_STRUCTURES = (2, 4)  # number of steel structures passed, inclusive
+DRAWN_STRUCTURE_OFFSET = (0.8, 1.5)  # [m] their distance beside the path, either side
+DRAWN_STRUCTURE_GAP = 15.0  # [s] at least this far apart along the drive, and from its start and end
+DRAWN_SOFT_IRON = (0.5, 2.0)  # [deg] amplitude of a soft-iron bar appearing after the calibration
+DRAWN_TILT = (0.5, 2.0)  # [deg] the magnetometer tilted against the accelerometer after the calibration
+
+
+def tilt_rotation(angle: float, azimuth: float) -> tuple[tuple[float, float, float], ...]:
+    """Rotation by ``angle`` [rad] about the horizontal body axis at ``azimuth`` [rad] left of forward.
+
+    As a world's ``soft_iron_change`` it turns the field before the magnetometer reads it: a magnetometer
+    tilted against the accelerometer (a board mounted askew after the calibration), which the calibration
+    cannot see and the tilt compensation then levels with the wrong tilt. Rodrigues' formula
+    ``R = I + sin(a) K + (1 - cos(a)) K^2``, K the cross-product matrix of the unit axis.
+
+    Returns
+    -------
+    tuple of tuples, shape (3, 3)
+    """
+    if not (math.isfinite(angle) and math.isfinite(azimuth)):
+        raise ValueError(f"tilt_rotation needs a finite angle and azimuth, got {angle}, {azimuth}")
+    ux, uy = math.cos(azimuth), math.sin(azimuth)
+    k = np.array([[0.0, 0.0, uy], [0.0, 0.0, -ux], [-uy, ux, 0.0]])
+    r = np.eye(3) + math.sin(angle) * k + (1.0 - math.cos(angle)) * (k @ k)
+    return tuple(tuple(float(v) for v in row) for row in r)
+
+
+def draw_world(seed: int, duration: float = 300.0) -> HeadingWorld:
+    """A world the filter was not told about, drawn by a seeded generator of mis-specifications.
+
+    Uniformly within the ``DRAWN_*`` ranges: a white-noise scale (gyro, accelerometer, magnetometer), the
+    number of steel structures, their times along the drive (at least ``DRAWN_STRUCTURE_GAP`` apart) and
+    their distances beside the path (either side), a soft-iron bar
+    ([soft_iron_bar][ipclab.heading.trace.soft_iron_bar]) of random amplitude and direction, and a tilt of
+    the magnetometer against the accelerometer ([tilt_rotation][ipclab.heading.trace.tilt_rotation]) about a
+    random horizontal axis; both distortions appear after the calibration tumble. Same seed, same world.
+
+    Parameters
+    ----------
+    seed : int
+    duration : float
+        [s] the drive the structures are placed along.
+
+    Returns
+    -------
+    HeadingWorld
+        Named ``drawn-<seed>``.
+    """
+    rng = np.random.default_rng([seed, 30])
+    scale = float(rng.uniform(*DRAWN_NOISE_SCALE))
+    count = int(rng.integers(DRAWN_STRUCTURES[0], DRAWN_STRUCTURES[1] + 1))
+    while True:
+        times = np.sort(rng.uniform(DRAWN_STRUCTURE_GAP, duration - DRAWN_STRUCTURE_GAP, count))
+        if count < 2 or np.diff(times).min() >= DRAWN_STRUCTURE_GAP:
+            break
+    offsets = rng.uniform(*DRAWN_STRUCTURE_OFFSET, count) * rng.choice([-1.0, 1.0], count)
+    bar = soft_iron_bar(math.radians(rng.uniform(*DRAWN_SOFT_IRON)), rng.uniform(0.0, math.pi))
+    tilt = tilt_rotation(math.radians(rng.uniform(*DRAWN_TILT)), rng.uniform(-math.pi, math.pi))
+    imu = replace(_NOMINAL, gyro_noise_density=scale * _NOMINAL.gyro_noise_density,
+                  accel_noise_density=scale * _NOMINAL.accel_noise_density,
+                  mag_noise_std=scale * _NOMINAL.mag_noise_std)
+    change = np.asarray(tilt) @ np.asarray(bar)
+    return HeadingWorld(name=f"drawn-{seed}", imu=imu,
+                        disturbances=tuple((float(t), float(o)) for t, o in zip(times, offsets)),
+                        soft_iron_change=tuple(tuple(float(v) for v in row) for row in change))
+
+
 @dataclass(frozen=True, eq=False)
 class ImuTrace:
     """Truth and raw sensor readings of a simulated drive, one row per IMU sample.
