@@ -4,7 +4,7 @@ Every recording of a preset is seeded on its own (``numpy.random.SeedSequence(se
 condition))``, [ipclab.sim.record][]), so which process records it, and in which order, cannot change a byte
 of what it writes. [map_unordered][ipclab.sim.parallel.map_unordered] hands independent jobs to ``workers``
 fresh processes (``spawn``: nothing of the parent's state leaks in; each dies with the parent, however the
-parent dies: [worker_pool][ipclab._workers.worker_pool]) and yields each result as it finishes;
+parent dies: `ipclab._workers.worker_pool`) and yields each result as it finishes;
 each job writes its own files and its done marker before it returns, so an interrupted run keeps every
 finished recording and resumes like a serial one.
 """

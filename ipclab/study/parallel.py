@@ -6,7 +6,7 @@ them can run side by side. Variants that read the same projections (the same inp
 config: ``seg_both``, ``seg_front`` and ``seg_bev``) go to the same process, one after another, so each
 projection cache ([DrivingDataset][ipclab.dataset.driving.DrivingDataset]) is built once and by one process.
 The processes are started fresh (``spawn``) and end with the parent however it ends
-([worker_pool][ipclab._workers.worker_pool]), each with one torch thread, and every variant is scored by
+(`ipclab._workers.worker_pool`), each with one torch thread, and every variant is scored by
 [evaluate_checkpoint][ipclab.deepipcv2.evaluate.evaluate_checkpoint] exactly as in one process: the results
 are the same to the bit.
 """
