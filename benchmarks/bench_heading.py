@@ -1,32 +1,36 @@
-"""Heading RMSE of ipclab's EKF against peer filters on the same simulated drives, and its speed.
+"""Heading RMSE of ipclab's adaptive EKF against peer filters, like for like, on worlds it was not told about.
 
-Run from the repository root::
+Run from the repository root (one thread; about 12 minutes on one core with the peers)::
 
-    python benchmarks/bench_heading.py [--seeds 0 1 2 3 4 5] [--no-peers] [--repeats 5]
+    python benchmarks/bench_heading.py [--seeds 0 1 ... 9] [--out results/heading/comparison.json]
+    python benchmarks/bench_heading.py --validate   # the drives and worlds tuning constants were chosen on
+    python benchmarks/bench_heading.py --timing     # run_heading_ekf's time on one 5-minute drive
 
-For each world of :mod:`ipclab.heading.trace` (``matched``: the filter's noise model is the simulated
-sensor's; ``mis-specified``: gyro, accelerometer and magnetometer noise x2, the steel structures 1.0 m from
-the path instead of 1.5 m and a third one, a soft iron that changed after the calibration and leaves a
-1.5 deg heading error of two cycles per turn) and each seed, one 5-minute 50 Hz drive is simulated and
-every method filters the same raw samples with the same ellipsoid-fit calibration:
+Worlds (:mod:`ipclab.heading.trace`): ``matched`` (the simulated sensor is the HWT905 model the paper's
+filter is told), ``mis-specified`` (noise x2, steel structures 1.0 m from the path and a third one, a soft
+iron that changed after the calibration), and worlds drawn by ``draw_world`` (noise scale, structure count and
+distance, a soft-iron residual, a magnetometer tilted against the accelerometer): seeds 1 and 2 are reported,
+seeds 101 and 102 (with drive seeds 100-102) are the validation worlds on which the constants of
+``ipclab.heading.disturbance.FieldCheck`` were chosen. Reported drives: seeds 0-9, none of which was used to
+choose anything.
 
-- ipclab's ``HeadingEKF`` as the paper describes it (heading and gyro bias), with the learned magnetometer
-  residual (``residual_harmonics=2``), with GNSS course over ground, with both, and with both plus a
-  residual offset state; the complementary filter and the magnetometer alone;
-- peer filters when installed (``pip install ahrs imufusion``, the ``peers`` extra): x-io Fusion
-  (``imufusion``, NWU convention, the settings of its own example: gain 0.5, +-2000 deg/s, acceleration
-  and magnetic rejection 10 deg, recovery after 5 s), ahrs's Madgwick and Mahony (their defaults), and
-  ahrs's EKF (told the campus's magnetic dip and the same nominal sensor noise ipclab's EKF is told).
-  Peers get the calibrated magnetometer; their yaw is turned into ipclab's heading (counter-clockwise from
-  true north) by a convention checked on noise-free data first. None of them can use the wheel speed or
-  GNSS.
+Like for like: every method gets the same raw gyro, accelerometer and ellipsoid-fit-calibrated magnetometer of
+one 5-minute 50 Hz drive, and nothing else:
 
-It prints the RMSE of every method and seed, the medians, the mean NIS of the EKF's undisturbed
-magnetometer updates (chi-square, 1 degree of freedom: 1 when the noise model is right),
-and the time ``run_heading_ekf`` takes on a 5-minute 50 Hz drive (15,000 samples) on one core, wall-clock
-and CPU (CPU time ignores waits on a busy machine). Targets (issue 16): median RMSE <= 0.5 deg in the
-mis-specified world with residual and GNSS course, below every peer; matched world no worse than 0.20 deg;
-under 1 s for the 5-minute drive.
+- ``ipclab adaptive`` (``ipclab.heading.adaptive.run_adaptive_heading`` with its defaults: BMX160 datasheet
+  figures, then the standstill's; tilt filter, disturbance detector, adapted magnetometer noise, learned
+  residual); ``ipclab paper EKF`` (``HeadingEKFConfig()``, told the simulated sensor's noise, accelerometer
+  tilt);
+- the peers (``pip install ahrs imufusion``, the ``peers`` extra): x-io Fusion (``imufusion``, NWU, the
+  settings of its own Python example: gain 0.5, +-2000 deg/s, acceleration and magnetic rejection 10 deg,
+  recovery after 5 s), ahrs's Madgwick and Mahony (their defaults), ahrs's EKF (told the campus's magnetic
+  dip and the nominal sensor noise, as ipclab's paper EKF is). Their yaw is turned into ipclab's heading
+  (counter-clockwise from true north) by a convention checked on noise-free data first.
+
+Then the rows with inputs the peers never get: the wheel speed, and the wheel speed with the GNSS course over
+ground. Printed: RMSE [deg] per drive and the median, per world, and on how many drives the adaptive filter
+is below every peer; ``--out`` writes the same as JSON (``results/heading/comparison.json`` is what README and
+notebook 03 quote).
 """
 
 from __future__ import annotations
@@ -37,28 +41,41 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
 import argparse  # noqa: E402
+import json  # noqa: E402
 import math  # noqa: E402
 import statistics  # noqa: E402
 import time  # noqa: E402
+from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 
+from ipclab.heading.adaptive import AdaptiveHeadingConfig, run_adaptive_heading  # noqa: E402
 from ipclab.heading.batch import run_heading_ekf  # noqa: E402
+from ipclab.heading.disturbance import FieldCheck  # noqa: E402
 from ipclab.heading.ekf import HeadingEKFConfig  # noqa: E402
-from ipclab.heading.evaluation import evaluate_filters  # noqa: E402
 from ipclab.heading.field import CAMPUS_INCLINATION_DEG  # noqa: E402
 from ipclab.heading.imu import STANDARD_GRAVITY, Imu9Axis, ImuConfig  # noqa: E402
 from ipclab.heading.measurements import CAMPUS_DECLINATION  # noqa: E402
-from ipclab.heading.trace import MATCHED_WORLD, MISSPECIFIED_WORLD, simulate_imu_trace  # noqa: E402
+from ipclab.heading.trace import (  # noqa: E402
+    MATCHED_WORLD,
+    MISSPECIFIED_WORLD,
+    draw_world,
+    simulate_imu_trace,
+)
 from ipclab.route.geodesy import wrap_angle  # noqa: E402
 
 RIGHT = math.pi / 2  # [rad] Mahony's yaw is counted from east
-VARIANTS = {  # name: (config, fuse GNSS course)
-    "ekf": (HeadingEKFConfig(), False),
-    "ekf+residual": (HeadingEKFConfig(residual_harmonics=2), False),
-    "ekf+gnss": (HeadingEKFConfig(), True),
-    "ekf+residual+gnss": (HeadingEKFConfig(residual_harmonics=2), True),
-    "ekf+residual+offset+gnss": (HeadingEKFConfig(residual_harmonics=2, residual_offset=True), True),
+REPORT_WORLD_SEEDS = (1, 2)  # draw_world seeds of the reported drawn worlds
+VALIDATION_WORLD_SEEDS = (101, 102)  # and of the validation worlds
+REPORT_SEEDS = tuple(range(10))  # drive seeds reported
+VALIDATION_SEEDS = (100, 101, 102)  # drive seeds the constants were chosen on
+ADAPTIVE = "ipclab adaptive"
+PAPER = "ipclab paper EKF"
+# rows with extra inputs: name -> (wheel speed, GNSS course, adaptive filter?)
+EXTRA_ROWS = {
+    "ipclab adaptive + wheel speed": (True, False, True),
+    "ipclab adaptive + wheel speed + GNSS course": (True, True, True),
+    "ipclab paper EKF + wheel speed + residual + GNSS course": (True, True, False),
 }
 
 
@@ -143,38 +160,56 @@ def check_peer_conventions(peers: dict) -> None:
 
 
 def rmse_deg(estimate: np.ndarray, true: np.ndarray) -> float:
+    """Root-mean-square wrapped heading error [deg]."""
     return float(np.degrees(np.sqrt(np.mean(wrap_angle(estimate - true) ** 2))))
 
 
-def evaluate(world, seeds, peers) -> tuple[dict, dict]:
-    """RMSE [deg] per method and seed, and the EKF variants' mean NIS, for one world."""
+def worlds(validate: bool) -> list:
+    """The matched, the mis-specified and the drawn worlds (validation or reported ones)."""
+    seeds = VALIDATION_WORLD_SEEDS if validate else REPORT_WORLD_SEEDS
+    return [MATCHED_WORLD, MISSPECIFIED_WORLD, *(draw_world(s) for s in seeds)]
+
+
+def evaluate_world(world, seeds, peers: dict, configs: dict | None = None) -> dict[str, list[float]]:
+    """RMSE [deg] of every method on every drive of one world: name -> one value per seed."""
+    configs = {ADAPTIVE: AdaptiveHeadingConfig()} if configs is None else configs
     rmse: dict[str, list[float]] = {}
-    nis: dict[str, list[float]] = {}
     for seed in seeds:
         drive = simulate_imu_trace(seed, world=world)
-        for name, (cfg, gnss) in VARIANTS.items():
-            r = evaluate_filters(drive, cfg, gnss=gnss)
-            rmse.setdefault(name, []).append(r.rmse()["ekf"])
-            nis.setdefault(name, []).append(float(r.nis[~r.disturbed].mean()))
-            if name == "ekf":
-                for base in ("complementary", "magnetometer"):
-                    rmse.setdefault(base, []).append(r.rmse()[base])
-        m = drive.calibration.apply(drive.mag)
+        cal = drive.calibration
+        for name, cfg in configs.items():
+            track = run_adaptive_heading(drive.gyro, drive.accel, drive.mag, drive.dt, None, None, cfg, cal)
+            rmse.setdefault(name, []).append(rmse_deg(track.heading, drive.heading))
+        paper = run_heading_ekf(drive.gyro, drive.accel, drive.mag, drive.dt, None, None, HeadingEKFConfig(),
+                                cal)
+        rmse.setdefault(PAPER, []).append(rmse_deg(paper.heading, drive.heading))
+        m = cal.apply(drive.mag)
         for name, f in peers.items():
             estimate = f(drive.gyro, drive.accel, m, drive.rate)
             rmse.setdefault(name, []).append(rmse_deg(estimate, drive.heading))
-    return rmse, nis
+        for name, (speed, gnss, adaptive) in EXTRA_ROWS.items():
+            v, fixes = drive.speed if speed else None, drive.gnss if gnss else None
+            if adaptive:
+                track = run_adaptive_heading(drive.gyro, drive.accel, drive.mag, drive.dt, v, fixes, None,
+                                             cal)
+            else:
+                track = run_heading_ekf(drive.gyro, drive.accel, drive.mag, drive.dt, v, fixes,
+                                        HeadingEKFConfig(residual_harmonics=2), cal)
+            rmse.setdefault(name, []).append(rmse_deg(track.heading, drive.heading))
+    return rmse
 
 
 def time_filter(repeats: int) -> None:
-    """Wall-clock and CPU time of run_heading_ekf on one 5-minute 50 Hz drive, default and full filter."""
+    """Wall-clock and CPU time of one 5-minute 50 Hz drive: the paper's EKF and the adaptive filter."""
     drive = simulate_imu_trace(0, world=MATCHED_WORLD)
     n = len(drive.t)
-    for name in ("ekf", "ekf+residual+gnss"):
-        cfg, gnss = VARIANTS[name]
-        def call(cfg=cfg, gnss=gnss):
-            return run_heading_ekf(drive.gyro, drive.accel, drive.mag, drive.dt, drive.speed,
-                                   drive.gnss if gnss else None, cfg, drive.calibration)
+    calls = {
+        "paper EKF": lambda: run_heading_ekf(drive.gyro, drive.accel, drive.mag, drive.dt, None, None,
+                                             HeadingEKFConfig(), drive.calibration),
+        "adaptive": lambda: run_adaptive_heading(drive.gyro, drive.accel, drive.mag, drive.dt, None, None,
+                                                 None, drive.calibration),
+    }
+    for name, call in calls.items():
         call()
         wall, cpu = [], []
         for _ in range(repeats):
@@ -183,35 +218,61 @@ def time_filter(repeats: int) -> None:
             wall.append(time.perf_counter() - start)
             cpu.append(time.process_time() - start_cpu)
         w, c = statistics.median(wall), statistics.median(cpu)
-        print(f"run_heading_ekf {name:20s} {n} samples (5 min at 50 Hz): wall {w:.3f} s, CPU {c:.3f} s "
+        print(f"{name:10s} {n} samples (5 min at 50 Hz): wall {w:.3f} s, CPU {c:.3f} s "
               f"= {1e6 * c / n:.1f} us a sample (median of {repeats})")
+
+
+def summarise(world_name: str, seeds, rmse: dict[str, list[float]], peer_names) -> dict:
+    """Print one world's table; return its JSON record."""
+    print(f"\nworld: {world_name}; heading RMSE [deg] per drive seed, and the median")
+    print(f"  {'method':55s} " + " ".join(f"{s:>6d}" for s in seeds) + "  median")
+    for name, values in rmse.items():
+        row = " ".join(f"{v:6.3f}" for v in values)
+        print(f"  {name:55s} {row}  {statistics.median(values):6.3f}")
+    record = {"seeds": list(seeds), "rmse_deg": rmse,
+              "median_deg": {k: statistics.median(v) for k, v in rmse.items()}}
+    if peer_names:
+        best = [min(rmse[p][i] for p in peer_names) for i in range(len(seeds))]
+        wins = sum(a < b for a, b in zip(rmse[ADAPTIVE], best))
+        record["adaptive_below_every_peer"] = wins
+        print(f"  {ADAPTIVE} below every peer on {wins} of {len(seeds)} drives")
+    return record
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", type=int, nargs="+", default=list(range(6)))
+    parser.add_argument("--seeds", type=int, nargs="+", default=None, help="drive seeds (default 0-9)")
+    parser.add_argument("--validate", action="store_true",
+                        help="the validation worlds and drives, with the detector's candidate settings")
     parser.add_argument("--no-peers", action="store_true", help="skip the peer filters even if installed")
+    parser.add_argument("--timing", action="store_true", help="only time the filters")
     parser.add_argument("--repeats", type=int, default=5, help="timing repeats")
+    parser.add_argument("--out", type=Path, default=None, help="write the tables as JSON here")
     args = parser.parse_args()
+    if args.timing:
+        time_filter(args.repeats)
+        return
     peers = {} if args.no_peers else peer_filters()
     if peers:
         check_peer_conventions(peers)
     else:
         print("peer filters: none (pip install ahrs imufusion, or the 'peers' extra, to compare)")
-    time_filter(args.repeats)
-    for world in (MATCHED_WORLD, MISSPECIFIED_WORLD):
-        rmse, nis = evaluate(world, args.seeds, peers)
-        print(f"\nworld: {world.name}; heading RMSE [deg] per seed, and the median")
-        print(f"  {'method':26s} " + " ".join(f"{s:>6d}" for s in args.seeds) + "  median  mean NIS")
-        for name, values in rmse.items():
-            extra = f"  {statistics.mean(nis[name]):7.2f}" if name in nis else ""
-            print(f"  {name:26s} " + " ".join(f"{v:6.3f}" for v in values)
-                  + f"  {statistics.median(values):6.3f}{extra}")
-        if peers:
-            best = min(statistics.median(rmse[p]) for p in peers)
-            full = statistics.median(rmse["ekf+residual+gnss"])
-            print(f"  ekf+residual+gnss median {full:.3f} deg, best peer median {best:.3f} deg: "
-                  f"{'below every peer' if full < best else 'NOT below every peer'}")
+    seeds = args.seeds or list(VALIDATION_SEEDS if args.validate else REPORT_SEEDS)
+    configs = None
+    if args.validate:  # the candidates the detector's tolerances were chosen from (the middle one won)
+        tight, loose = FieldCheck(0.02, math.radians(1.0)), FieldCheck(0.05, math.radians(3.0))
+        configs = {ADAPTIVE: AdaptiveHeadingConfig(),
+                   "detector tight (2 %, 1 deg)": AdaptiveHeadingConfig(field_check=tight),
+                   "detector loose (5 %, 3 deg)": AdaptiveHeadingConfig(field_check=loose),
+                   "no detector": AdaptiveHeadingConfig(disturbance_detector=False)}
+    out = {"validation": args.validate, "worlds": {}}
+    for world in worlds(args.validate):
+        rmse = evaluate_world(world, seeds, peers, configs)
+        out["worlds"][world.name] = summarise(world.name, seeds, rmse, list(peers))
+    if args.out is not None:
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        args.out.write_text(json.dumps(out, indent=1) + "\n")
+        print(f"\nwrote {args.out}")
 
 
 if __name__ == "__main__":
