@@ -273,6 +273,36 @@ def _tuples(x):
     return tuple(_tuples(v) for v in x) if isinstance(x, (list, tuple)) else x
 
 
+def cpu_flags() -> frozenset[str]:
+    """The CPU's feature flags as Linux lists them in ``/proc/cpuinfo`` (``avx2``, ``amx_bf16``, ...); empty
+    elsewhere or when the file cannot be read."""
+    try:
+        lines = Path("/proc/cpuinfo").read_text().splitlines()
+    except OSError:
+        return frozenset()
+    return frozenset(next((line.split(":", 1)[1].split() for line in lines if line.startswith("flags")), []))
+
+
+def check_bf16_training(device: torch.device) -> None:
+    """Refuse bfloat16 autocast training on a CPU without AMX units, in one line, before any work.
+
+    bf16 training is checked on CUDA and on CPUs with AMX (``amx_bf16``), where oneDNN runs bf16 matrix
+    products in hardware. On a CPU with ``avx512_bf16`` and no AMX, one epoch's losses came out NaN
+    (torch 2.13.0+cpu; the operation was not found: no such CPU was at hand to bisect on); on an AVX2 CPU
+    bf16 is emulated in float32 and trains, but slower than float32 itself. Neither is worth a run.
+
+    Raises
+    ------
+    ValueError
+        On a CPU device whose flags lack ``amx_bf16``.
+    """
+    if device.type == "cpu" and "amx_bf16" not in cpu_flags():
+        have = "avx512_bf16 without AMX, where it gave NaN losses" if "avx512_bf16" in cpu_flags() else (
+            "no AMX units, where bf16 is emulated and slower than fp32")
+        raise ValueError(f"bf16 training on this CPU is refused ({have}); use --precision fp32, or bf16 on "
+                         "a CUDA device or a CPU with AMX")
+
+
 def resolve_device(name: str) -> torch.device:
     """A torch device for ``"cpu"``, ``"cuda"``/``"cuda:N"`` or ``"mps"``, checked to be available."""
     if name == "cpu":

@@ -51,6 +51,7 @@ from ipclab.perception.projection import INPUT_SETS, VIEWS, ProjectionConfig
 from ipclab.runs import (
     LAST,
     TrainResult,
+    check_bf16_training,
     commit_epoch,
     resolve_device,
     rng_state,
@@ -409,6 +410,10 @@ class Trainer:
             lr = self.optimizer.param_groups[0]["lr"]
             train_losses, train_total = self.train_epoch()
             val_losses = self.validate()
+            if not np.all(np.isfinite(val_losses)):  # never commit an epoch whose weights give NaN
+                losses = ", ".join(f"{t} {v}" for t, v in zip(TASK_KEYS, val_losses))
+                raise ValueError(f"epoch {self.epoch}: the validation losses are not finite ({losses}, "
+                                 f"precision {cfg.precision}); last.pt keeps epoch {self.epoch - 1}")
             weights = self.loss_weights
             val_total = float(weights @ val_losses)  # the validation L_MTL of Eq. 8 with the current weights
             self.scheduler.step(val_total)
@@ -479,6 +484,7 @@ def train(data_root: str | Path, out_dir: str | Path, config: TrainConfig | None
                 "it or choose another output folder"
             )
         config = config or TrainConfig()
+        _check_precision(config)
         source = None if config.init is None else load_checkpoint(config.init)  # checked before any work
         if source is not None:
             _check_warm_start(source, config.model_config())
@@ -503,11 +509,17 @@ def train(data_root: str | Path, out_dir: str | Path, config: TrainConfig | None
                              + ", ".join(f"{k}={getattr(run_config, k)!r}" for k in differ))
         run_config = dataclasses.replace(run_config, **{k: getattr(config,
                                                                    k) for k in DEEPIPCV2_RESUMABLE_CHANGES})
+    _check_precision(run_config)
     trainer = Trainer(data_root, out_dir, run_config, progress, cache_dir, ctx)
     trainer.load_state_dict(saved)
     result = _fit(trainer)
     result.notes = notes
     return result
+
+
+def _check_precision(config: TrainConfig) -> None:
+    if config.precision == "bf16":
+        check_bf16_training(resolve_device(config.device))
 
 
 def _fit(trainer: Trainer) -> TrainResult:

@@ -10,6 +10,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 import torch
 from torch.utils.data import DataLoader
@@ -22,24 +23,15 @@ from ipclab.deepipcv2.distributed import (
     per_process_batch,
     shard_indices,
 )
-from ipclab.deepipcv2.training import TrainConfig, load_checkpoint, train
-from ipclab.runs import LAST, read_log
+from ipclab.deepipcv2.training import TrainConfig, Trainer, load_checkpoint, train
+from ipclab.runs import LAST, cpu_flags, read_log
 
 WORKER = Path(__file__).with_name("ddp_worker.py")
 BATCH = 10  # the paper's batch: 5 samples a process
 
 
-def _cpu_flags() -> set[str]:
-    try:
-        lines = Path("/proc/cpuinfo").read_text().splitlines()
-    except OSError:
-        return set()
-    return set(next((line.split(":", 1)[1].split() for line in lines if line.startswith("flags")), []))
-
-
-# bf16 autocast was checked on CPUs with AMX units; on one with avx512_bf16 alone (torch 2.13.0+cpu) the
-# first epoch's losses came out NaN, not yet explained: expected to fail there until it is
-NO_AMX = sys.platform == "linux" and "amx_bf16" not in _cpu_flags()
+# bf16 autocast training is allowed on CPUs with AMX units only (ipclab.runs.check_bf16_training)
+NO_AMX = "amx_bf16" not in cpu_flags()
 # Measured: one epoch's training L_MTL differs by 0.15 % from one process's and the validation L_MTL by
 # 1e-5 relative (BatchNorm normalises each process's 5 samples instead of all 10); the MGN weights by 1e-6.
 LOSS_RTOL, WEIGHT_ATOL = 1e-2, 1e-4
@@ -134,16 +126,35 @@ def test_global_batch_must_split_evenly_before_any_work(synthetic_root, tmp_path
     assert not (tmp_path / "run").exists()
 
 
-@pytest.mark.xfail(NO_AMX, reason="bf16 autocast gave NaN losses on a CPU without AMX", strict=False)
+@pytest.mark.skipif(NO_AMX, reason="bf16 training is refused on a CPU without AMX (the next test)")
 def test_bf16_autocast_trains_close_to_float32(synthetic_root, tmp_path):
     runs = [train(synthetic_root, tmp_path / p, TrainConfig(max_epochs=1, seed=0, precision=p),
                   progress=False) for p in ("fp32", "bf16")]
     fp32, bf16 = (r.history[0] for r in runs)
     assert load_checkpoint(tmp_path / "bf16" / LAST).state["train_config"]["precision"] == "bf16"
-    # bfloat16 keeps 8 significant bits (relative step 2**-8 = 0.4 %): the losses agree to about that
+    # bfloat16 keeps 8 significant bits (relative step 2**-8 = 0.4 %): the losses agree to about that; a NaN
+    # epoch (as on an avx512_bf16 CPU without AMX) fails here
     assert bf16["train_total"] == pytest.approx(fp32["train_total"], rel=1e-2)
     assert bf16["val_total"] == pytest.approx(fp32["val_total"], rel=1e-2)
     assert bf16["train_total"] != fp32["train_total"]
+
+
+@pytest.mark.skipif(not NO_AMX, reason="this CPU has AMX: bf16 trains (the test above)")
+def test_bf16_is_refused_in_one_line_before_any_work_on_a_cpu_without_amx(synthetic_root, tmp_path, capsys):
+    rc = cli.main(["train", "--data", str(synthetic_root), "--out", str(tmp_path / "run"),
+                   "--precision", "bf16", "--epochs", "1", "--quiet"])
+    err = capsys.readouterr().err.strip()
+    assert rc == 2 and len(err.splitlines()) == 1 and "bf16 training on this CPU is refused" in err
+    assert not (tmp_path / "run").exists() and not (synthetic_root / ".ipclab_cache" / "none").exists()
+
+
+def test_a_nan_epoch_stops_training_before_it_is_committed(synthetic_root, tmp_path, monkeypatch):
+    run = tmp_path / "run"
+    train(synthetic_root, run, TrainConfig(max_epochs=1, seed=0), progress=False)
+    monkeypatch.setattr(Trainer, "validate", lambda self: np.array([0.1, float("nan"), 0.2]))
+    with pytest.raises(ValueError, match="epoch 2: the validation losses are not finite .*st nan"):
+        train(synthetic_root, run, TrainConfig(max_epochs=2, seed=0), resume=True, progress=False)
+    assert load_checkpoint(run / LAST).epoch == 1
     with pytest.raises(ValueError, match="precision must be one of"):
         TrainConfig(precision="fp16")
 
