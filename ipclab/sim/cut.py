@@ -15,7 +15,8 @@ Driving a plan twice gives the same frames (every stream is spawned from the pla
 files are byte for byte those of the full recording (``ipclab simulate`` of the source preset), renamed;
 the windows' route files start at the route point the full recording's tracker steers towards at the
 window's first frame (``FrameFacts.route_index``), so rp1 and rp2 are the full recording's too. A rerun
-records again, from scratch, every recording without a done marker.
+records again, from scratch, every recording without a done marker that still matches its windows' files
+([trusted_done][ipclab.sim.recording.trusted_done]).
 """
 
 from __future__ import annotations
@@ -34,8 +35,9 @@ from ipclab.sim.recording import (
     STATE_DIR,
     RecordingPlan,
     RecordingResult,
-    done_path,
     record_frames,
+    trusted_done,
+    write_done,
     write_frame,
 )
 from ipclab.sim.windows import STOP_SPEED, Window, choose_windows, frame_facts
@@ -146,20 +148,18 @@ def record_condition(plans: list[RecordingPlan], root: Path, preset: Preset, lid
     """
     root = Path(root)
     group = condition_group(plans[0].condition)
-    todo = [p for p in plans if not done_path(root, p.recording(root)).is_file()]
+    results = [trusted_done(root, p.recording(root)) for p in plans]  # markers checked against the files
+    todo = [i for i, result in enumerate(results) if result is None]
     if todo:
         path = root / STATE_DIR / WINDOWS_DIR / f"{group}.yml"
         chosen = _load_choice(path, plans)
         if chosen is None:
             chosen = choose(plans, preset, lidar_config, progress)
             _save_choice(path, plans, chosen)
-        for plan in todo:
+        for i in todo:
+            plan, source = plans[i], plans[i].recording(root)
             result = record_windows(plan, chosen[_key(plan)], root, preset, lidar_config, progress)
-            with atomic_write(done_path(root, plan.recording(root)), "w") as f:
-                yaml.safe_dump(result.to_dict(), f, sort_keys=False)
-    results = []
-    for plan in plans:
-        with open(done_path(root, plan.recording(root))) as f:
-            results.append(RecordingResult(**yaml.safe_load(f)))
+            write_done(root, source, result, [source.path.parent / w["folder"] for w in result.windows])
+            results[i] = result
     return results
 

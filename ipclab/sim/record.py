@@ -27,8 +27,9 @@ The pieces of one recording (its plan, the expert's rollout, each frame's meta a
 Bookkeeping lives in the hidden ``<out>/.ipclab/`` folder (ignored by the layout's readers):
 ``simulation.yml`` (preset, seed, options; written first), ``windows/<condition>.yml`` (a windowed
 preset's choice of windows) and one ``done/<split>/<condition>/<route>.yml`` per recording, written after
-its last file. A rerun skips recordings that are done and records the others
-again from scratch; every file is written atomically (``ipclab._atomic``), and an output written with
+its last file with a listing of its files. A rerun skips recordings that are done, whose files still match
+their marker ([trusted_done][ipclab.sim.recording.trusted_done]), and records the others again from
+scratch; every file is written atomically (``ipclab._atomic``), and an output written with
 other settings is never touched without ``overwrite=True``.
 
 Determinism: every random stream of a recording (traffic, LiDAR noise, sensor noise, the expert's hand, the
@@ -43,6 +44,7 @@ of a recorded data set with the same rule the training reads them with.
 from __future__ import annotations
 
 import math
+import os
 import shutil
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -66,6 +68,8 @@ from ipclab.sim.recording import (
     done_path,
     record_frames,
     record_frames_with_camera,
+    trusted_done,
+    write_done,
     write_frame,
 )
 from ipclab.sim.situations import draw_situations
@@ -229,7 +233,14 @@ def prepare_output(root: Path, manifest: dict, overwrite: bool) -> None:
     """
     state = root / STATE_DIR / SIM_MANIFEST
     if overwrite:
-        for name in (*SPLITS, STATE_DIR, *STALE_CACHES):
+        # the bookkeeping goes first, in one rename: a kill part way through never leaves done markers of
+        # recordings that are deleted (a leftover .ipclab.deleting is removed by the next overwrite)
+        deleting = root / f"{STATE_DIR}.deleting"
+        if (root / STATE_DIR).exists():
+            if deleting.exists():
+                shutil.rmtree(deleting)
+            os.replace(root / STATE_DIR, deleting)
+        for name in (deleting.name, *SPLITS, *STALE_CACHES):
             if (root / name).exists():
                 shutil.rmtree(root / name)
     elif state.is_file():
@@ -313,7 +324,7 @@ def simulate(preset: str | Preset = "campus", out: str | Path = "data/campus", s
                           f"{free / 1e9:.1f} GB free")
     report = SimulationReport(root, preset.name, int(seed))
     if preset.windows is not None:
-        report.skipped = sum(done_path(root, p.recording(root)).is_file() for p in plans)
+        report.skipped = sum(trusted_done(root, p.recording(root)) is not None for p in plans)
         groups = {condition_group(p.condition): [q for q in plans if condition_group(q.condition)
                                                  == condition_group(p.condition)] for p in plans}
         groups = list(groups.values())
@@ -329,10 +340,9 @@ def simulate(preset: str | Preset = "campus", out: str | Path = "data/campus", s
     found_one: dict[int, RecordingResult] = {}
     todo = []
     for i, plan in enumerate(plans):
-        done = done_path(root, plan.recording(root))
-        if done.is_file():
-            with open(done) as f:
-                found_one[i] = RecordingResult(**yaml.safe_load(f))
+        done = trusted_done(root, plan.recording(root))  # a marker that no longer fits its files is dropped
+        if done is not None:
+            found_one[i] = done
             report.skipped += 1
         else:
             todo.append(i)
@@ -349,8 +359,10 @@ def simulate(preset: str | Preset = "campus", out: str | Path = "data/campus", s
 
 def record_and_mark(plan: RecordingPlan, root: Path, preset: Preset, lidar_config: LidarConfig,
                     progress: bool = False) -> RecordingResult:
-    """[record_one][ipclab.sim.record.record_one], then its done marker (written last, atomically)."""
+    """[record_one][ipclab.sim.record.record_one], then its done marker, written last, atomically, with the
+    listing of the recording's files that a rerun checks it against
+    ([write_done][ipclab.sim.recording.write_done])."""
     result = record_one(plan, root, preset, lidar_config, preset.labels, progress)
-    with atomic_write(done_path(root, plan.recording(root)), "w") as f:
-        yaml.safe_dump(result.to_dict(), f, sort_keys=False)
+    rec = plan.recording(root)
+    write_done(root, rec, result, [rec.path])
     return result

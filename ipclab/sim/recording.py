@@ -8,16 +8,29 @@ frame with its meta mapping), [frame_meta][ipclab.sim.recording.frame_meta] (eve
 (scan, lidseg and meta in the published layout) and [RecordingResult][ipclab.sim.recording.RecordingResult].
 With a camera ([record_frames_with_camera][ipclab.sim.recording.record_frames_with_camera]) each frame also
 gets the front camera's image ([ipclab.sim.camera][]), written as ``stereolabs/rgb/<frame>.png``.
+
+A recording is done when its done marker (``<out>/.ipclab/done/<split>/<condition>/<route>.yml``,
+[done_path][ipclab.sim.recording.done_path]) exists and still describes its files:
+[write_done][ipclab.sim.recording.write_done] writes it last, with the result and a listing of the folders
+it covers (their number of files, bytes, and a SHA-256 over every file's relative path and size, never the
+contents, so checking costs one ``stat`` a file), and [trusted_done][ipclab.sim.recording.trusted_done]
+trusts it only while the folders still match. A recording whose files went missing, grew, shrank or were
+renamed since is recorded again. A marker of an older ipclab, without the listing, is held to the one thing
+it states: its frame count equals the meta files of its folders.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+import hashlib
+import os
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+import yaml
 
+from ipclab._atomic import atomic_write
 from ipclab.dataset.layout import Recording, frame_name, write_meta
 from ipclab.perception import scans
 from ipclab.sim.camera import CAMERA_STREAM, Camera
@@ -215,3 +228,77 @@ def _record_frames(plan: RecordingPlan, lidar_config: LidarConfig, recovery_keys
 def done_path(root: Path, rec: Recording) -> Path:
     """The marker written once a recording (or all the windows cut from it) is complete."""
     return Path(root) / STATE_DIR / DONE_DIR / rec.split / rec.condition / f"{rec.route}.yml"
+
+
+def file_listing(root: Path, folders: Sequence[str]) -> dict:
+    """What a done marker checks its folders against.
+
+    Parameters
+    ----------
+    root : Path
+        Output root.
+    folders : sequence of str
+        Recording folders relative to ``root`` (``test_routes/noon0/route00``).
+
+    Returns
+    -------
+    dict
+        ``folders`` (as given), ``files`` (how many visible files they hold; hidden names such as a leftover
+        ``.tmp`` of an interrupted write are left out), ``bytes`` (their total size) and ``sha256`` (over
+        ``<folder>/<relative path> <size>`` lines in sorted order).
+    """
+    digest, count, size = hashlib.sha256(), 0, 0
+    for folder in folders:
+        base = Path(root) / folder
+        entries = []
+        for here, subfolders, names in os.walk(base):  # links are not followed
+            subfolders[:] = [d for d in subfolders if not d.startswith(".")]
+            entries += [Path(here, n) for n in names if not n.startswith(".")]
+        for path in sorted(entries):
+            length = path.stat().st_size
+            digest.update(f"{folder}/{path.relative_to(base).as_posix()} {length}\n".encode())
+            count, size = count + 1, size + length
+    return {"folders": list(folders), "files": count, "bytes": size, "sha256": digest.hexdigest()}
+
+
+def write_done(root: Path, rec: Recording, result: RecordingResult, folders: Sequence[Path]) -> None:
+    """Write ``rec``'s done marker, atomically, after its last file: ``result`` and the
+    [file_listing][ipclab.sim.recording.file_listing] of ``folders`` (the recording's folder, or the folders
+    of the windows cut from it; none for a recording that kept no window)."""
+    root = Path(root)
+    listing = file_listing(root, [Path(f).relative_to(root).as_posix() for f in folders])
+    with atomic_write(done_path(root, rec), "w") as f:
+        yaml.safe_dump({**result.to_dict(), "listing": listing}, f, sort_keys=False)
+
+
+def trusted_done(root: Path, rec: Recording) -> RecordingResult | None:
+    """``rec``'s recorded result if its done marker still describes its files, else None.
+
+    A marker that does not parse, or whose folders no longer match the listing it holds (see the module
+    docstring), is removed, so the recording is recorded again.
+    """
+    path = done_path(root, rec)
+    if not path.is_file():
+        return None
+    try:
+        with open(path) as f:
+            doc = yaml.safe_load(f)
+        listing = doc.pop("listing", None)
+        result = RecordingResult(**doc)
+    except (OSError, ValueError, TypeError, AttributeError, yaml.YAMLError):
+        doc = listing = result = None
+    if result is not None and _still_matches(Path(root), rec, result, listing):
+        return result
+    path.unlink(missing_ok=True)
+    return None
+
+
+def _still_matches(root: Path, rec: Recording, result: RecordingResult, listing) -> bool:
+    if isinstance(listing, dict) and isinstance(listing.get("folders"), list):
+        return file_listing(root, [str(f) for f in listing["folders"]]) == listing
+    # an older marker: its frames are the meta files of its windows' folders, or of the recording's own
+    try:
+        folders = [rec.path.parent / str(w["folder"]) for w in result.windows] or [rec.path]
+    except (KeyError, TypeError):
+        return False
+    return result.frames == sum(len(list((f / "meta").glob("*.yml"))) for f in folders)

@@ -180,3 +180,17 @@ def test_a_windowed_recording_resumes_and_is_deterministic(cut):
     again = record.simulate(TINY_CUT, base / "cut", progress=False)
     assert again.skipped == len(report.results) - 1
     assert _hashes(base / "cut") == before
+
+
+def test_a_window_whose_files_changed_is_cut_again(cut):
+    # the done marker lists its windows' files; a scan gone from one window makes the rerun record that
+    # recording's windows again (and only those), byte for byte
+    base, report = cut
+    before = _hashes(base / "cut")
+    result = next(r for r in report.results if r.windows)
+    split, condition, _ = result.key.split("/")
+    scans = sorted((base / "cut" / split / condition / result.windows[0]["folder"]).glob("velodyne/lidar/*"))
+    scans[0].unlink()
+    again = record.simulate(TINY_CUT, base / "cut", progress=False)
+    assert again.skipped == len(report.results) - 1
+    assert _hashes(base / "cut") == before
