@@ -5,6 +5,10 @@ Every writer in ipclab (dataset recorder, projection cache, checkpoints, reports
 behind. A write that fails (disk full, read-only file system, no permission, a folder in the way) removes
 its temporary file, keeps the earlier version of the file, and raises a
 [`WriteError`][ipclab._atomic.WriteError] that names the file asked for, never the temporary one.
+
+Files that belong together (a table as CSV and as markdown) go through
+[`atomic_write_files`][ipclab._atomic.atomic_write_files]: every one is written to its temporary first, and
+only when all are complete are they renamed over their destinations, in the order given.
 """
 
 from __future__ import annotations
@@ -14,7 +18,7 @@ import errno
 import os
 import re
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from pathlib import Path
 
 
@@ -113,3 +117,53 @@ def _atomic_path(path: Path) -> Iterator[Path]:
         if isinstance(exc, OSError):
             raise write_error(path, exc) from exc
         raise
+
+
+def atomic_write_files(files: Mapping[str | os.PathLike, str | bytes]) -> None:
+    """Write several files as one commit: all of them or, on an error, none.
+
+    Every file is written to a temporary beside it and flushed to disk; only when all are complete are they
+    renamed over their destinations, in the mapping's order, so a reader that finds the last one new knows
+    the others are new too. A destination that is a folder is found before anything is renamed.
+
+    Parameters
+    ----------
+    files : mapping of path to str or bytes
+        Destination -> content (text is written as UTF-8). Parent folders are created if needed.
+
+    Raises
+    ------
+    WriteError
+        Naming the destination whose write failed (disk full, read-only, no permission, a folder in the
+        way); every destination is then as it was and no temporary file is left. Only a kill between two
+        renames (microseconds) can leave the earlier destinations new and the later ones old.
+    """
+    staged: list[tuple[Path, str]] = []
+    try:
+        for path, content in files.items():
+            path = Path(path)
+            if path.is_dir():
+                raise write_error(path, IsADirectoryError(errno.EISDIR, "Is a directory"))
+            try:
+                path.parent.mkdir(parents=True, exist_ok=True)
+                fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.",
+                                           suffix=f".tmp{path.suffix}")
+                staged.append((path, tmp))
+                with os.fdopen(fd, "wb") as handle:
+                    handle.write(content.encode() if isinstance(content, str) else content)
+                    handle.flush()
+                    os.fsync(handle.fileno())
+                os.chmod(tmp, _FILE_MODE)
+            except OSError as exc:
+                raise write_error(path, exc) from exc
+        for i, (path, tmp) in enumerate(staged):
+            try:
+                os.replace(tmp, path)
+            except OSError as exc:
+                raise write_error(path, exc) from exc
+            staged[i] = (path, "")
+    finally:
+        for _, tmp in staged:
+            if tmp:
+                with contextlib.suppress(OSError):
+                    os.unlink(tmp)

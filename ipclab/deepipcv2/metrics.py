@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ipclab._atomic import atomic_write
+from ipclab._atomic import atomic_write, atomic_write_files
 from ipclab.dataset.labels import ORACLE
 from ipclab.dataset.layout import TRAIN_CONDITIONS, condition_group
 
@@ -276,9 +276,12 @@ class EvaluationResult:
             return None
 
     def save(self, directory: str | Path, stem: str = "eval") -> tuple[Path, Path]:
-        """Write ``<stem>.csv`` and ``<stem>.md`` into ``directory`` atomically; returns both paths."""
-        paths = Path(directory) / f"{stem}.csv", Path(directory) / f"{stem}.md"
-        for path, text in zip(paths, (self.to_csv(), self.to_markdown())):
-            with atomic_write(path, "w") as f:
-                f.write(text)
-        return paths
+        """Write ``<stem>.csv`` and ``<stem>.md`` into ``directory`` as one commit; returns (csv, md).
+
+        Both are written to temporary files first and renamed only when both are complete, the markdown
+        first and the CSV last ([atomic_write_files][ipclab._atomic.atomic_write_files]): a failed write
+        leaves both earlier versions, and a CSV that is new means the markdown beside it is new too.
+        """
+        csv_path, md_path = Path(directory) / f"{stem}.csv", Path(directory) / f"{stem}.md"
+        atomic_write_files({md_path: self.to_markdown(), csv_path: self.to_csv()})
+        return csv_path, md_path
