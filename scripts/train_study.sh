@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# Train the whole offline study by one recipe (issue 32): the five DeepIPCv2 variants of the paper's Tables 3
+# and 4, two training seeds each, in two stages, every run resumable. One command on any machine:
+#
+#   bash scripts/train_study.sh                    # CPU: one run after another, one thread each, resumable
+#   DEVICE=cuda JOBS=8 bash scripts/train_study.sh # a GPU machine: 8 runs at once on the one GPU
+#
+# The recipe (the bundled seg_both's, checkpoints/README.md):
+#   stage 1: 8 epochs on the recovery data (preset campus-v2, seed 0);
+#   stage 2: 10 epochs on the campus data with the online test's situations staged on the training routes
+#            (preset campus, seed 0), warm-started from stage 1's epoch 8 (ipclab train --init);
+#   waypoint labels: the recorded odometry 1, 2 and 3 s ahead, as in the paper's published data;
+#   lite network, batch 10, AdamW lr 1e-4, MGN, float32; stage 2 keeps a copy of every epoch from 5 on
+#   (epoch-NN.pt) for the choice of the epoch on the online-validation area.
+#
+# What it costs (measured on the project's 2-core AVX2 CPU, ipclab 0.2, one thread, beside other jobs):
+#   data: campus-v2 about 20 minutes, campus about 20 minutes (--workers N divides it);
+#   projection cache, once per data set and input set: about 20-30 minutes on one core;
+#   a two-view epoch of stage 1 (14,732 training + 4,931 validation samples): about 10-15 minutes, so a run
+#   of 18 epochs about 4 hours and the whole set (10 runs) about 40 core-hours, one-view variants less.
+#   On a GPU the network's step is no longer the cost: expect the data (sim and projection caches, CPU-bound,
+#   JOBS processes side by side) to dominate, about an hour on a 16-core machine; not yet measured there.
+#
+# Environment: DEVICE (cpu), JOBS (1), SEEDS ("0 1"), VARIANTS (all five), PYTHON_THREADS (1), DATA (data),
+# OUT (runs/study), REUSE_SEG_BOTH (1: seg_both's two seeds are the bundled ones of this same recipe; 0
+# trains them again). Everything already done is skipped; a killed run resumes where it stopped.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+DEVICE=${DEVICE:-cpu}
+JOBS=${JOBS:-1}
+SEEDS=${SEEDS:-"0 1"}
+VARIANTS=${VARIANTS:-"seg_both segdep_both dep_both seg_front seg_bev"}
+DATA=${DATA:-data}
+OUT=${OUT:-runs/study}
+REUSE_SEG_BOTH=${REUSE_SEG_BOTH:-1}
+export OMP_NUM_THREADS=${PYTHON_THREADS:-1}
+STAGE1_EPOCHS=8
+STAGE2_EPOCHS=10
+FIRST_KEPT=5
+
+simulate() {  # preset folder: records what is missing (a finished recording is skipped), else nothing
+    ipclab simulate --preset "$1" --seed 0 --out "$DATA/$2" --workers "$JOBS" --quiet
+}
+
+inputs_of() { case $1 in seg_*) echo seg ;; segdep_*) echo segdep ;; dep_*) echo dep ;; esac; }
+views_of() { echo "${1##*_}"; }
+
+train_stage() {  # run-folder data epochs init-or-empty variant seed
+    local run=$1 data=$2 epochs=$3 init=$4 variant=$5 seed=$6
+    local common=(--data "$data" --out "$run" --epochs "$epochs" --device "$DEVICE" --quiet)
+    if [ -f "$run/last.pt" ]; then
+        ipclab train "${common[@]}" --resume
+    else
+        mkdir -p "$(dirname "$run")"
+        local args=(--inputs "$(inputs_of "$variant")" --views "$(views_of "$variant")" --preset lite
+                    --seed "$seed")
+        [ -n "$init" ] && args+=(--init "$init")
+        ipclab train "${common[@]}" "${args[@]}"
+    fi
+}
+
+one_run() {  # variant seed
+    local variant=$1 seed=$2 run="$OUT/${1}_seed$2"
+    if [ "$variant" = seg_both ] && [ "$REUSE_SEG_BOTH" = 1 ]; then
+        echo "seg_both seed $seed: the bundled runs of this recipe (checkpoints/training/seg_both_*_seed$seed)"
+        return
+    fi
+    mkdir -p "$run"
+    cat > "$run/command.txt" <<EOF
+# $variant, training seed $seed, by the study's one recipe (scripts/train_study.sh)
+stage1: ipclab train --data $DATA/campus_v2 --out $run/stage1 --inputs $(inputs_of "$variant") --views $(views_of "$variant") --preset lite --epochs $STAGE1_EPOCHS --seed $seed
+stage2: ipclab train --data $DATA/campus --out $run/stage2 --inputs $(inputs_of "$variant") --views $(views_of "$variant") --preset lite --epochs $STAGE2_EPOCHS --seed $seed --init $run/stage1/last.pt
+data: ipclab simulate --preset campus-v2 --seed 0 --out $DATA/campus_v2; ipclab simulate --preset campus --seed 0 --out $DATA/campus
+seed: $seed
+network: lite
+device: $DEVICE
+EOF
+    train_stage "$run/stage1" "$DATA/campus_v2" "$STAGE1_EPOCHS" "" "$variant" "$seed"
+    # stage 2 one epoch at a time, so that every epoch from FIRST_KEPT on keeps its weights for selection
+    for epoch in $(seq 1 "$STAGE2_EPOCHS"); do
+        local done=0
+        [ -f "$run/stage2/last.pt" ] && done=$(python -c "
+import sys; from ipclab.deepipcv2.training import load_checkpoint; print(load_checkpoint(sys.argv[1]).epoch)
+" "$run/stage2/last.pt")
+        [ "$done" -ge "$epoch" ] && continue
+        train_stage "$run/stage2" "$DATA/campus" "$epoch" "$run/stage1/last.pt" "$variant" "$seed"
+        if [ "$epoch" -ge "$FIRST_KEPT" ]; then
+            cp "$run/stage2/last.pt" "$run/stage2/epoch-$(printf %02d "$epoch").pt"
+        fi
+    done
+    echo "$variant seed $seed: trained ($run)"
+}
+
+simulate campus-v2 campus_v2
+simulate campus campus
+export -f one_run train_stage inputs_of views_of
+export DEVICE DATA OUT REUSE_SEG_BOTH STAGE1_EPOCHS STAGE2_EPOCHS FIRST_KEPT
+for seed in $SEEDS; do for variant in $VARIANTS; do echo "$variant $seed"; done; done |
+    xargs -P "$JOBS" -L 1 bash -c 'one_run "$0" "$1"'
