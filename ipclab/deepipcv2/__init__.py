@@ -2,6 +2,8 @@
 the offline metrics (paper Sec. III-A to III-D, Fig. 2-3, Eq. 7-8 and 13-15, Algorithm 1; notebooks 06-08).
 
 - [ipclab.deepipcv2.network][]: the network and its config, ``paper`` and ``lite`` presets (Eq. 7);
+- [ipclab.deepipcv2.sparse][]: the encoders' first conv, whose training gradient skips the views' empty
+  pixels;
 - [ipclab.deepipcv2.mgn][]: the multi-task loss and Modified Gradient Normalization (Eq. 8);
 - [ipclab.deepipcv2.training][]: a training run, its options and its checkpoints;
 - [ipclab.deepipcv2.distributed][]: the same run on several processes (DistributedDataParallel);
@@ -37,6 +39,7 @@ __getattr__, __dir__, __all__ = lazy_face(__name__, {
     "MGN": "mgn", "multitask_loss": "mgn", "multitask_losses": "mgn",
     "conv_taps": "network", "DeepIPCv2": "network", "DeepIPCv2Config": "network",
     "fuse_for_inference": "network", "receptive_fields": "network", "shape_trace": "network",
+    "SparseInputConv2d": "sparse",
     "ControlPolicy": "policy", "DeepIPCv2Driver": "policy",
     "load_checkpoint": "training", "PLATEAU_PATIENCE": "training", "train": "training",
     "TrainConfig": "training", "Trainer": "training",
