@@ -21,11 +21,12 @@ set for tests and notebooks is written by [ipclab.dataset.synthetic][].
 Projections are cached on disk, one ``.npz`` per frame and view, under a folder named by a hash of the
 projection config, the input set and a format version (and, with PolarNet labels, the SHA-256 of the
 segmenter's checkpoint), so a changed config or segmenter gets its own cache. A view is stored as what it is:
-its 0/1 class channels as packed bits in (row, column, channel) order, its log-depth channel as float32
-(the same values bit for bit, about 30 times smaller than the float32 array and read without inflating
-anything). [DrivingDataset.batch][ipclab.dataset.driving.DrivingDataset.batch] unpacks a whole batch at once
-into channels-last memory, the layout the network's convolutions run in; one item
-(``dataset[i]``) comes back as an NCHW float32 tensor as always. Each
+its 0/1 class channels as packed bits in (row, column, channel) order, its log-depth channel as the float32
+values of its filled pixels and a bit mask of where they are (the same values bit for bit, 10 to 30 times
+smaller than the float32 array, and read without inflating anything).
+[DrivingDataset.batch][ipclab.dataset.driving.DrivingDataset.batch] unpacks a whole batch at once into
+channels-last memory, the layout the network's convolutions run in; one item (``dataset[i]``) comes back as an
+NCHW float32 tensor as always. Each
 file name carries a stamp of its source files' content (SHA-256 of their bytes, taken once when the dataset
 is built), so a changed scan or label file is projected again, whatever its size and modification time.
 Files are written atomically; an interrupted build keeps the finished frames and resumes. The
@@ -143,8 +144,8 @@ def waypoint_targets(
     return out
 
 
-CACHE_VERSION = 2  # bump when the cached file format or the index computation changes (so does a release)
-# 2: views as packed class bits and float32 depth (1: compressed float32 arrays)
+CACHE_VERSION = 3  # bump when the cached file format or the index computation changes (so does a release)
+# 3: views as packed class bits and the float32 depths of the filled pixels (1: compressed float32 arrays)
 
 
 def _stamp(paths: Iterable[Path]) -> str:
@@ -218,7 +219,8 @@ def _class_channels(inputs: str) -> int:
 
 
 def _pack_view(view: np.ndarray, inputs: str, where: str) -> dict[str, np.ndarray]:
-    """A (C, H, W) float32 view as stored: class bits packed in (H, W, C) order, depth as float32 (H, W)."""
+    """A (C, H, W) float32 view as stored: class bits packed in (H, W, C) order; the depth channel as the
+    packed mask of its non-zero pixels and their float32 values in row-major order."""
     k = _class_channels(inputs)
     out = {"shape": np.asarray(view.shape, dtype=np.int64)}
     if k:
@@ -228,7 +230,9 @@ def _pack_view(view: np.ndarray, inputs: str, where: str) -> dict[str, np.ndarra
             raise ValueError(f"{where}: class channels must hold only 0 and 1 to be packed as bits")
         out["bits"] = np.packbits(bits.transpose(1, 2, 0), axis=None)
     if view.shape[0] > k:
-        out["depth"] = np.ascontiguousarray(view[k], dtype=np.float32)
+        depth = np.asarray(view[k], dtype=np.float32)
+        filled = depth != 0
+        out["depth_mask"], out["depth"] = np.packbits(filled, axis=None), depth[filled]
     return out
 
 
@@ -241,7 +245,10 @@ def _unpack_views(stored: list[dict[str, np.ndarray]], inputs: str) -> torch.Ten
         bits = np.unpackbits(np.stack([z["bits"] for z in stored]), axis=1, count=h * w * k)
         out[..., :k] = torch.from_numpy(bits).view(len(stored), h, w, k)
     if c > k:
-        out[..., k] = torch.from_numpy(np.stack([z["depth"] for z in stored]))
+        depth = np.zeros((len(stored), h * w), dtype=np.float32)
+        for row, z in zip(depth, stored):
+            row[np.unpackbits(z["depth_mask"], count=h * w).view(bool)] = z["depth"]
+        out[..., k] = torch.from_numpy(depth).view(len(stored), h, w)
     return out.permute(0, 3, 1, 2)
 
 

@@ -119,8 +119,11 @@ def test_a_batch_is_the_stacked_items_bit_for_bit(synthetic_root, tmp_path, inpu
 
 
 def test_packed_cache_is_smaller(synthetic_root, tmp_path):
-    DrivingDataset(synthetic_root, "val", inputs="segdep", views="front", cache_dir=tmp_path, progress=False)
+    data = DrivingDataset(synthetic_root, "val", inputs="segdep", views="front", cache_dir=tmp_path,
+                          progress=False)
     files = sorted(tmp_path.glob("proj-*/front/**/*.npz"))
     h, w = 64, 512
-    # 20 bits and one float32 a pixel, against 21 float32s: 4 * 21 / (20 / 8 + 4) = 12.9 times smaller
-    assert files and max(f.stat().st_size for f in files) < h * w * (20 / 8 + 4) + 2048
+    # 20 class bits and a depth-mask bit a pixel, and a float32 a filled pixel, against 21 float32s a pixel
+    filled = max(int((data[i]["front"][-1] != 0).sum()) for i in range(len(data)))
+    largest = max(f.stat().st_size for f in files)
+    assert largest < h * w * 21 / 8 + 4 * filled + 2048 < h * w * 21 * 4 / 10
