@@ -58,6 +58,13 @@ def torch_load(path: str | Path) -> Any:
         raise ValueError(f"{path}: not a readable ipclab checkpoint ({reason})") from exc
 
 
+def checkpoint_error(path: str | Path, exc: BaseException) -> ValueError:
+    """A ValueError ``<path>: <first line of exc>`` for a checkpoint whose stored config does not build (its
+    own messages, such as ``unknown DeepIPCv2Config keys [...]``, name no file)."""
+    text = str(exc).strip()
+    return ValueError(f"{path}: {text.splitlines()[0] if text else type(exc).__name__}")
+
+
 def save_checkpoint(path: str | Path, state: dict) -> None:
     """Write a checkpoint mapping atomically (a crash leaves the previous file intact).
 

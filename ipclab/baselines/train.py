@@ -42,6 +42,7 @@ from ipclab.deepipcv2.training import NETWORK_PRESETS
 from ipclab.runs import (
     LAST,
     TrainResult,
+    checkpoint_error,
     commit_epoch,
     peek_checkpoint,
     resolve_device,
@@ -173,16 +174,19 @@ def load_baseline_checkpoint(path: str | Path, device: str = "cpu") -> BaselineC
         the config.
     """
     state = read_baseline_state(path)
-    model = build_model(state["model"], state["model_config"])
+    try:  # a stored config that does not build: its error, with the file's name
+        model = build_model(state["model"], state["model_config"])
+        train_config = BaselineTrainConfig.from_dict(state["train_config"])
+        epoch, history, best_val = int(state["epoch"]), list(state["history"]), float(state["best_val"])
+    except (ValueError, TypeError) as exc:
+        raise checkpoint_error(path, exc) from exc
     try:
         model.load_state_dict(state["model_state"])
     except RuntimeError as exc:
         raise ValueError(f"{path}: weights do not fit the stored model config "
                          f"({str(exc).splitlines()[0]})") from exc
     model.to(resolve_device(device)).eval()
-    return BaselineCheckpoint(model, model.config, int(state["epoch"]),
-                              BaselineTrainConfig.from_dict(state["train_config"]), list(state["history"]),
-                              float(state["best_val"]), Path(path), state)
+    return BaselineCheckpoint(model, model.config, epoch, train_config, history, best_val, Path(path), state)
 
 
 def waypoint_loss(model: nn.Module, batch: dict, device: torch.device) -> torch.Tensor:

@@ -52,6 +52,7 @@ from ipclab.runs import (
     LAST,
     TrainResult,
     check_bf16_training,
+    checkpoint_error,
     commit_epoch,
     resolve_device,
     rng_state,
@@ -182,7 +183,14 @@ def load_checkpoint(path: str | Path, device: str = "cpu") -> Checkpoint:
     missing = [k for k in required if k not in state]
     if missing:
         raise ValueError(f"{path}: checkpoint lacks keys {missing}")
-    config = DeepIPCv2Config.from_dict(state["model_config"])
+    try:  # a stored config that does not build: its error, with the file's name
+        config = DeepIPCv2Config.from_dict(state["model_config"])
+        train_config = TrainConfig.from_dict(state["train_config"])
+        projection = ProjectionConfig(**state["projection_config"])
+        epoch, history, best_val = int(state["epoch"]), list(state["history"]), float(state["best_val"])
+        weights = np.asarray(state["loss_weights"], dtype=np.float64)
+    except (ValueError, TypeError) as exc:
+        raise checkpoint_error(path, exc) from exc
     model = DeepIPCv2(config)
     try:
         model.load_state_dict(state["model_state"])
@@ -191,13 +199,10 @@ def load_checkpoint(path: str | Path, device: str = "cpu") -> Checkpoint:
             f"{path}: weights do not fit the stored model config ({str(exc).splitlines()[0]})"
         ) from exc
     model.to(resolve_device(device)).eval()
-    weights = np.asarray(state["loss_weights"], dtype=np.float64)
     if weights.shape != (3,) or not np.all(np.isfinite(weights)):
         raise ValueError(f"{path}: loss_weights must be 3 finite numbers, got {state['loss_weights']!r}")
-    return Checkpoint(model, config, weights, int(state["epoch"]),
-                      TrainConfig.from_dict(state["train_config"]),
-                      ProjectionConfig(**state["projection_config"]), list(state["history"]),
-                      float(state["best_val"]), path, state, _sensor(state.get("sensor"), path))
+    return Checkpoint(model, config, weights, epoch, train_config, projection, history, best_val, path, state,
+                      _sensor(state.get("sensor"), path))
 
 
 def _sensor(value, path: Path) -> dict | None:

@@ -17,7 +17,7 @@ import torch
 from ipclab.polarnet.keymap import OFFICIAL_FILE, from_official, is_official_state_dict
 from ipclab.polarnet.network import PolarNet
 from ipclab.polarnet.presets import PolarNetConfig
-from ipclab.runs import save_checkpoint, torch_load
+from ipclab.runs import checkpoint_error, save_checkpoint, torch_load
 
 POLARNET_FORMAT = "ipclab.polarnet"
 POLARNET_FORMAT_VERSION = 1
@@ -85,15 +85,18 @@ def load_polarnet(path: str | Path, device: str | torch.device = "cpu") -> Loade
         raise ValueError(f"{path}: not a PolarNet checkpoint (expected an ipclab file of format "
                          f"{POLARNET_FORMAT!r} or the released {OFFICIAL_FILE})")
     state = _check(raw, path)
-    config = PolarNetConfig.from_dict(state["model_config"])
+    try:  # a stored config that does not build: its error, with the file's name
+        config = PolarNetConfig.from_dict(state["model_config"])
+        epoch, history = int(state["epoch"]), list(state["history"])
+    except (ValueError, TypeError, KeyError) as exc:
+        raise checkpoint_error(path, exc) from exc
     model = PolarNet(config)
     try:
         model.load_state_dict(state["model_state"], strict=True)
     except RuntimeError as exc:
         raise ValueError(f"{path}: weights do not fit the stored PolarNet config "
                          f"({str(exc).strip().splitlines()[0][:200]})") from exc
-    return LoadedPolarNet(model.to(device).eval(), config, path, "ipclab", int(state["epoch"]),
-                          list(state["history"]), state)
+    return LoadedPolarNet(model.to(device).eval(), config, path, "ipclab", epoch, history, state)
 
 
 def export_weights(checkpoint: str | Path, out: str | Path) -> Path:
