@@ -169,7 +169,10 @@ def _config_hash(payload: dict) -> str:
 
 
 def _vector(meta: dict, key: str, size: int, where: Path) -> np.ndarray:
-    value = np.asarray(meta[key], dtype=np.float64).reshape(-1)
+    try:
+        value = np.asarray(meta[key], dtype=np.float64).reshape(-1)
+    except (ValueError, TypeError):  # "could not convert string to float": numpy names no file
+        value = np.zeros(0)
     if value.size < size or not np.all(np.isfinite(value[:size])):
         raise ValueError(f"{where}: {key} must hold {size} finite numbers, got {meta[key]!r}")
     return value[:size]

@@ -9,9 +9,11 @@ import io
 import os
 
 import pytest
+import yaml
 
 from ipclab import cli
 from ipclab.dataset.check import check_dataset
+from ipclab.dataset.driving import index_recording
 from ipclab.dataset.layout import list_recordings, read_meta, read_route
 from ipclab.study.offline import recording_files
 
@@ -91,3 +93,14 @@ def test_yaml_readers_name_their_file(tmp_path, content, expected):
     if b"\xff" in content:
         with pytest.raises(ValueError, match=f"^{path}: not valid YAML"):
             read_meta(path)
+
+
+@pytest.mark.parametrize("key, value", [("ublox_latitude", "north"), ("whill_local_position_xyz", "here")])
+def test_a_meta_value_that_is_not_a_number_names_its_file(synthetic_copy, key, value):
+    recording = list_recordings(synthetic_copy, ["train_routes"])[0]
+    meta = recording.meta_path(recording.frames()[3])
+    doc = yaml.safe_load(meta.read_text())
+    doc[key] = value
+    meta.write_text(yaml.safe_dump(doc))
+    with pytest.raises(ValueError, match=f"^{meta}: {key} must hold [12] finite numbers, got '{value}'$"):
+        index_recording(recording)
