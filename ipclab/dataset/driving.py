@@ -412,7 +412,10 @@ class DrivingDataset(Dataset):
         if self.labels.oracle or self.inputs == "dep":  # depth alone needs no classes
             classes = scan.classes
         else:
-            classes = self.labels.classify_ego(scan.points)
+            try:
+                classes = self.labels.classify_ego(scan.points)
+            except ValueError as exc:  # PolarNet refuses the scan (a NaN point): say which file
+                raise ValueError(f"{sources[0]}: {exc}") from None
         if self.views == "both":
             views = project_views(scan.points, classes, self.inputs, self.projection)
             return {"front": views.front, "bev": views.bev}

@@ -1,6 +1,6 @@
-"""A symbolic link cycle in a data set (``test_routes/night9 -> ../test_routes``) is refused in one line that
-names the link by every command that lists recordings, as ``ipclab check-dataset`` reports it; and the
-data-set readers' other errors name their file."""
+"""Damaged data sets: a symbolic link cycle (``test_routes/night9 -> ../test_routes``) is refused in one line
+that names the link by every command that lists recordings, as ``ipclab check-dataset`` reports it; the
+data-set readers' other errors (YAML, meta values, a scan PolarNet refuses) name their file."""
 
 from __future__ import annotations
 
@@ -8,13 +8,20 @@ import contextlib
 import io
 import os
 
+import numpy as np
 import pytest
 import yaml
 
 from ipclab import cli
 from ipclab.dataset.check import check_dataset
-from ipclab.dataset.driving import index_recording
+from ipclab.dataset.driving import DrivingDataset, index_recording
 from ipclab.dataset.layout import list_recordings, read_meta, read_route
+from ipclab.perception.scans import read_pcd, write_pcd
+from ipclab.polarnet.checkpoint import POLARNET_FORMAT, POLARNET_FORMAT_VERSION
+from ipclab.polarnet.network import PolarNet
+from ipclab.polarnet.presets import PolarNetConfig
+from ipclab.polarnet.voxel import PolarGrid
+from ipclab.runs import save_checkpoint
 from ipclab.study.offline import recording_files
 
 CYCLE = "symbolic link cycle (-> ../test_routes, back to a folder that holds it); not followed"
@@ -104,3 +111,23 @@ def test_a_meta_value_that_is_not_a_number_names_its_file(synthetic_copy, key, v
     meta.write_text(yaml.safe_dump(doc))
     with pytest.raises(ValueError, match=f"^{meta}: {key} must hold [12] finite numbers, got '{value}'$"):
         index_recording(recording)
+
+
+def test_a_scan_polarnet_refuses_names_its_file_when_views_are_drawn(synthetic_copy, tmp_path):
+    config = PolarNetConfig(grid=PolarGrid(size=(16, 16, 4)), point_channels=(8,), point_features=8,
+                            compressed=4, unet_channels=(4, 4, 4, 4, 4), dropblock_prob=0.0)
+    checkpoint = tmp_path / "polarnet.pt"
+    weights = PolarNet(config).state_dict()
+    save_checkpoint(checkpoint, {"format": POLARNET_FORMAT, "version": POLARNET_FORMAT_VERSION,
+                                 "model_config": config.to_dict(), "model_state": weights, "epoch": 0,
+                                 "history": []})
+    data = DrivingDataset(synthetic_copy, "test", cache_dir=tmp_path / "cache", progress=False,
+                          segmenter=checkpoint)
+    sample = data.samples[2]
+    pcd = sample.recording.pcd_path(sample.frame)
+    points = read_pcd(pcd)
+    points[7, 2] = np.nan
+    write_pcd(pcd, points)
+    with pytest.raises(ValueError, match=f"^{pcd}: points must be finite; row 7 is "):  # the cache is built
+        DrivingDataset(synthetic_copy, "test", cache_dir=tmp_path / "cache", progress=False,
+                       segmenter=checkpoint)[2]
