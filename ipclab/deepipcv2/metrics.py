@@ -279,7 +279,7 @@ class EvaluationResult:
         """Write ``<stem>.csv`` and ``<stem>.md`` into ``directory`` as one commit; returns (csv, md).
 
         Both are written to temporary files first and renamed only when both are complete, the markdown
-        first and the CSV last ([atomic_write_files][ipclab._atomic.atomic_write_files]): a failed write
+        first and the CSV last (``ipclab._atomic.atomic_write_files``): a failed write
         leaves both earlier versions, and a CSV that is new means the markdown beside it is new too.
         """
         csv_path, md_path = Path(directory) / f"{stem}.csv", Path(directory) / f"{stem}.md"
