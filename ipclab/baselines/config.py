@@ -140,6 +140,13 @@ class TransFuserConfig(BaselineConfig):
         Embedding, attention, residual and MLP dropout of the transformers (0.1).
     velocity_size : int
         Inputs of the velocity embedding: the two wheel angular speeds (the original: one speed).
+    speed_input : bool
+        True (the authors'): the velocity embedding is added to every token of every fusion module. False
+        leaves it out (3 C parameters fewer a module): the network plans from the camera, the LiDAR and the
+        route points alone, as late fusion does, and the measured speed reaches only the throttle PID. The
+        remedy for the causal confusion of a cloned policy that reads its own speed (Codevilla et al., ICCV
+        2019, "Exploring the limitations of behavior cloning"): with it, the speed it drives at feeds back
+        into the waypoints it plans, and a slow or fast start keeps itself going.
     """
 
     model: ClassVar[str] = "transfuser"
@@ -148,9 +155,12 @@ class TransFuserConfig(BaselineConfig):
     anchors: tuple[int, int] = (4, 8)
     dropout: float = 0.1
     velocity_size: int = 2
+    speed_input: bool = True
 
     def __post_init__(self) -> None:
         super().__post_init__()
+        if not isinstance(self.speed_input, bool):
+            raise ValueError(f"speed_input must be True or False, got {self.speed_input!r}")
         ints = (self.n_layer, self.n_head, *self.anchors, self.velocity_size)
         if len(self.anchors) != 2 or any(not isinstance(v, int) or v < 1 for v in ints):
             raise ValueError(f"n_layer, n_head, anchors and velocity_size must be positive integers, "

@@ -146,6 +146,9 @@ class BaselineDriver(RouteFollowing):
         if speed_input is not None and not (np.isfinite(speed_input) and speed_input >= 0):
             raise ValueError(f"speed_input must be a finite wheel speed >= 0 rad/s or None, got "
                              f"{speed_input!r}")
+        if speed_input is not None and not getattr(model.config, "speed_input", False):
+            raise ValueError(f"speed_input is for a network that reads the wheel speeds; this "
+                             f"{type(model).__name__} reads none (its config's speed_input is off)")
         self.speed_input = None if speed_input is None else float(speed_input)
         self.name, self.keep_bev = name, keep_bev
         self.histogram = histogram if histogram is not None else HistogramConfig.authors()

@@ -98,7 +98,9 @@ class FusionGPT(nn.Module):
     anchors : (int, int)
         (vertical, horizontal) token grid per modality (4, 8).
     velocity_size : int
-        Inputs of the velocity embedding (2: the wheel angular speeds).
+        Inputs of the velocity embedding (2: the wheel angular speeds); 0 leaves the embedding out, so the
+        tokens do not depend on the speed (TransFuser without a speed input,
+        [TransFuserConfig][ipclab.baselines.config.TransFuserConfig]'s ``speed_input``).
     dropout : float
         Embedding, attention, residual and MLP dropout (0.1).
     """
@@ -109,7 +111,9 @@ class FusionGPT(nn.Module):
         self.n_embd, self.anchors = n_embd, tuple(anchors)
         tokens = 2 * self.anchors[0] * self.anchors[1]  # image then LiDAR
         self.pos_emb = nn.Parameter(torch.zeros(1, tokens, n_embd))
-        self.vel_emb = nn.Linear(velocity_size, n_embd)
+        if not isinstance(velocity_size, int) or velocity_size < 0:
+            raise ValueError(f"velocity_size must be an integer >= 0, got {velocity_size!r}")
+        self.vel_emb = nn.Linear(velocity_size, n_embd) if velocity_size else None
         self.drop = nn.Dropout(dropout)
         self.blocks = nn.Sequential(*(Block(n_embd, n_head, dropout) for _ in range(n_layer)))
         self.ln_f = nn.LayerNorm(n_embd)
@@ -146,7 +150,10 @@ class FusionGPT(nn.Module):
                              f"{self.anchors[0]}, {self.anchors[1]}), got {tuple(image.shape)} and "
                              f"{tuple(lidar.shape)}")
         tokens = torch.cat([image.flatten(2), lidar.flatten(2)], dim=2).transpose(1, 2)  # (B, 2hw, C)
-        x = self.drop(self.pos_emb + tokens + self.vel_emb(velocity).unsqueeze(1))
+        x = self.pos_emb + tokens
+        if self.vel_emb is not None:
+            x = x + self.vel_emb(velocity).unsqueeze(1)
+        x = self.drop(x)
         x = self.ln_f(self.blocks(x))  # (B, 2hw, C)
         grids = x.transpose(1, 2).reshape(b, c, 2, h, w)
         return grids[:, :, 0], grids[:, :, 1]

@@ -82,8 +82,14 @@ class BaselineTrainConfig(PlainConfig):
     seed: int = 0
     device: str = "cpu"  # "cpu", "cuda", "cuda:N" or "mps"
     num_workers: int = 0  # DataLoader worker processes
+    speed_input: bool = True  # TransFuser reads the wheel speeds (the authors'); False: the remedy, see
+    # ipclab.baselines.config.TransFuserConfig.speed_input
 
     def __post_init__(self) -> None:
+        if not isinstance(self.speed_input, bool):
+            raise ValueError(f"speed_input must be True or False, got {self.speed_input!r}")
+        if not self.speed_input and self.model != "transfuser":
+            raise ValueError(f"speed_input=False is TransFuser's remedy; {self.model} reads no speed already")
         for name, options in (("model", tuple(BASELINE_MODELS)), ("preset", NETWORK_PRESETS), ("normalize",
                                                                                                NORMALIZATIONS)):
             if getattr(self, name) not in options:
@@ -103,7 +109,8 @@ class BaselineTrainConfig(PlainConfig):
 
     def model_config(self) -> BaselineConfig:
         """The network this run trains (the ``paper`` or ``lite`` preset of the model's config class)."""
-        return getattr(BASELINE_MODELS[self.model][1], self.preset)(normalize=self.normalize)
+        config = getattr(BASELINE_MODELS[self.model][1], self.preset)(normalize=self.normalize)
+        return config if self.speed_input else dataclasses.replace(config, speed_input=False)
 
 
 

@@ -8,8 +8,9 @@ ResNet-18 with a 2-channel stem on the LiDAR histogram (B, 2, 128, 256)
 ([histogram_bev][ipclab.perception.projection.histogram_bev] with
 [HistogramConfig.authors][ipclab.perception.projection.HistogramConfig.authors]). After each of layer1..4 a
 fusion transformer ([FusionGPT][ipclab.baselines.gpt.FusionGPT]) pools both maps to 4 x 8 anchors, attends
-over the 64 tokens with the velocity embedded, and the result is upsampled bilinearly (x8, x4, x2, x1) and
-added back to each branch:
+over the 64 tokens with the velocity embedded (unless ``speed_input`` is off:
+[TransFuserConfig][ipclab.baselines.config.TransFuserConfig]), and the result is upsampled bilinearly (x8,
+x4, x2, x1) and added back to each branch:
 
 | after | maps (both branches) | C | transformer parameters |
 |---|---|---|---|
@@ -60,8 +61,8 @@ class TransFuser(TwoTrunkNet):
         # The authors replace the LiDAR ResNet's conv1 by a new 2-input conv: PyTorch's default init.
         self.lidar_encoder.conv1.reset_parameters()
         self.transformers = nn.ModuleList(
-            FusionGPT(c, config.n_head, config.n_layer, config.anchors, config.velocity_size,
-                      config.dropout)
+            FusionGPT(c, config.n_head, config.n_layer, config.anchors,
+                      config.velocity_size if config.speed_input else 0, config.dropout)
             for c in config.stage_widths
         )
         self.anchor_pool = nn.AdaptiveAvgPool2d(config.anchors)
