@@ -73,15 +73,18 @@ def _save_choice(path: Path, plans: list[RecordingPlan], chosen: dict) -> None:
 
 
 def _load_choice(path: Path, plans: list[RecordingPlan]) -> dict | None:
-    """The saved choice, or None if absent or not for these recordings."""
+    """The saved choice, or None if absent, damaged (it is then chosen again) or not for these recordings."""
     if not path.is_file():
         return None
-    doc = yaml.safe_load(path.read_text()) or {}
-    names = [f"{p.condition}/{p.route.name}" for p in plans]
-    if not isinstance(doc, dict) or sorted(doc) != sorted(names):
+    try:
+        doc = yaml.safe_load(path.read_text()) or {}
+        names = [f"{p.condition}/{p.route.name}" for p in plans]
+        if not isinstance(doc, dict) or sorted(doc) != sorted(names):
+            return None
+        return {_key(p): [(Window(w["kind"], int(w["start"]), int(w["scored"])), int(w["route_index"]))
+                          for w in doc[f"{p.condition}/{p.route.name}"]] for p in plans}
+    except (yaml.YAMLError, UnicodeDecodeError, KeyError, TypeError, ValueError):
         return None
-    return {_key(p): [(Window(w["kind"], int(w["start"]), int(w["scored"])), int(w["route_index"]))
-                      for w in doc[f"{p.condition}/{p.route.name}"]] for p in plans}
 
 
 def record_windows(plan: RecordingPlan, windows: list[tuple[Window, int]], root: Path, preset: Preset,

@@ -244,8 +244,11 @@ def prepare_output(root: Path, manifest: dict, overwrite: bool) -> None:
             if (root / name).exists():
                 shutil.rmtree(root / name)
     elif state.is_file():
-        with open(state) as f:
-            old = yaml.safe_load(f)
+        try:
+            with open(state) as f:
+                old = yaml.safe_load(f)
+        except (yaml.YAMLError, UnicodeDecodeError):  # a damaged manifest: "unreadable settings" below
+            old = None
         if not isinstance(old, dict) or {k: v for k, v in old.items() if k != "ipclab_version"} != {
                 k: v for k, v in manifest.items() if k != "ipclab_version"}:
             desc = (f"preset {old.get('preset', {}).get('name')!r}, seed {old.get('seed')}"

@@ -136,3 +136,12 @@ def test_overwrite_killed_part_way_never_leaves_markers_of_deleted_recordings(sm
     # the rerun with --overwrite clears what was left and records from scratch
     report = record.simulate(SMALL, out, seed=0, overwrite=True, progress=False)
     assert report.skipped == 0 and _hashes(out) == _hashes(root)
+
+
+def test_a_damaged_simulation_manifest_is_one_line_not_a_yaml_traceback(small, tmp_path):
+    root, _ = small
+    out = tmp_path / "ds"
+    shutil.copytree(root, out)
+    (out / STATE_DIR / "simulation.yml").write_text("preset: [unclosed\n")
+    with pytest.raises(FileExistsError, match=r"with other settings \(unreadable settings\)"):
+        record.simulate(SMALL, out, seed=0, progress=False)

@@ -194,3 +194,15 @@ def test_a_window_whose_files_changed_is_cut_again(cut):
     again = record.simulate(TINY_CUT, base / "cut", progress=False)
     assert again.skipped == len(report.results) - 1
     assert _hashes(base / "cut") == before
+
+
+def test_a_damaged_choice_of_windows_is_chosen_again(cut):
+    base, report = cut
+    before = _hashes(base / "cut")
+    result = report.results[0]
+    (base / "cut" / recording.STATE_DIR / recording.DONE_DIR / f"{result.key}.yml").unlink()
+    group = result.key.split("/")[1].rstrip("0123456789")
+    (base / "cut" / recording.STATE_DIR / "windows" / f"{group}.yml").write_text("noon0/route00: [{kind: ")
+    again = record.simulate(TINY_CUT, base / "cut", progress=False)
+    assert again.skipped == len(report.results) - 1
+    assert _hashes(base / "cut") == before  # the same windows, chosen again
