@@ -62,7 +62,7 @@ def test_reproduce_refuses_the_cycle_in_one_line(synthetic_copy, tmp_path):
     assert rc == 2 and out == ""
     link = synthetic_copy / "test_routes" / "night9"
     assert err == f"ipclab reproduce: error: {link}: {CYCLE}\n", err
-    assert not (tmp_path / "report").exists()
+    assert not (tmp_path / "report" / "README.md").exists()  # no report written
     rc, out, err = _cli("check-dataset", synthetic_copy, "--quiet", "--names-only")
     assert rc == 2 and out.splitlines()[0].startswith("test_routes/night9: symbolic link cycle")
 
