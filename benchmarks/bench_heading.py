@@ -239,6 +239,26 @@ def summarise(world_name: str, seeds, rmse: dict[str, list[float]], peer_names) 
     return record
 
 
+PEERS = ("ahrs EKF", "ahrs Madgwick", "ahrs Mahony", "x-io Fusion")
+
+
+def markdown_table(comparison: dict) -> str:
+    """The README's heading table from a ``--out`` file: median RMSE [deg] per world and method, and the
+    drives on which the adaptive filter is below every peer."""
+    names = list(comparison["worlds"])
+    lines = ["| median heading RMSE [deg], 10 drives | " + " | ".join(names) + " |",
+             "|---|" + "---|" * len(names)]
+    rows = [(f"IMU only: {m}", m) for m in (ADAPTIVE, PAPER, *PEERS)] + [(m, m) for m in EXTRA_ROWS]
+    for label, method in rows:
+        values = [comparison["worlds"][n]["median_deg"][method] for n in names]
+        lines.append(f"| {label} | " + " | ".join(f"{v:.2f}" for v in values) + " |")
+    wins = [comparison["worlds"][n]["adaptive_below_every_peer"] for n in names]
+    lines.append(f"| drives on which {ADAPTIVE} is below every peer | "
+                 + " | ".join(f"{w} of {len(comparison['worlds'][n]['seeds'])}" for w, n in zip(wins, names))
+                 + " |")
+    return "\n".join(lines) + "\n"
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, nargs="+", default=None, help="drive seeds (default 0-9)")
@@ -248,7 +268,12 @@ def main() -> None:
     parser.add_argument("--timing", action="store_true", help="only time the filters")
     parser.add_argument("--repeats", type=int, default=5, help="timing repeats")
     parser.add_argument("--out", type=Path, default=None, help="write the tables as JSON here")
+    parser.add_argument("--markdown", type=Path, default=None,
+                        help="only print the README's table of an --out file")
     args = parser.parse_args()
+    if args.markdown is not None:
+        print(markdown_table(json.loads(args.markdown.read_text())), end="")
+        return
     if args.timing:
         time_filter(args.repeats)
         return
