@@ -11,7 +11,9 @@
 #            (preset campus, seed 0), warm-started from stage 1's epoch 8 (ipclab train --init);
 #   waypoint labels: the recorded odometry 1, 2 and 3 s ahead, as in the paper's published data;
 #   lite network, batch 10, AdamW lr 1e-4, MGN, float32; stage 2 keeps a copy of every epoch from 5 on
-#   (epoch-NN.pt) for the choice of the epoch on the online-validation area.
+#   (epoch-NN.pt), and the epoch is chosen on the online-validation area by its MLP's drives
+#   (python -m ipclab.study.epochs: 18 drives an epoch, the fewest interventions per km, then the smaller
+#   RMS offset; RUN/stage2/selected.pt).
 #
 # What it costs (measured on the project's 2-core AVX2 CPU, ipclab 0.2, one thread, beside other jobs):
 #   data: campus-v2 about 20 minutes, campus about 20 minutes (--workers N divides it);
@@ -89,7 +91,8 @@ import sys; from ipclab.deepipcv2.training import load_checkpoint; print(load_ch
             cp "$run/stage2/last.pt" "$run/stage2/epoch-$(printf %02d "$epoch").pt"
         fi
     done
-    echo "$variant seed $seed: trained ($run)"
+    python -m ipclab.study.epochs --run "$run/stage2" --quiet
+    echo "$variant seed $seed: trained and its epoch chosen ($run/stage2/selected.pt)"
 }
 
 simulate campus-v2 campus_v2

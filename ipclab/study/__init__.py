@@ -13,7 +13,9 @@ paper's, and the report ``ipclab reproduce`` writes (notebook 08).
 - [ipclab.study.steering][]: Algorithm 1's tuning chosen on online-validation drives, and the scores of any
   online test of the network (notebook 12);
 - [ipclab.study.labels][]: how much of a deviation the recorded and the intended waypoint labels show
-  (notebook 12).
+  (notebook 12);
+- [ipclab.study.epochs][]: a training run's epoch chosen on online-validation drives (the study's one
+  recipe, ``scripts/train_study.sh``).
 
 The online part of ``ipclab reproduce --online`` is [ipclab.online.report][].
 """
@@ -22,6 +24,7 @@ from ipclab._lazy import lazy_face
 
 # name -> the module of this package that defines it (loaded on first use, PEP 562)
 __getattr__, __dir__, __all__ = lazy_face(__name__, {
+    "kept_epochs": "epochs", "select_epoch": "epochs",
     "draw_frame": "figures", "explain_frame": "figures", "worst_frames": "figures",
     "train_variants": "from_scratch",
     "light_shift": "light",
