@@ -24,8 +24,9 @@
 #   JOBS processes side by side) to dominate, about an hour on a 16-core machine; not yet measured there.
 #
 # Environment: DEVICE (cpu), JOBS (1), SEEDS ("0 1"), VARIANTS (all five), PYTHON_THREADS (1), DATA (data),
-# OUT (runs/study), REUSE_SEG_BOTH (1: seg_both's two seeds are the bundled ones of this same recipe; 0
-# trains them again). Everything already done is skipped; a killed run resumes where it stopped.
+# OUT (runs/study). A stage-1 run committed under checkpoints/training/<variant>_recovery_seed<seed>/ (the
+# bundled seg_both's two, segdep_both's first epoch) is taken as the start of that stage. Everything already
+# done is skipped; a killed run resumes where it stopped.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -35,7 +36,6 @@ SEEDS=${SEEDS:-"0 1"}
 VARIANTS=${VARIANTS:-"seg_both segdep_both dep_both seg_front seg_bev"}
 DATA=${DATA:-data}
 OUT=${OUT:-runs/study}
-REUSE_SEG_BOTH=${REUSE_SEG_BOTH:-1}
 export OMP_NUM_THREADS=${PYTHON_THREADS:-1}
 STAGE1_EPOCHS=8
 STAGE2_EPOCHS=10
@@ -64,11 +64,11 @@ train_stage() {  # run-folder data epochs init-or-empty variant seed
 
 one_run() {  # variant seed
     local variant=$1 seed=$2 run="$OUT/${1}_seed$2"
-    if [ "$variant" = seg_both ] && [ "$REUSE_SEG_BOTH" = 1 ]; then
-        echo "seg_both seed $seed: the bundled runs of this recipe (checkpoints/training/seg_both_*_seed$seed)"
-        return
-    fi
+    local committed="checkpoints/training/${variant}_recovery_seed$seed"
     mkdir -p "$run"
+    if [ ! -e "$run/stage1/last.pt" ] && [ -f "$committed/last.pt" ]; then
+        cp -r "$committed" "$run/stage1"  # the same recipe's stage 1, trained (or begun) before
+    fi
     cat > "$run/command.txt" <<EOF
 # $variant, training seed $seed, by the study's one recipe (scripts/train_study.sh)
 stage1: ipclab train --data $DATA/campus_v2 --out $run/stage1 --inputs $(inputs_of "$variant") --views $(views_of "$variant") --preset lite --epochs $STAGE1_EPOCHS --seed $seed
@@ -98,6 +98,6 @@ import sys; from ipclab.deepipcv2.training import load_checkpoint; print(load_ch
 simulate campus-v2 campus_v2
 simulate campus campus
 export -f one_run train_stage inputs_of views_of
-export DEVICE DATA OUT REUSE_SEG_BOTH STAGE1_EPOCHS STAGE2_EPOCHS FIRST_KEPT
+export DEVICE DATA OUT STAGE1_EPOCHS STAGE2_EPOCHS FIRST_KEPT
 for seed in $SEEDS; do for variant in $VARIANTS; do echo "$variant $seed"; done; done |
     xargs -P "$JOBS" -L 1 bash -c 'one_run "$0" "$1"'
