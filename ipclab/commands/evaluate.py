@@ -43,16 +43,18 @@ def run(args: argparse.Namespace) -> int:
     A ``best.pt`` beside its run's ``last.pt`` is first brought in line with it
     ([`sync_run`][ipclab.runs.sync_run]: a training run killed between its two writes).
     """
+    from ipclab._lock import hold_output
+    from ipclab.commands.options import check_at_least, check_gains_option
+
+    check_at_least(args.batch_size, 1, "--batch-size")
+    check_gains_option(args.gains)
     from ipclab.baselines.evaluate import evaluate_baseline_checkpoint
     from ipclab.baselines.train import is_baseline_checkpoint
-    from ipclab.commands.options import check_at_least, check_gains_option
     from ipclab.dataset.labels import resolve_labels
     from ipclab.deepipcv2.evaluate import evaluate_checkpoint
     from ipclab.runs import BEST, LAST, resolve_device, sync_run
     from ipclab.runs import sync_run as sync_baseline_run
 
-    check_at_least(args.batch_size, 1, "--batch-size")
-    check_gains_option(args.gains)
     resolve_device(args.device)
     if not args.data.is_dir():
         raise FileNotFoundError(f"dataset folder not found: {args.data}")
@@ -62,19 +64,22 @@ def run(args: argparse.Namespace) -> int:
     baseline = is_baseline_checkpoint(args.checkpoint)  # ipclab train --model transfuser|latefusion
     if baseline and not labels.oracle:
         raise ValueError("--segmenter applies to DeepIPCv2 checkpoints: the baselines read the raw scans")
-    if args.checkpoint.name == BEST and (args.checkpoint.parent / LAST).is_file():
-        for note in (sync_baseline_run if baseline else sync_run)(args.checkpoint.parent):
-            print(f"note: {note}", file=sys.stderr)
-    if baseline:
-        result = evaluate_baseline_checkpoint(args.checkpoint, args.data, split=args.split,
-                                              device=args.device, batch_size=args.batch_size,
-                                              gains=args.gains, progress=not args.quiet)
-    else:
-        result = evaluate_checkpoint(args.checkpoint, args.data, split=args.split, device=args.device,
-                                     batch_size=args.batch_size, gains=args.gains, cache_dir=args.cache_dir,
-                                     progress=not args.quiet, segmenter=labels)
     suffix = "" if labels.oracle else f"_{labels.checkpoint.stem}"
-    csv_path, md_path = result.save(args.checkpoint.parent, f"{args.checkpoint.stem}_eval{suffix}")
+    stem = f"{args.checkpoint.stem}_eval{suffix}"
+    # one writer per result (<stem>.csv and .md): a training run may go on writing the folder meanwhile
+    with hold_output(args.checkpoint.parent / stem):
+        if args.checkpoint.name == BEST and (args.checkpoint.parent / LAST).is_file():
+            for note in (sync_baseline_run if baseline else sync_run)(args.checkpoint.parent):
+                print(f"note: {note}", file=sys.stderr)
+        if baseline:
+            result = evaluate_baseline_checkpoint(args.checkpoint, args.data, split=args.split,
+                                                  device=args.device, batch_size=args.batch_size,
+                                                  gains=args.gains, progress=not args.quiet)
+        else:
+            result = evaluate_checkpoint(args.checkpoint, args.data, split=args.split, device=args.device,
+                                         batch_size=args.batch_size, gains=args.gains,
+                                         cache_dir=args.cache_dir, progress=not args.quiet, segmenter=labels)
+        csv_path, md_path = result.save(args.checkpoint.parent, stem)
     print(result.to_markdown(), end="")
     print(f"wrote {csv_path} and {md_path}")
     return 0

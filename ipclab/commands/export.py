@@ -33,6 +33,17 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Check every option, then export and write the file; returns 0."""
+    from ipclab._lock import hold_output
+    from ipclab.commands.options import UserError
+
+    if not args.checkpoint.is_file():
+        raise UserError(f"checkpoint not found: {args.checkpoint}")
+    with hold_output(args.onnx):  # one writer per file: before the file is looked at
+        return _export(args)
+
+
+def _export(args: argparse.Namespace) -> int:
+    """Check the output and the optional extra, then export and write the file; returns 0."""
     from ipclab.commands.options import UserError
     from ipclab.deepipcv2.export import (
         OPSET,
@@ -44,8 +55,6 @@ def run(args: argparse.Namespace) -> int:
     )
     from ipclab.deepipcv2.network import DeepIPCv2Config
 
-    if not args.checkpoint.is_file():
-        raise UserError(f"checkpoint not found: {args.checkpoint}")
     if args.onnx.is_file() and not args.force:
         raise UserError(f"{args.onnx} exists; pass --force to replace it")
     check_output(args.onnx, overwrite=args.force)  # a bad path: one line, exit 2 (an OSError or ValueError)

@@ -25,13 +25,21 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Check every option and the folder, then segment and print one summary line; returns 0."""
-    from ipclab.commands.options import UserError
-    from ipclab.polarnet.segment import Segmenter, find_recordings, scan_frames, segment_dataset
+    from ipclab._lock import hold_output
     from ipclab.runs import resolve_device
 
     resolve_device(args.device)
     if not args.checkpoint.is_file():
         raise FileNotFoundError(f"checkpoint not found: {args.checkpoint}")
+    with hold_output(args.dir):  # one writer per data set: taken before the folder is looked at
+        return _segment(args)
+
+
+def _segment(args: argparse.Namespace) -> int:
+    """Look at the folder, then segment it and print one summary line; returns 0."""
+    from ipclab.commands.options import UserError
+    from ipclab.polarnet.segment import Segmenter, find_recordings, scan_frames, segment_dataset
+
     recordings = find_recordings(args.dir)
     labelled = sum(r.lidseg_path(f).exists() for r in recordings for f in scan_frames(r))
     if labelled and not args.overwrite:
