@@ -3,9 +3,11 @@
 Each subcommand lives in its own module under ``ipclab.commands`` and exposes
 ``register(subparsers)``, which adds its parser and sets ``func`` to a callable taking the parsed
 arguments and returning an exit code. Errors a user can cause (bad files, bad options, bad values, a full
-disk) become one line on stderr and exit code 2, never a traceback; warnings become one line too
-(``ipclab <command>: warning: ...``, no source line). Every subcommand checks all its options before it
-starts any work, with the same rules ([ipclab.commands.options][]).
+disk) become one line on stderr and exit code 2, never a traceback; argparse's own refusals (a bad choice,
+a missing option) too, as ``ipclab <command>: error: ...`` without the usage block; warnings become one line
+too (``ipclab <command>: warning: ...``, no source line). Every subcommand checks all its options before it
+starts any work, with the same rules ([ipclab.commands.options][]). Building the parser loads no numpy,
+torch or simulator (``ipclab --help`` answers at once); each command imports what it needs when it runs.
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ import argparse
 import sys
 import warnings
 from collections.abc import Sequence
+from typing import NoReturn
 
 import ipclab
 from ipclab.commands import (
@@ -35,8 +38,18 @@ COMMANDS = (project, simulate, check_dataset, train, evaluate, export, online, r
             segment)
 
 
+class OneLineParser(argparse.ArgumentParser):
+    """An ArgumentParser whose refusals are one line, ``ipclab <command>: error: <what>`` (exit code 2),
+    like every other error of the command line; ``--help`` still shows the usage."""
+
+    def error(self, message: str) -> NoReturn:
+        """Print ``message``'s first line after the command's name and exit with code 2."""
+        self.exit(2, f"{self.prog}: error: {message.splitlines()[0] if message else 'bad arguments'}\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    """The ``ipclab`` parser with every subcommand's (each a [OneLineParser][ipclab.cli.OneLineParser])."""
+    parser = OneLineParser(
         prog="ipclab",
         description="Learn and reproduce DeepIPCv2 (Natan and Miura, IEEE Access 2025) stage by stage.",
     )
@@ -50,7 +63,10 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit code (0 success, 2 bad input)."""
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args, unknown = parser.parse_known_args(argv)
+    if unknown:  # as parse_args would refuse them, but naming the command they were given to
+        prog = f"ipclab {args.command}" if args.command else "ipclab"
+        parser.exit(2, f"{prog}: error: unrecognized arguments: {' '.join(unknown)}\n")
     if not getattr(args, "func", None):
         parser.print_help()
         return 0

@@ -4,7 +4,8 @@ checks every subcommand applies with the same rules before any work starts.
 [`check_seed`][ipclab.commands.options.check_seed], [`check_at_least`][ipclab.commands.options.check_at_least]
 and [`check_gains_option`][ipclab.commands.options.check_gains_option] raise a
 [`UserError`][ipclab.commands.options.UserError], which [ipclab.cli.main][] prints as one line with exit
-code 2.
+code 2. ``HOME_VALUES`` holds the values the parsers show (choices, defaults) whose homes are heavy to import,
+so that a parser is built without numpy, torch or the simulator.
 """
 
 from __future__ import annotations
@@ -39,3 +40,62 @@ def check_gains_option(value: str, option: str = "--gains") -> str:
         return check(value, name=option)
     except ValueError as exc:
         raise UserError(str(exc)) from None
+
+
+# What the parsers show before any work starts: copies of the values whose home module loads numpy, torch or
+# the simulator, so that ``ipclab <command> --help`` and an argument error answer at once (issue 29). Each
+# key names the home as ``"module:expression"``; tests/commands/test_cli_speed.py evaluates every expression
+# in its module and checks that the copy is equal, so a home that changes without its copy fails the tests.
+HOME_VALUES: dict[str, object] = {
+    "ipclab.control.gains:gain_names()": (
+        "paper", "reference", "paper_radians", "transfuser", "p", "pi", "pd", "classic_pid",
+        "pessen_integral", "some_overshoot", "no_overshoot", "tuned"),
+    "ipclab.deepipcv2.blend:BLEND_KINDS": ("literal", "hysteresis", "smooth"),
+    "ipclab.deepipcv2.blend:MODES": ("blend", "mlp", "pid"),
+    "ipclab.deepipcv2.network:PRECISIONS": ("fp32", "bf16"),
+    "ipclab.deepipcv2.training:NETWORK_PRESETS": ("lite", "paper"),
+    "ipclab.deepipcv2.training:PROJECTIONS": ("paper", "reference"),
+    "ipclab.deepipcv2.training:tuple(PLATEAU_PATIENCE)": ("paper", "reference"),
+    "ipclab.deepipcv2.training:TrainConfig().inputs": "seg",
+    "ipclab.deepipcv2.training:TrainConfig().views": "both",
+    "ipclab.deepipcv2.training:TrainConfig().preset": "lite",
+    "ipclab.deepipcv2.training:TrainConfig().max_epochs": 300,
+    "ipclab.deepipcv2.training:TrainConfig().early_stop_patience": 30,
+    "ipclab.deepipcv2.training:TrainConfig().batch_size": 10,
+    "ipclab.deepipcv2.training:TrainConfig().seed": 0,
+    "ipclab.online.routes:tuple(ONLINE_AREAS)": ("test", "online_val"),
+    "ipclab.online.routes:ONLINE_CONDITIONS": ("noon", "evening", "night"),
+    "ipclab.online.routes:ROUTES": 6,
+    "ipclab.online.routes:RUNS": 3,
+    "ipclab.online.safety:RULE_VERSIONS": (1, 2),
+    "ipclab.online.safety:SafetyRule().version": 2,
+    "ipclab.online.safety:SafetyRule().clearance": 0.5,
+    "ipclab.online.safety:SafetyRule.v1().lateral_limit": 2.0,
+    "ipclab.online.spec:DRIVER_KINDS": ("checkpoint", "expert", "route-follower"),
+    "ipclab.perception.projection:INPUT_SETS": ("seg", "dep", "segdep"),
+    "ipclab.perception.projection:VIEWS": ("front", "bev", "both"),
+    "ipclab.polarnet.presets:tuple(POLARNET_PRESETS)": ("paper", "lite"),
+    "ipclab.runs:LAST": "last.pt",
+    "ipclab.sim.presets:DEFAULT_PRESET": "campus",
+    "ipclab.sim.presets:{name: preset.description for name, preset in SIM_PRESETS.items()}": {
+        "tiny": "one train, one val and one test route, 16 frames each (4 with waypoint ground truth); for "
+                "tests",
+        "samples": "the bundled test split data_samples/campus_test: windows of the campus preset's test "
+                   "recordings (turns, stops, straight runs)",
+        "campus": "a laptop-sized data set: the paper's route lengths and splits, fewer routes, recovery and "
+                  "staged situations on train/val (the default)",
+        "campus-v1": "the campus preset before recovery and long routes (ipclab 0.1 as first released): the "
+                     "data the bundled checkpoints were trained on",
+        "campus-v2": "the campus preset with recovery, before staged situations: the data the recovery runs "
+                     "and the bundled PolarNet were trained on",
+        "paper": "route lengths giving the paper's 19,781 / 9,695 / 29,123 samples, recovery and staged "
+                 "situations on train/val"},
+    "ipclab.study.from_scratch:SCRATCH_PRESET": "campus",
+    "ipclab.study.from_scratch:SCRATCH_EPOCHS": 10,
+    "ipclab.study.from_scratch:SCRATCH_NETWORK": "lite",
+    "ipclab.study.offline:str(REPRODUCE_OUT)": "reports/reproduce",
+    "ipclab.study.offline:str(SCRATCH_DATA)": "data/campus",
+    "ipclab.study.offline:str(SCRATCH_CHECKPOINTS)": "runs/reproduce",
+    "ipclab.study.offline:str(SCRATCH_OUT)": "reports/reproduce_from_scratch",
+    "ipclab.study.variants:tuple(VARIANTS)": ("seg_both", "segdep_both", "dep_both", "seg_front", "seg_bev"),
+}

@@ -16,18 +16,18 @@ from __future__ import annotations
 import argparse
 import math
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import numpy as np
-from matplotlib.backends.backend_agg import FigureCanvasAgg
-from matplotlib.figure import Figure
-from matplotlib.patches import Patch
+from ipclab.commands.options import HOME_VALUES
 
-from ipclab._atomic import atomic_path
-from ipclab.perception import classes as learning_classes
-from ipclab.perception import projection, scans
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
-PROJECTION_PRESETS = {"paper": projection.ProjectionConfig,
-                      "reference": projection.ProjectionConfig.reference}
+    from ipclab.perception import projection
+
+# the projection configs by name: ProjectionConfig() and ProjectionConfig.reference() of
+# ipclab.perception.projection (which loads numpy: imported when a scan is drawn)
+PROJECTION_PRESETS = ("paper", "reference")
 PNG_DPI = 150  # [dots per inch] of the written PNG
 FIGURE_WIDTH = 10.0  # [inch]
 
@@ -45,10 +45,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     parser.add_argument("--no-labels", action="store_true", help="ignore labels: every point is 'unlabeled'")
     parser.add_argument(
-        "--inputs", choices=projection.INPUT_SETS, default="segdep", help="channel set (default segdep)"
+        "--inputs", choices=HOME_VALUES["ipclab.perception.projection:INPUT_SETS"], default="segdep",
+        help="channel set (default segdep)"
     )
     parser.add_argument(
-        "--preset", choices=tuple(PROJECTION_PRESETS), default="paper",
+        "--preset", choices=PROJECTION_PRESETS, default="paper",
         help="BEV offset y0: paper 0 m, reference 1.25 m"
     )
     parser.add_argument("--out", type=Path, help="PNG to write (default: SCAN's name + _views.png, here)")
@@ -60,9 +61,15 @@ def run(args: argparse.Namespace) -> int:
     out = args.out or Path(f"{args.scan.stem}_views.png")
     if out.suffix.lower() != ".png":
         raise ValueError(f"--out must name a .png file, got {str(out)!r}")
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from ipclab._atomic import atomic_path
+    from ipclab.perception import projection, scans
+
     labels = None if args.no_labels else (args.labels or scans.find_labels(args.scan))
     scan = scans.load_scan(args.scan, labels)
-    config = PROJECTION_PRESETS[args.preset]()
+    config = projection.ProjectionConfig.reference() if args.preset == "reference" else \
+        projection.ProjectionConfig()
     views = projection.project_views(scan.points, scan.classes, args.inputs, config)
     figure = render_views(views, args.inputs, config, title=f"{args.scan.name}: {len(scan.points)} points")
     with atomic_path(out) as tmp:
@@ -86,6 +93,13 @@ def render_views(
     config : ProjectionConfig
         Geometry used, for the axis extents.
     """
+    import numpy as np
+    from matplotlib.figure import Figure
+    from matplotlib.patches import Patch
+
+    from ipclab.perception import classes as learning_classes
+    from ipclab.perception import projection
+
     show_seg, show_dep = inputs != "dep", inputs != "seg"
     panels = int(show_seg) + int(show_dep)
     bev_extent = (-config.bev_x_max, config.bev_x_max, config.bev_y0, config.bev_y_max)
@@ -137,6 +151,8 @@ def render_views(
 
 def _depth_limits(views: projection.Views, show_dep: bool) -> tuple[float, float]:
     """Shared colour range of both depth channels (nonzero cells only)."""
+    import numpy as np
+
     if not show_dep:
         return 0.0, 1.0
     values = np.concatenate([views.bev[-1][views.bev[-1] != 0], views.front[-1][views.front[-1] != 0]])

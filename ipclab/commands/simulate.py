@@ -20,7 +20,13 @@ import argparse
 import sys
 from pathlib import Path
 
-from ipclab.sim.presets import DEFAULT_PRESET, SIM_PRESETS
+from ipclab.commands.options import HOME_VALUES
+
+# the presets' names and descriptions, and the default, copied from ipclab.sim.presets
+# (ipclab.commands.options.HOME_VALUES: the parser is built without loading the simulator)
+_PRESET_DESCRIPTIONS = HOME_VALUES["ipclab.sim.presets:{name: preset.description for name, preset in "
+                                  "SIM_PRESETS.items()}"]
+_DEFAULT_PRESET = HOME_VALUES["ipclab.sim.presets:DEFAULT_PRESET"]
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -29,10 +35,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "simulate",
         help="record a driving data set on the simulated campus",
         description=__doc__.splitlines()[0].split(": ", 1)[1],
-        epilog="presets: " + "; ".join(f"{p.name}: {p.description}" for p in SIM_PRESETS.values()),
+        epilog="presets: " + "; ".join(f"{name}: {text}" for name, text in _PRESET_DESCRIPTIONS.items()),
     )
-    parser.add_argument("--preset", choices=tuple(SIM_PRESETS), default=DEFAULT_PRESET,
-                        help=f"what to record (default {DEFAULT_PRESET})")
+    parser.add_argument("--preset", choices=tuple(_PRESET_DESCRIPTIONS), default=_DEFAULT_PRESET,
+                        help=f"what to record (default {_DEFAULT_PRESET})")
     parser.add_argument("--out", type=Path, required=True, help="output folder (the data set root)")
     parser.add_argument("--seed", type=int, default=0, help="seed of worlds, routes and noise (default 0)")
     parser.add_argument("--overwrite", action="store_true",
@@ -50,15 +56,18 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Record the data set; returns 0, or 1 if the expert collided or left the road somewhere."""
+    from ipclab._lock import hold_output
     from ipclab.commands.options import check_seed
     from ipclab.sim.parallel import check_workers
-    from ipclab.sim.record import command_distribution, command_summary, simulate
 
     check_seed(args.seed)
     check_workers(args.workers)
-    report = simulate(args.preset, args.out, seed=args.seed, overwrite=args.overwrite,
-                      labels=True if args.labels else None, azimuth_step_deg=args.azimuth_step,
-                      progress=not args.quiet, workers=args.workers, camera=True if args.camera else None)
+    from ipclab.sim.record import command_distribution, command_summary, simulate
+
+    with hold_output(args.out):  # one writer per data set: before the folder is looked at
+        report = simulate(args.preset, args.out, seed=args.seed, overwrite=args.overwrite,
+                          labels=True if args.labels else None, azimuth_step_deg=args.azimuth_step,
+                          progress=not args.quiet, workers=args.workers, camera=True if args.camera else None)
     for line in report.problems:
         print(f"ipclab simulate: warning: {line}", file=sys.stderr)
     print(report.summary())

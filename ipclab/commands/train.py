@@ -4,16 +4,18 @@ with ``--model transfuser|latefusion``, a camera-LiDAR baseline ([ipclab.baselin
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 from pathlib import Path
 
-from ipclab.commands.options import UserError, check_seed
-from ipclab.deepipcv2.network import PRECISIONS
-from ipclab.deepipcv2.training import NETWORK_PRESETS, PLATEAU_PATIENCE, PROJECTIONS, TrainConfig, train
-from ipclab.perception.projection import INPUT_SETS, VIEWS
-from ipclab.runs import LAST
+from ipclab._lock import hold_output
+from ipclab.commands.options import HOME_VALUES, UserError, check_seed
 
-_DEFAULTS = TrainConfig()
+# TrainConfig's defaults and the run's checkpoint name, copied from ipclab.deepipcv2.training and ipclab.runs
+# (ipclab.commands.options.HOME_VALUES: the parser is built without loading torch)
+_DEFAULTS = {field: HOME_VALUES[f"ipclab.deepipcv2.training:TrainConfig().{field}"] for field in
+             ("inputs", "views", "preset", "max_epochs", "early_stop_patience", "batch_size", "seed")}
+_LAST = HOME_VALUES["ipclab.runs:LAST"]
 # DeepIPCv2, or one of the paper's camera-LiDAR baselines
 TRAIN_MODELS = ("deepipcv2", "transfuser", "latefusion")
 _DEEPIPCV2_ONLY = ("inputs", "views", "projection", "schedule", "precision", "init", "cache_dir")
@@ -35,24 +37,28 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="network: deepipcv2 (default), transfuser or latefusion (the camera-LiDAR baselines)")
     p.add_argument("--data", type=Path, required=True, help="dataset root in the published layout")
     p.add_argument("--out", type=Path, required=True, help="run folder (checkpoints and log.csv)")
-    p.add_argument("--inputs", choices=INPUT_SETS, help=f"projection channels (default {_DEFAULTS.inputs})")
-    p.add_argument("--views", choices=VIEWS, help=f"encoders (default {_DEFAULTS.views})")
-    p.add_argument("--preset", choices=NETWORK_PRESETS, help=f"network size (default {_DEFAULTS.preset})")
-    p.add_argument("--projection", choices=PROJECTIONS,
+    p.add_argument("--inputs", choices=HOME_VALUES["ipclab.perception.projection:INPUT_SETS"],
+                   help=f"projection channels (default {_DEFAULTS['inputs']})")
+    p.add_argument("--views", choices=HOME_VALUES["ipclab.perception.projection:VIEWS"],
+                   help=f"encoders (default {_DEFAULTS['views']})")
+    p.add_argument("--preset", choices=HOME_VALUES["ipclab.deepipcv2.training:NETWORK_PRESETS"],
+                   help=f"network size (default {_DEFAULTS['preset']})")
+    p.add_argument("--projection", choices=HOME_VALUES["ipclab.deepipcv2.training:PROJECTIONS"],
                    help="projection config: paper (BEV from y = 0) or reference (from 1.25 m); default paper")
-    p.add_argument("--schedule", choices=tuple(PLATEAU_PATIENCE),
+    p.add_argument("--schedule", choices=HOME_VALUES["ipclab.deepipcv2.training:tuple(PLATEAU_PATIENCE)"],
                    help="lr plateau patience: paper 5 epochs, reference code 4 (default paper)")
-    p.add_argument("--epochs", type=int, help=f"epoch cap (default {_DEFAULTS.max_epochs}; early stopping "
-                   f"after {_DEFAULTS.early_stop_patience} epochs without improvement)")
-    p.add_argument("--batch-size", type=int, help=f"default {_DEFAULTS.batch_size}")
-    p.add_argument("--seed", type=int, help=f"default {_DEFAULTS.seed}")
+    p.add_argument("--epochs", type=int, help=f"epoch cap (default {_DEFAULTS['max_epochs']}; early stopping "
+                   f"after {_DEFAULTS['early_stop_patience']} epochs without improvement)")
+    p.add_argument("--batch-size", type=int, help=f"default {_DEFAULTS['batch_size']}")
+    p.add_argument("--seed", type=int, help=f"default {_DEFAULTS['seed']}")
     p.add_argument("--device", help="cpu, cuda, cuda:N or mps (default cpu); under torchrun, cuda gives each "
                    "process the GPU of its LOCAL_RANK")
-    p.add_argument("--precision", choices=PRECISIONS, help="fp32, or the forward pass under bfloat16 "
+    p.add_argument("--precision", choices=HOME_VALUES["ipclab.deepipcv2.network:PRECISIONS"],
+                   help="fp32, or the forward pass under bfloat16 "
                    "autocast (bf16, for CUDA); default fp32")
     p.add_argument("--num-workers", type=int, help="DataLoader workers (default 0)")
     p.add_argument("--cache-dir", type=Path, help="projection cache folder (default <DATA>/.ipclab_cache)")
-    p.add_argument("--resume", action="store_true", help=f"continue the run in --out from its {LAST}")
+    p.add_argument("--resume", action="store_true", help=f"continue the run in --out from its {_LAST}")
     p.add_argument("--init", type=Path, help="warm start: begin a new run from this checkpoint's network "
                    "weights (same preset, inputs and views); optimiser, schedule and MGN start fresh")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
@@ -68,16 +74,32 @@ def run(args: argparse.Namespace) -> int:
     """Check every option, then train (or resume) and print one summary line; returns 0."""
     if args.seed is not None:  # the other numbers are checked by TrainConfig, also before any work
         check_seed(args.seed)
+    if args.model != "deepipcv2":
+        only = [f"--{name.replace('_', '-')}" for name in _DEEPIPCV2_ONLY if getattr(args, name) is not None]
+        if only:
+            raise UserError(f"{', '.join(only)} only apply to --model deepipcv2, not to --model {args.model}")
+    if args.init is not None and args.resume:
+        raise UserError("--init starts a new run and --resume continues one: give only one of them")
     if not args.data.is_dir():
         raise FileNotFoundError(f"dataset folder not found: {args.data}")
-    if args.model != "deepipcv2":
-        return _run_baseline(args)
+    if args.init is not None and not args.init.is_file():
+        raise UserError(f"--init checkpoint not found: {args.init}")
+    from ipclab.deepipcv2.distributed import context_from_env
+
+    # one writer per run folder, taken before the folder is looked at; under torchrun every process writes
+    # the same run, and rank 0 holds the lock for them all
+    with hold_output(args.out) if context_from_env().is_main else contextlib.nullcontext():
+        return _run_baseline(args) if args.model != "deepipcv2" else _run_deepipcv2(args)
+
+
+def _run_deepipcv2(args: argparse.Namespace) -> int:
+    """Train (or resume) DeepIPCv2 and print one summary line; returns 0."""
+    from ipclab.deepipcv2.distributed import context_from_env
+    from ipclab.deepipcv2.training import TrainConfig, train
+    from ipclab.runs import LAST
+
     given = {field: getattr(args, arg) for arg, field in _FIELDS.items() if getattr(args, arg) is not None}
     if args.init is not None:
-        if args.resume:
-            raise UserError("--init starts a new run and --resume continues one: give only one of them")
-        if not args.init.is_file():
-            raise UserError(f"--init checkpoint not found: {args.init}")
         given["init"] = str(args.init)
     if args.resume:
         if not (args.out / LAST).is_file():
@@ -91,8 +113,6 @@ def run(args: argparse.Namespace) -> int:
     result = train(
         args.data, args.out, config, resume=args.resume, progress=not args.quiet, cache_dir=args.cache_dir
     )
-    from ipclab.deepipcv2.distributed import context_from_env
-
     if not context_from_env().is_main:  # under torchrun, rank 0 alone reports
         return 0
     for note in result.notes:
@@ -104,13 +124,11 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _run_baseline(args: argparse.Namespace) -> int:
-    """``--model transfuser|latefusion``: refuse DeepIPCv2's own options, then train (or resume) the baseline
+    """``--model transfuser|latefusion``: train (or resume) the baseline
     ([train_baseline][ipclab.baselines.train.train_baseline]) and print one summary line."""
-    only = [f"--{name.replace('_', '-')}" for name in _DEEPIPCV2_ONLY if getattr(args, name) is not None]
-    if only:
-        raise UserError(f"{', '.join(only)} only apply to --model deepipcv2, not to --model {args.model}")
     from ipclab.baselines.train import BaselineTrainConfig, read_baseline_state, train_baseline
     from ipclab.deepipcv2.distributed import context_from_env
+    from ipclab.runs import LAST
 
     if context_from_env().enabled:
         raise UserError(f"--model {args.model} trains on one process; torchrun is for --model deepipcv2")

@@ -6,8 +6,12 @@ import argparse
 import dataclasses
 from pathlib import Path
 
-# ipclab.polarnet.presets.POLARNET_PRESETS (not imported here: torch loads when run)
-_PRESETS = ("lite", "paper")
+from ipclab._lock import hold_output
+from ipclab.commands.options import HOME_VALUES
+
+# PolarNet's presets, copied from ipclab.polarnet.presets (ipclab.commands.options.HOME_VALUES: torch loads
+# only when the command runs)
+_PRESETS = HOME_VALUES["ipclab.polarnet.presets:tuple(POLARNET_PRESETS)"]
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -48,9 +52,6 @@ _FIELDS = {"preset": "preset", "epochs": "max_epochs", "every": "every", "val_ev
 def run(args: argparse.Namespace) -> int:
     """Check every option, then train (or resume), optionally export, and print one summary line."""
     from ipclab.commands.options import UserError, check_seed
-    from ipclab.polarnet.checkpoint import export_weights, read_polarnet_state
-    from ipclab.polarnet.train import SegmenterTrainConfig, train_segmenter
-    from ipclab.runs import BEST, LAST, resolve_device
 
     if args.seed is not None:
         check_seed(args.seed)
@@ -58,6 +59,17 @@ def run(args: argparse.Namespace) -> int:
         raise FileNotFoundError(f"dataset folder not found: {args.data}")
     if args.export is not None and args.export.is_dir():
         raise UserError(f"--export must be a file path, got the folder {args.export}")
+    with hold_output(args.out):  # one writer per run folder: before the folder is looked at
+        return _train(args)
+
+
+def _train(args: argparse.Namespace) -> int:
+    """Train (or resume), optionally export, and print one summary line; returns 0."""
+    from ipclab.commands.options import UserError
+    from ipclab.polarnet.checkpoint import export_weights, read_polarnet_state
+    from ipclab.polarnet.train import SegmenterTrainConfig, train_segmenter
+    from ipclab.runs import BEST, LAST, resolve_device
+
     given = {field: getattr(args, arg) for arg, field in _FIELDS.items() if getattr(args, arg) is not None}
     if args.no_lovasz:
         given["lovasz"] = False
