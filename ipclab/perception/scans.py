@@ -155,6 +155,38 @@ def read_pcd(path: PathLike) -> np.ndarray:
     return out
 
 
+def check_not_empty(points: np.ndarray, path: PathLike) -> np.ndarray:
+    """Refuse a scan without points by its file's name; the one check every scan reader that trains,
+    scores or labels calls.
+
+    A valid PCD may hold 0 points (``read_pcd`` gives it, so that ``check-dataset`` can count and flag
+    it), but no view, histogram or label can be made from it: DeepIPCv2's and the baselines' data sets
+    ([load_scan][ipclab.perception.scans.load_scan]) and PolarNet's
+    ([read_scan][ipclab.polarnet.segment.read_scan]) refuse it with this one message.
+
+    Parameters
+    ----------
+    points : ndarray, shape (N, 4)
+        The scan as read from ``path``.
+    path : str or PathLike
+        The file it was read from, named in the error.
+
+    Returns
+    -------
+    ndarray, shape (N, 4)
+        ``points`` itself, N >= 1.
+
+    Raises
+    ------
+    ValueError
+        ``<path>: the scan is empty: expected at least one point, got shape (0, 4)``.
+    """
+    if len(points) == 0:
+        raise ValueError(f"{path}: the scan is empty: expected at least one point, got shape "
+                         f"{tuple(points.shape)}")
+    return points
+
+
 def _read_pcd_header(handle, path: Path) -> pypcd4.MetaData:
     """Parse the header lines up to DATA (as pypcd4 does) so a broken header gets its own message."""
     lines: list[str] = []
@@ -339,6 +371,13 @@ def load_scan(path: PathLike, labels: PathLike | None = None) -> Scan:
     Scan
         ``points`` (N, 4) float32 in the ego frame (x right, y forward, z up; intensity last) and
         ``classes`` (N,) int64 or None.
+
+    Raises
+    ------
+    ValueError
+        If a file is not readable, the scan holds no points
+        ([check_not_empty][ipclab.perception.scans.check_not_empty]) or the labels are not one per point;
+        every message names its file.
     """
     path = Path(path)
     suffix = path.suffix.lower()
@@ -348,7 +387,7 @@ def load_scan(path: PathLike, labels: PathLike | None = None) -> Scan:
         points = read_kitti_bin(path)
     else:
         raise ValueError(f"{path}: scan must be a .pcd or .bin file, got {suffix or 'no suffix'!r}")
-    points = kitti_to_ego(points)
+    points = kitti_to_ego(check_not_empty(points, path))
     if labels is None:
         return Scan(points, None)
     labels = Path(labels)

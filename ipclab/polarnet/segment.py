@@ -35,7 +35,7 @@ from tqdm.auto import tqdm
 from ipclab._atomic import atomic_write
 from ipclab._hash import sha256_file
 from ipclab.dataset.layout import SEGMENTER_MANIFEST, Recording, list_recordings
-from ipclab.perception.scans import read_pcd, write_lidseg
+from ipclab.perception.scans import check_not_empty, read_pcd, write_lidseg
 from ipclab.polarnet.checkpoint import load_polarnet
 from ipclab.polarnet.keymap import network_to_learning
 from ipclab.polarnet.network import PolarNet, collate
@@ -179,10 +179,11 @@ def read_scan(path: str | Path) -> np.ndarray:
     FileNotFoundError
         If the file does not exist.
     ValueError
-        If the file is not a readable PCD, or its points are empty or not finite
+        If the file is not a readable PCD, holds no points
+        ([check_not_empty][ipclab.perception.scans.check_not_empty]) or points that are not finite
         ([check_points][ipclab.polarnet.voxel.check_points]), as ``<path>: <what is wrong>``.
     """
-    scan = read_pcd(path)
+    scan = check_not_empty(read_pcd(path), path)
     try:
         check_points(scan)
     except ValueError as exc:

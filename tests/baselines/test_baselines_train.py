@@ -30,7 +30,7 @@ from ipclab.baselines.train import (
 )
 from ipclab.dataset.driving import index_recording
 from ipclab.deepipcv2.training import load_checkpoint
-from ipclab.perception.scans import read_pcd
+from ipclab.perception.scans import read_pcd, write_pcd
 from ipclab.runs import BEST, LAST, LOG, read_log
 
 FRAMES = 20  # per recording: 4 samples after the 16 frames of future
@@ -195,6 +195,16 @@ def test_a_truncated_camera_frame_stops_training_with_its_file_name(camera_root,
     assert rc == 2 and len(err) == 1
     assert str(frame) in err[0] and "image file is truncated" in err[0]
 
+
+def test_an_empty_scan_is_refused_by_its_file_name(camera_root, tmp_path):
+    data = tmp_path / "data"
+    shutil.copytree(camera_root, data)
+    dataset = BaselineDataset(data, "train", progress=False)
+    sample = dataset.samples[2]
+    pcd = sample.recording.pcd_path(sample.frame)
+    write_pcd(pcd, np.zeros((0, 4), dtype=np.float32))  # a valid PCD of 0 points
+    with pytest.raises(ValueError, match=f"^{pcd}: the scan is empty: expected at least one point"):
+        dataset.lidar(2)
 
 def test_cli_errors_are_one_line_exit_2(camera_root, tmp_path, capsys):
     no_camera = tmp_path / "no_camera"

@@ -1,6 +1,7 @@
 """Damaged data sets: a symbolic link cycle (``test_routes/night9 -> ../test_routes``) is refused in one line
 that names the link by every command that lists recordings, as ``ipclab check-dataset`` reports it; the
-data-set readers' other errors (YAML, meta values, a scan PolarNet refuses) name their file."""
+data-set readers' other errors (YAML, meta values, a scan PolarNet refuses, a scan without points) name their
+file."""
 
 from __future__ import annotations
 
@@ -16,7 +17,7 @@ from ipclab import cli
 from ipclab.dataset.check import check_dataset
 from ipclab.dataset.driving import DrivingDataset, index_recording
 from ipclab.dataset.layout import list_recordings, read_meta, read_route
-from ipclab.perception.scans import read_pcd, write_pcd
+from ipclab.perception.scans import read_pcd, write_lidseg, write_pcd
 from ipclab.polarnet.checkpoint import POLARNET_FORMAT, POLARNET_FORMAT_VERSION
 from ipclab.polarnet.network import PolarNet
 from ipclab.polarnet.presets import PolarNetConfig
@@ -131,3 +132,33 @@ def test_a_scan_polarnet_refuses_names_its_file_when_views_are_drawn(synthetic_c
     with pytest.raises(ValueError, match=f"^{pcd}: points must be finite; row 7 is "):  # the cache is built
         DrivingDataset(synthetic_copy, "test", cache_dir=tmp_path / "cache", progress=False,
                        segmenter=checkpoint)[2]
+
+
+def _empty_scan(root, split: str):
+    """Make frame 3 of the split's first recording a valid PCD of 0 points, with its 0 lidseg labels."""
+    recording = list_recordings(root, [f"{split}_routes"])[0]
+    frame = recording.frames()[3]
+    pcd = recording.pcd_path(frame)
+    write_pcd(pcd, np.zeros((0, 4), dtype=np.float32))
+    write_lidseg(recording.lidseg_path(frame), np.zeros(0, dtype=np.uint8))
+    return pcd
+
+
+def test_an_empty_scan_is_refused_by_its_file_name_with_oracle_labels(synthetic_copy, tmp_path):
+    pcd = _empty_scan(synthetic_copy, "test")
+    message = f"^{pcd}: the scan is empty: expected at least one point, got shape \\(0, 4\\)$"
+    with pytest.raises(ValueError, match=message):  # the cache is built when the data set is made
+        DrivingDataset(synthetic_copy, "test", cache_dir=tmp_path / "cache", progress=False)
+    data = DrivingDataset(synthetic_copy, "test", cache=False, progress=False)
+    index = next(i for i, s in enumerate(data.samples) if s.recording.pcd_path(s.frame) == pcd)
+    with pytest.raises(ValueError, match=message):  # and without a cache, when the sample is read
+        data[index]
+
+
+def test_train_refuses_an_empty_scan_in_one_line(synthetic_copy, tmp_path):
+    pcd = _empty_scan(synthetic_copy, "train")
+    rc, out, err = _cli("train", "--data", synthetic_copy, "--out", tmp_path / "run", "--epochs", "1",
+                        "--quiet")
+    assert rc == 2, err
+    assert err == f"ipclab train: error: {pcd}: the scan is empty: expected at least one point, got shape " \
+                  "(0, 4)\n", err
