@@ -31,6 +31,17 @@ def check_at_least(value: int | None, low: int, option: str) -> int | None:
     return value
 
 
+def check_counts(args: object, rules: tuple[tuple[str, str, int], ...]) -> None:
+    """A UserError for the first of ``rules`` (option, config field, least value) whose option was given with
+    a value below its least, in the words of the config's own check: ``--batch-size: batch_size must be an
+    integer >= 1, got 0``. For the numbers a config (``TrainConfig``) checks again, so that the command line
+    refuses them before the config's module (and torch) loads."""
+    for option, field, low in rules:
+        value = getattr(args, option.lstrip("-").replace("-", "_"))
+        if value is not None and value < low:
+            raise UserError(f"{option}: {field} must be an integer >= {low}, got {value}")
+
+
 def check_gains_option(value: str, option: str = "--gains") -> str:
     """``value`` if it names PID gains ([ipclab.control.gains.check_gains][]), else a UserError naming
     ``option``."""

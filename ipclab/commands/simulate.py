@@ -58,9 +58,10 @@ def run(args: argparse.Namespace) -> int:
     """Record the data set; returns 0, or 1 if the expert collided or left the road somewhere."""
     from ipclab._lock import hold_output
     from ipclab.commands.options import check_seed
-    from ipclab.sim.parallel import check_workers
 
     check_seed(args.seed)
+    from ipclab.sim.parallel import check_workers  # light: no simulator behind it
+
     check_workers(args.workers)
     from ipclab.sim.record import command_distribution, command_summary, simulate
 

@@ -9,7 +9,7 @@ import dataclasses
 from pathlib import Path
 
 from ipclab._lock import hold_output
-from ipclab.commands.options import HOME_VALUES, UserError, check_seed
+from ipclab.commands.options import HOME_VALUES, UserError, check_counts, check_seed
 
 # TrainConfig's defaults and the run's checkpoint name, copied from ipclab.deepipcv2.training and ipclab.runs
 # (ipclab.commands.options.HOME_VALUES: the parser is built without loading torch)
@@ -74,6 +74,8 @@ def run(args: argparse.Namespace) -> int:
     """Check every option, then train (or resume) and print one summary line; returns 0."""
     if args.seed is not None:  # the other numbers are checked by TrainConfig, also before any work
         check_seed(args.seed)
+    check_counts(args, (("--epochs", "max_epochs", 1), ("--batch-size", "batch_size", 1),
+                        ("--num-workers", "num_workers", 0)))  # as TrainConfig would, before torch loads
     if args.model != "deepipcv2":
         only = [f"--{name.replace('_', '-')}" for name in _DEEPIPCV2_ONLY if getattr(args, name) is not None]
         if only:

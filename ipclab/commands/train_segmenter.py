@@ -51,10 +51,13 @@ _FIELDS = {"preset": "preset", "epochs": "max_epochs", "every": "every", "val_ev
 
 def run(args: argparse.Namespace) -> int:
     """Check every option, then train (or resume), optionally export, and print one summary line."""
-    from ipclab.commands.options import UserError, check_seed
+    from ipclab.commands.options import UserError, check_counts, check_seed
 
     if args.seed is not None:
         check_seed(args.seed)
+    check_counts(args, (("--epochs", "max_epochs", 1), ("--every", "every", 1),  # as SegmenterTrainConfig
+                        ("--val-every", "val_every", 1), ("--batch-size", "batch_size", 1),  # would, before
+                        ("--num-workers", "num_workers", 0)))  # torch loads
     if not args.data.is_dir():
         raise FileNotFoundError(f"dataset folder not found: {args.data}")
     if args.export is not None and args.export.is_dir():

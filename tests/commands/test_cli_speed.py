@@ -49,6 +49,9 @@ def test_command_help_loads_neither_torch_nor_the_simulator(command):
     ("train", "--data", "."),  # argparse's: a missing option
     ("online", "--driver", "expert", "--device", "cuda"),  # run's: an option that does not apply
     ("reproduce", "--online", "--online-quick"),  # run's: options that exclude each other
+    ("train", "--data", ".", "--out", "never", "--batch-size", "0"),  # run's: a number TrainConfig refuses
+    ("train-segmenter", "--data", ".", "--out", "never", "--every", "0"),
+    ("simulate", "--out", "never", "--seed", "-1"),
 ])
 def test_argument_errors_load_neither_torch_nor_the_simulator(argv):
     assert loaded(*argv) == []
