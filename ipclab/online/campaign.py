@@ -100,13 +100,28 @@ def _drive_name(route: str, condition: str, run: int) -> str:
 
 
 def prepare_folder(out: Path, manifest: dict, overwrite: bool) -> None:
-    """Make ``out`` ready: new, or the same test resumed, or (``overwrite``) cleared of an earlier one."""
+    """Make ``out`` ready: new, or the same test resumed, or (``overwrite``) cleared of an earlier one.
+
+    Raises
+    ------
+    FileExistsError
+        ``out`` holds an online test with other settings, a manifest that is not valid YAML (the message
+        names the file), or files of something else; ``overwrite`` replaces them.
+    NotADirectoryError
+        ``out`` is a file.
+    """
     path = out / ONLINE_MANIFEST
     if out.exists() and not out.is_dir():
         raise NotADirectoryError(f"output folder {out} is a file")
     if path.is_file() and not overwrite:
-        with open(path) as f:
-            old = yaml.safe_load(f)
+        try:
+            with open(path) as f:
+                old = yaml.safe_load(f)
+        except (yaml.YAMLError, UnicodeDecodeError) as exc:  # a damaged manifest: one line, not a traceback
+            reason = (f"expected UTF-8 text ({exc.reason} at byte {exc.start})"
+                      if isinstance(exc, UnicodeDecodeError) else str(exc).splitlines()[0])
+            raise FileExistsError(f"{path}: not valid YAML ({reason}), so the online test in {out} cannot be "
+                                  "resumed; pass --overwrite to replace it or choose another --out") from None
         if old != manifest:
             old = old if isinstance(old, dict) else {}
             differ = sorted(k for k in set(old) | set(manifest) if old.get(k) != manifest.get(k))

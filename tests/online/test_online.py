@@ -251,6 +251,21 @@ def test_cli_refuses_bad_input_in_one_line(tmp_path, capsys):
     assert not any(tmp_path.glob("*/online.yml"))  # nothing written by a refused command
 
 
+@pytest.mark.parametrize("content, reason", [
+    (b"seed: [0, 1\ndriver: expert\n", "not valid YAML (while parsing a flow sequence)"),
+    (b"seed: 0\n\xff\xfe\x00", "not valid YAML (expected UTF-8 text (invalid start byte at byte 8))"),
+])
+def test_a_damaged_manifest_is_one_line_naming_it(tmp_path, capsys, content, reason):
+    out = tmp_path / "expert"
+    out.mkdir()
+    (out / "online.yml").write_bytes(content)  # as if the disk filled while an older ipclab wrote it
+    line = _one_line_error(capsys, ["online", "--driver", "expert", "--quick", "--out", str(out), "--quiet",
+                                    "--no-figures"])
+    assert line == (f"ipclab online: error: {out / 'online.yml'}: {reason}, so the online test in {out} "
+                    "cannot be resumed; pass --overwrite to replace it or choose another --out")
+    assert (out / "online.yml").read_bytes() == content  # left as it was
+    assert not (out / "drives").exists()
+
 def test_cli_online_quick_with_the_expert(tmp_path, capsys):
     from ipclab.cli import main
 
