@@ -27,8 +27,8 @@ DEFAULT_DEVICE = "cpu"  # the torch device of a checkpoint driver without --devi
 _ROUTES = HOME_VALUES["ipclab.online.routes:ROUTES"]
 _RUNS = HOME_VALUES["ipclab.online.routes:RUNS"]
 _RULE = {"version": HOME_VALUES["ipclab.online.safety:SafetyRule().version"],
-        "clearance": HOME_VALUES["ipclab.online.safety:SafetyRule().clearance"],
-        "first lateral_limit": HOME_VALUES["ipclab.online.safety:SafetyRule.v1().lateral_limit"]}
+         "clearance": HOME_VALUES["ipclab.online.safety:SafetyRule().clearance"],
+         "first lateral_limit": HOME_VALUES["ipclab.online.safety:SafetyRule.v1().lateral_limit"]}
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
