@@ -115,8 +115,8 @@ def parse_routes(values: list[str] | None) -> tuple[int, ...]:
 
 def refuse_inapplicable(args: argparse.Namespace) -> None:
     """A UserError naming the first option given that a driver without a checkpoint (the expert, the route
-    follower) has no use for: they run no network, read no per-point classes, and the expert follows the
-    simulator's path without PIDs."""
+    follower) has no use for: they run no network and read no LiDAR scan (the simulator casts none for them,
+    [ipclab.online.campaign][]), and the expert follows the simulator's path without PIDs."""
     network = "runs no network"
     unused = {
         "--mode": (args.mode, f"{network} to choose a controller of"),
@@ -125,6 +125,7 @@ def refuse_inapplicable(args: argparse.Namespace) -> None:
         "--speed-input": (args.speed_input, f"{network} to feed a wheel speed to"),
         "--device": (args.device, f"{network} to place on a device"),
         "--threads": (args.threads, f"{network} to give torch threads"),
+        "--azimuth-step": (args.azimuth_step, "reads no LiDAR scan"),
     }
     if args.driver == "expert":
         unused["--gains"] = (args.gains, "follows the simulator's path without PIDs")

@@ -72,7 +72,8 @@ def test_bad_choices_and_missing_options_are_one_line(capsys, argv, expected):
 @pytest.mark.parametrize("driver", ["expert", "route-follower"])
 @pytest.mark.parametrize("option", [["--mode", "mlp"], ["--mode", "blend"], ["--blend", "smooth"],
                                     ["--device", "cuda"], ["--device", "cpu"], ["--threads", "2"],
-                                    ["--speed-input", "1.0"], ["--segmenter", "oracle"]])
+                                    ["--speed-input", "1.0"], ["--segmenter", "oracle"],
+                                    ["--azimuth-step", "0.2"]])
 def test_options_a_driver_without_a_network_has_no_use_for_are_refused(capsys, tmp_path, driver, option):
     out = tmp_path / "never"
     line = _refusal(capsys, ["online", "--driver", driver, *option, "--out", str(out)])
