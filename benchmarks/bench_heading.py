@@ -19,8 +19,8 @@ one 5-minute 50 Hz drive, and nothing else:
 
 - ``ipclab adaptive`` (``ipclab.heading.adaptive.run_adaptive_heading`` with its defaults: BMX160 datasheet
   figures, then the standstill's; tilt filter, disturbance detector, adapted magnetometer noise, learned
-  residual); ``ipclab paper EKF`` (``HeadingEKFConfig()``, told the simulated sensor's noise, accelerometer
-  tilt);
+  residual), and the same with the datasheet's figures only (``standstill=False``); ``ipclab paper EKF``
+  (``HeadingEKFConfig()``, told the simulated sensor's noise, accelerometer tilt);
 - the peers (``pip install ahrs imufusion``, the ``peers`` extra): x-io Fusion (``imufusion``, NWU, the
   settings of its own Python example: gain 0.5, +-2000 deg/s, acceleration and magnetic rejection 10 deg,
   recovery after 5 s), ahrs's Madgwick and Mahony (their defaults), ahrs's EKF (told the campus's magnetic
@@ -70,6 +70,7 @@ VALIDATION_WORLD_SEEDS = (101, 102)  # and of the validation worlds
 REPORT_SEEDS = tuple(range(10))  # drive seeds reported
 VALIDATION_SEEDS = (100, 101, 102)  # drive seeds the constants were chosen on
 ADAPTIVE = "ipclab adaptive"
+DATASHEET_ONLY = "ipclab adaptive, datasheet figures only (no standstill)"
 PAPER = "ipclab paper EKF"
 # rows with extra inputs: name -> (wheel speed, GNSS course, adaptive filter?)
 EXTRA_ROWS = {
@@ -172,7 +173,8 @@ def worlds(validate: bool) -> list:
 
 def evaluate_world(world, seeds, peers: dict, configs: dict | None = None) -> dict[str, list[float]]:
     """RMSE [deg] of every method on every drive of one world: name -> one value per seed."""
-    configs = {ADAPTIVE: AdaptiveHeadingConfig()} if configs is None else configs
+    if configs is None:
+        configs = {ADAPTIVE: AdaptiveHeadingConfig(), DATASHEET_ONLY: AdaptiveHeadingConfig(standstill=False)}
     rmse: dict[str, list[float]] = {}
     for seed in seeds:
         drive = simulate_imu_trace(seed, world=world)
@@ -248,7 +250,8 @@ def markdown_table(comparison: dict) -> str:
     names = list(comparison["worlds"])
     lines = ["| median heading RMSE [deg], 10 drives | " + " | ".join(names) + " |",
              "|---|" + "---|" * len(names)]
-    rows = [(f"IMU only: {m}", m) for m in (ADAPTIVE, PAPER, *PEERS)] + [(m, m) for m in EXTRA_ROWS]
+    rows = [(f"IMU only: {m}", m) for m in (ADAPTIVE, DATASHEET_ONLY, PAPER, *PEERS)]
+    rows += [(m, m) for m in EXTRA_ROWS]
     for label, method in rows:
         values = [comparison["worlds"][n]["median_deg"][method] for n in names]
         lines.append(f"| {label} | " + " | ".join(f"{v:.2f}" for v in values) + " |")
