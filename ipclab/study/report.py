@@ -5,9 +5,9 @@ beside the paper's numbers ([ipclab.study.tables][]), the orderings of the varia
 counts and, on the bundled split, how its numbers compare with the full simulated test split's
 ([ipclab.study.agreement][]). Results that differ from the paper's carry a caveat line saying what ipclab's
 numbers are (simulated data, lite networks, how many frames). [write_report][ipclab.study.report.write_report]
-writes the folder: tables as markdown and CSV, the figures of [ipclab.study.figures][], ``versions.json``
-(library versions, seeds, checkpoint hashes, data paths: [versions][ipclab.study.report.versions]) and a
-``README.md``.
+writes the folder, as one commit: tables as markdown and CSV, the figures of [ipclab.study.figures][],
+``versions.json`` (library versions, seeds, checkpoint hashes, data paths:
+[versions][ipclab.study.report.versions]) and a ``README.md``, renamed into place last.
 
 Its tables are made by [ipclab.study.tables][], its pictures by [ipclab.study.figures][].
 """
@@ -28,7 +28,7 @@ import torch
 from tqdm.auto import tqdm
 
 import ipclab
-from ipclab._atomic import WriteError, atomic_write, write_error
+from ipclab._atomic import WriteError, atomic_write, atomic_write_files
 from ipclab.study.figures import (
     figure_metrics,
     figure_training,
@@ -53,6 +53,7 @@ from ipclab.study.variants import evaluation_dataset
 
 LIBRARIES = ("numpy", "torch", "matplotlib", "PyYAML", "tqdm", "pypcd4", "control", "filterpy")
 STAGING = ".writing-"  # + process id: the hidden folder a report is written into before it is moved in place
+README = "README.md"  # the report's front page, which a reader opens first: renamed into place last
 AGREEMENT_TITLE = "## The bundled split against the full simulated test split"
 
 
@@ -131,12 +132,21 @@ def summary_text(repro) -> str:
 
 
 def write_report(repro, frames: int = 3, cache_dir=None, progress: bool = True) -> list[Path]:
-    """Write the report folder: tables (markdown and CSV), figures, ``versions.json``, ``README.md``.
+    """Write the report folder, as one commit: tables (markdown, CSV), figures, versions.json, README.md.
 
-    Returns the paths written. The files are first written (each atomically) into a hidden staging folder in
-    the report folder and moved into place only when all of them are, ``README.md`` last: a full disk or a
-    kill while the figures render leaves the earlier report whole, never half old and half new. A staging
-    folder left by a killed run is removed by the next one.
+    Returns the paths written. Every file is first rendered into a hidden staging folder in the report folder
+    (the figures and ``ipclab evaluate``'s files are written by file name); then the whole report goes through
+    ``ipclab._atomic.atomic_write_files``, the discipline of ``EvaluationResult.save``: each file is written
+    to a temporary beside its destination and flushed to disk, a destination that is a folder is found, and
+    only when all are complete are they renamed into place. A full disk, a folder in the way or a kill while
+    the figures render or the temporaries are written leaves the earlier report exactly as it was, never
+    half old and half new.
+
+    ``README.md`` is renamed last. It is the file a reader opens first, the report's front page: it holds the
+    printed summary, names the data, checkpoints and seeds, and links every figure. A ``README.md`` that is
+    new therefore means every file it speaks for is new too; only a kill in the microseconds between two
+    renames can leave some files new beside the old ``README.md``. A staging folder left by a killed run is
+    removed by the next one.
 
     Raises
     ------
@@ -155,16 +165,10 @@ def write_report(repro, frames: int = 3, cache_dir=None, progress: bool = True) 
             name = Path(exc.filename)
             name = out / name.relative_to(stage) if name.is_relative_to(stage) else name
             raise WriteError(exc.errno, exc.strerror, str(name)) from exc
-        final = []
-        for path in sorted(written, key=lambda p: p.name == "README.md"):  # README.md last: complete
-            target = out / path.relative_to(stage)
-            try:
-                target.parent.mkdir(parents=True, exist_ok=True)
-                os.replace(path, target)
-            except OSError as exc:
-                raise write_error(target, exc) from exc
-            final.append(target)
-        return final
+        ordered = sorted(written, key=lambda p: p.relative_to(stage) == Path(README))  # README.md last
+        files = {out / path.relative_to(stage): path.read_bytes() for path in ordered}
+        atomic_write_files(files)
+        return list(files)
     finally:
         shutil.rmtree(stage, ignore_errors=True)
 
@@ -215,7 +219,7 @@ def _write_files(repro, out: Path, frames: int, cache_dir, progress: bool) -> li
     curves = figure_training(repro, out / "figures" / "training.png")
     figures += [curves] if curves else []
     text("versions.json", json.dumps(versions(repro), indent=2, default=str) + "\n")
-    text("README.md", _readme(repro, figures, drawn))
+    text(README, _readme(repro, figures, drawn))
     return files + figures
 
 

@@ -198,6 +198,59 @@ def _fake(scores: dict[str, float], std: float = 0.0):
     return SimpleNamespace(runs=runs, results=results)
 
 
+def _report_files(out: Path) -> dict[Path, bytes]:
+    """Every file of a report folder and its bytes (the evaluation cache left out), hidden ones included."""
+    return {p.relative_to(out): p.read_bytes() for p in sorted(out.rglob("*"))
+            if p.is_file() and ".cache" not in p.relative_to(out).parts}
+
+
+def test_the_report_is_renamed_into_place_readme_last(scratch, tmp_path, monkeypatch):
+    out = tmp_path / "report"
+    shutil.copytree(scratch.out, out)
+    renamed, replace = [], os.replace
+    monkeypatch.setattr(os, "replace", lambda src, dst: (renamed.append(Path(dst)), replace(src, dst))[1])
+    repro = reproduce(scratch.ck, scratch.data, out, frames=0, progress=False)
+    folders = (out, out / "figures", out / "evaluations")  # not the staging folder, not the evaluation cache
+    into_place = [p.relative_to(out) for p in renamed if p.parent in folders]
+    assert into_place[-1] == Path("README.md") and into_place.count(Path("README.md")) == 1
+    names = {"table3.csv", "table4.md", "versions.json", "figures/training.png", "evaluations/seg_bev.csv"}
+    assert names <= {str(p) for p in into_place}
+    assert sorted(repro.files) == sorted(out / p for p in into_place)
+    assert not [p for p in out.rglob(".*") if ".cache" not in p.parts]  # no staging folder, no temporary
+
+
+@pytest.mark.parametrize("fault", ["a folder in the way", "disk full"])
+def test_a_report_that_fails_part_way_leaves_the_old_report_intact(scratch, tmp_path, monkeypatch, fault):
+    import tempfile
+
+    from ipclab._atomic import WriteError
+
+    out = tmp_path / "report"
+    shutil.copytree(scratch.out, out)
+    blocked = out / "figures" / "training.png"  # renamed after the tables and figures, before README.md
+    if fault == "a folder in the way":
+        blocked.unlink()
+        blocked.mkdir()
+    else:  # the disk fills while the temporary of figures/training.png is written beside it
+        if not os.path.exists("/dev/full"):
+            pytest.skip("needs /dev/full")
+        mkstemp = tempfile.mkstemp
+
+        def full(*args, **kw):
+            if kw.get("dir") and Path(kw["dir"]) == blocked.parent and kw.get("prefix") == ".training.":
+                return os.open("/dev/full", os.O_WRONLY), str(blocked.parent / ".training.full.tmp.png")
+            return mkstemp(*args, **kw)
+
+        monkeypatch.setattr(tempfile, "mkstemp", full)
+    before = _report_files(out)
+    assert len(before) > 20 and Path("README.md") in before
+    with pytest.raises(WriteError) as caught:
+        reproduce(scratch.ck, scratch.data, out, frames=0, progress=False)
+    assert caught.value.filename == str(blocked)
+    assert ("Is a directory" if fault == "a folder in the way" else "No space left") in str(caught.value)
+    assert _report_files(out) == before  # each file as it was: no new table beside an old figure, no leftover
+
+
 def test_orderings_against_the_papers_tables():
     # paper, noon: Table 3 seg 0.168 < segdep 0.196 < dep 0.276; Table 4 both 0.168 < bev 0.171 < front 0.258
     same = tables.orderings(_fake({"seg_both": 0.1, "segdep_both": 0.2, "dep_both": 0.3, "seg_front": 0.5,
