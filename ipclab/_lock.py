@@ -1,5 +1,5 @@
-"""One writer per output: an advisory lock that every ``ipclab`` command which writes a folder (or a file) takes
-before it looks at what is there.
+"""One writer per output: an advisory lock that every ``ipclab`` command which writes a folder (or a file)
+takes before it looks at what is there.
 
 Two runs into the same ``--out`` would both pass the folder check before either wrote its manifest, and leave
 a folder mixed of both. [`hold_output`][ipclab._lock.hold_output] locks the output first: the second writer
