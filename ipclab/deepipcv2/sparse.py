@@ -47,9 +47,13 @@ def filled_pixels(x: torch.Tensor) -> torch.Tensor:
         Increasing indices b H W + y W + x.
     """
     nhwc = x.permute(0, 2, 3, 1)
-    # sum of |x| over the channels as one matrix-vector product (a reduction over the short last axis of
-    # channels-last memory is several times slower as .any()); it is > 0 exactly where a channel is non-zero
-    magnitude = nhwc.abs().reshape(-1, x.shape[1]) @ x.new_ones(x.shape[1])
+    # the sum of |x| over the channels, as one matrix-vector product (a reduction over the short last axis of
+    # channels-last memory is several times slower as .any()): > 0 exactly where a channel is non-zero. A
+    # view with no negative value (class channels, and log depths beyond 1 m) needs no |.|, which would write
+    # a copy of the whole batch
+    if bool(x.amin() < 0):
+        nhwc = nhwc.abs()
+    magnitude = nhwc.reshape(-1, x.shape[1]) @ x.new_ones(x.shape[1])
     return magnitude.nonzero().squeeze(1)
 
 
