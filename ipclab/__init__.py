@@ -8,7 +8,7 @@ project_views``).
 |---|---|---|---|
 | LiDAR scans and their 20 classes, the bird's-eye and front views, a hand-made street | `ipclab.perception` | 01 | Eq. 1-6 |
 | GNSS to local metres, route points and driving commands, the GNSS receiver | `ipclab.route` | 02 | Eq. 10-12, Alg. 1 |
-| Heading from a 9-axis IMU: the EKF, the magnetometer residual, GNSS course, their evaluation | `ipclab.heading` | 03 | theta_ro of Eq. 12 |
+| Heading from a 9-axis IMU: the EKF, its adaptive form for an IMU it was not told about, the magnetometer residual, GNSS course, their evaluation | `ipclab.heading` | 03 | theta_ro of Eq. 12 |
 | The WHILL C2 unicycle, both PID forms, Ziegler-Nichols (python-control), route tracking, Algorithm 1's steering loop identified and tuned | `ipclab.control` | 04, 12 | Sec. III-A, Alg. 1 |
 | The published data layout, its checker, the training samples | `ipclab.dataset` | 05, 07 | Sec. III-B |
 | A simulated campus that records that layout | `ipclab.sim` | 05 | Sec. III-B |
