@@ -242,7 +242,8 @@ def test_evaluate_on_a_full_disk_gives_one_line_and_keeps_the_old_table(trained_
     _fill_disk_under(monkeypatch, folder)
     rc, out, err = _cli("evaluate", "--checkpoint", folder / BEST, "--data", synthetic_root, "--quiet")
     assert rc == 2
-    assert err == (f"ipclab evaluate: error: cannot write {folder / 'best_eval.csv'}: No space left on "
+    # the markdown and the CSV are one commit (EvaluationResult.save), the markdown written first
+    assert err == (f"ipclab evaluate: error: cannot write {folder / 'best_eval.md'}: No space left on "
                    "device (the earlier version, if any, is kept)\n")
     assert _snapshot(folder) == before and _no_temporary_files(folder)
 

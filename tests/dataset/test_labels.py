@@ -19,7 +19,7 @@ from ipclab.dataset.driving import CACHE_VERSION, DrivingDataset
 from ipclab.dataset.labels import ORACLE, Labels, resolve_labels
 from ipclab.dataset.layout import sensor_settings
 from ipclab.perception.projection import ProjectionConfig, project_bev, project_views
-from ipclab.perception.scans import kitti_to_ego, load_scan, read_pcd
+from ipclab.perception.scans import ego_to_kitti, kitti_to_ego, load_scan, read_pcd
 from ipclab.polarnet.checkpoint import POLARNET_FORMAT, POLARNET_FORMAT_VERSION
 from ipclab.polarnet.network import PolarNet
 from ipclab.polarnet.presets import PolarNetConfig
@@ -171,7 +171,8 @@ def test_agent_in_closed_loop_projects_predicted_labels(tiny_ckpts):
     for _ in range(3):
         action = driver.act(obs)
         with torch.no_grad():
-            predicted = Segmenter(tiny_polarnet(1))(np.asarray(obs.points)[:, [1, 0, 2, 3]] * [1, -1, 1, 1])
+            # the sensor frame in the scan's own float32: PolarNet bins in the scan's dtype (polarnet.voxel)
+            predicted = Segmenter(tiny_polarnet(1))(ego_to_kitti(np.asarray(obs.points)))
         expected = project_bev(obs.points, predicted, "seg", driver.projection)
         np.testing.assert_array_equal(action.bev, expected)
         assert not np.array_equal(action.bev, project_bev(obs.points, obs.classes, "seg",
