@@ -61,6 +61,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--resume", action="store_true", help=f"continue the run in --out from its {_LAST}")
     p.add_argument("--init", type=Path, help="warm start: begin a new run from this checkpoint's network "
                    "weights (same preset, inputs and views); optimiser, schedule and MGN start fresh")
+    p.add_argument("--no-speed-input", action="store_true",
+                   help="--model transfuser only: leave the wheel speeds out of its fusion transformers (the "
+                   "remedy for a cloned policy's speed confusion); its throttle PID still reads them")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.set_defaults(func=run)
 
@@ -80,6 +83,10 @@ def run(args: argparse.Namespace) -> int:
         only = [f"--{name.replace('_', '-')}" for name in _DEEPIPCV2_ONLY if getattr(args, name) is not None]
         if only:
             raise UserError(f"{', '.join(only)} only apply to --model deepipcv2, not to --model {args.model}")
+    if args.no_speed_input and args.model != "transfuser":
+        raise UserError(f"--no-speed-input only applies to --model transfuser, not to --model {args.model} "
+                        "(late fusion reads no speed; DeepIPCv2's GRU reads the wheel speeds by the paper's "
+                        "design)")
     if args.init is not None and args.resume:
         raise UserError("--init starts a new run and --resume continues one: give only one of them")
     if not args.data.is_dir():
@@ -137,6 +144,8 @@ def _run_baseline(args: argparse.Namespace) -> int:
     options = {"preset": args.preset, "max_epochs": args.epochs, "batch_size": args.batch_size,
                "seed": args.seed, "device": args.device, "num_workers": args.num_workers}
     given = {k: v for k, v in options.items() if v is not None}
+    if args.no_speed_input:
+        given["speed_input"] = False
     if args.resume:
         if not (args.out / LAST).is_file():
             raise UserError(f"nothing to resume: {args.out / LAST} does not exist")

@@ -184,6 +184,16 @@ def test_cli_trains_late_fusion_one_epoch(camera_root, tmp_path, capsys):
     assert type(loaded.model).__name__ == "LateFusion" and math.isfinite(loaded.best_val)
 
 
+def test_cli_trains_transfuser_without_its_speed_input(camera_root, tmp_path, capsys):
+    out = tmp_path / "no-speed"
+    rc = cli.main(["train", "--model", "transfuser", "--data", str(camera_root), "--out", str(out),
+                   "--epochs", "1", "--preset", "lite", "--no-speed-input", "--quiet"])
+    assert rc == 0 and "trained transfuser 1 epochs" in capsys.readouterr().out
+    loaded = load_baseline_checkpoint(out / LAST)
+    assert loaded.config.speed_input is False and loaded.train_config.speed_input is False
+    assert all(t.vel_emb is None for t in loaded.model.transformers)
+
+
 def test_a_truncated_camera_frame_stops_training_with_its_file_name(camera_root, tmp_path, capsys):
     data = tmp_path / "data"
     shutil.copytree(camera_root, data)

@@ -63,3 +63,14 @@ def test_a_fixed_speed_is_refused_for_a_network_that_reads_none():
         with pytest.raises(ValueError, match="reads none"):
             BaselineDriver(model, speed_input=8.0)
     BaselineDriver(TransFuser(TransFuserConfig.lite()), speed_input=8.0)  # the authors' network: allowed
+
+
+@pytest.mark.parametrize("model", ["deepipcv2", "latefusion"])
+def test_the_cli_flag_is_refused_for_other_models_in_one_line(model, tmp_path, capsys):
+    from ipclab import cli
+
+    rc = cli.main(["train", "--model", model, "--data", str(tmp_path), "--out", str(tmp_path / "run"),
+                   "--no-speed-input", "--quiet"])
+    err = capsys.readouterr().err.strip()
+    assert rc == 2 and len(err.splitlines()) == 1 and "only applies to --model transfuser" in err
+    assert not (tmp_path / "run").exists()
