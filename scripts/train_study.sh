@@ -15,6 +15,12 @@
 #   (python -m ipclab.study.epochs: 18 drives an epoch, the fewest interventions per km, then the smaller
 #   RMS offset; RUN/stage2/selected.pt).
 #
+# The camera-LiDAR baselines (the paper's Table 5 comparison): late fusion, TransFuser as its authors built it
+# (reading the wheel speeds) and TransFuser without its speed input (--no-speed-input: the remedy for a
+# cloned policy's speed confusion, Codevilla et al. 2019), each 18 epochs (the variants' budget) on the campus
+# data recorded with the front camera (preset campus --camera, seed 0), their authors' PIDs and gains, every
+# epoch from 13 on kept and the epoch chosen on the online-validation area by the same rule.
+#
 # What it costs (measured on the project's 2-core AVX2 CPU, ipclab 0.2, one thread, beside other jobs):
 #   data: campus-v2 about 20 minutes, campus about 20 minutes (--workers N divides it);
 #   projection cache, once per data set and input set: about 20-30 minutes on one core;
@@ -24,7 +30,7 @@
 #   JOBS processes side by side) to dominate, about an hour on a 16-core machine; not yet measured there.
 #
 # Environment: DEVICE (cpu), JOBS (1), SEEDS ("0 1"), VARIANTS (all five), PYTHON_THREADS (1), DATA (data),
-# OUT (runs/study). A stage-1 run committed under checkpoints/training/<variant>_recovery_seed<seed>/ (the
+# OUT (runs/study), BASELINES (1; 0 skips them). A stage-1 run committed under checkpoints/training/<variant>_recovery_seed<seed>/ (the
 # bundled seg_both's two, segdep_both's first epoch) is taken as the start of that stage. Everything already
 # done is skipped; a killed run resumes where it stopped.
 set -euo pipefail
@@ -95,9 +101,48 @@ import sys; from ipclab.deepipcv2.training import load_checkpoint; print(load_ch
     echo "$variant seed $seed: trained and its epoch chosen ($run/stage2/selected.pt)"
 }
 
+one_baseline() {  # name seed: latefusion, transfuser or transfuser-nospeed
+    local name=$1 seed=$2 run="$OUT/${1}_seed$2"
+    local model=${name%-nospeed} extra=()
+    [ "$name" = transfuser-nospeed ] && extra=(--no-speed-input)
+    mkdir -p "$run"
+    {
+        echo "# $name, training seed $seed, by the study's one recipe (scripts/train_study.sh)"
+        echo "train: ipclab train --model $model --data $DATA/campus_cam --out $run --preset lite --epochs 18 --seed $seed ${extra[*]}"
+        echo "data: ipclab simulate --preset campus --seed 0 --camera --out $DATA/campus_cam"
+        echo "seed: $seed"
+        echo "network: lite"
+        echo "device: $DEVICE"
+    } > "$run/command.txt"
+    for epoch in $(seq 1 18); do
+        local done=0
+        [ -f "$run/last.pt" ] && done=$(python -c "
+import sys; from ipclab.baselines.train import read_baseline_state; print(read_baseline_state(sys.argv[1])['epoch'])
+" "$run/last.pt")
+        [ "$done" -ge "$epoch" ] && continue
+        if [ -f "$run/last.pt" ]; then
+            ipclab train --model "$model" --data "$DATA/campus_cam" --out "$run" --epochs "$epoch" \
+                --device "$DEVICE" --quiet --resume
+        else
+            ipclab train --model "$model" --data "$DATA/campus_cam" --out "$run" --epochs "$epoch" \
+                --device "$DEVICE" --quiet --preset lite --seed "$seed" "${extra[@]}"
+        fi
+        if [ "$epoch" -ge 13 ]; then
+            cp "$run/last.pt" "$run/epoch-$(printf %02d "$epoch").pt"
+        fi
+    done
+    python -m ipclab.study.epochs --run "$run" --mode blend --quiet
+    echo "$name seed $seed: trained and its epoch chosen ($run/selected.pt)"
+}
+
 simulate campus-v2 campus_v2
 simulate campus campus
-export -f one_run train_stage inputs_of views_of
+export -f one_run one_baseline train_stage inputs_of views_of
 export DEVICE DATA OUT STAGE1_EPOCHS STAGE2_EPOCHS FIRST_KEPT
 for seed in $SEEDS; do for variant in $VARIANTS; do echo "$variant $seed"; done; done |
     xargs -P "$JOBS" -L 1 bash -c 'one_run "$0" "$1"'
+if [ "${BASELINES:-1}" = 1 ]; then
+    ipclab simulate --preset campus --seed 0 --camera --out "$DATA/campus_cam" --workers "$JOBS" --quiet
+    for seed in $SEEDS; do for name in latefusion transfuser transfuser-nospeed; do echo "$name $seed"; done; done |
+        xargs -P "$JOBS" -L 1 bash -c 'one_baseline "$0" "$1"'
+fi

@@ -51,7 +51,7 @@ def kept_epochs(run: str | Path) -> dict[int, Path]:
 
 
 def select_epoch(run: str | Path, out: str | Path | None = None, seed: int = 0,
-                 progress: bool = True) -> dict:
+                 progress: bool = True, mode: str = "mlp") -> dict:
     """Drive every kept epoch of ``run`` on the online-validation area and choose one (module docstring).
 
     Parameters
@@ -63,6 +63,9 @@ def select_epoch(run: str | Path, out: str | Path | None = None, seed: int = 0,
     seed : int
         Routes, situations and traffic of the validation drives.
     progress : bool
+    mode : {"mlp", "blend"}
+        How each epoch drives: ``"mlp"``, a DeepIPCv2 network's MLP alone (the study's), or ``"blend"``, the
+        driver as built (Algorithm 1 for DeepIPCv2; a camera-LiDAR baseline's own PIDs, its only mode).
 
     Returns
     -------
@@ -71,19 +74,21 @@ def select_epoch(run: str | Path, out: str | Path | None = None, seed: int = 0,
         ``epoch``), ``chosen`` (the epoch), ``rule``, ``area``, ``seed``, ``drives_per_candidate``; also
         written to ``run/epoch_selection.json``, and the chosen checkpoint copied to ``run/selected.pt``.
     """
+    if mode not in ("mlp", "blend"):
+        raise ValueError(f"mode must be 'mlp' or 'blend', got {mode!r}")
     run = Path(run)
     epochs = kept_epochs(run)
     out = Path(out) if out is not None else run / "selection"
     scores = {}
     for epoch, path in epochs.items():
-        candidate = Candidate(f"epoch-{epoch:02d}", "mlp")
+        candidate = Candidate(f"epoch-{epoch:02d}", mode)
         folder = out / candidate.name
         run_online(candidate.spec(str(path)), folder, seed=seed, runs=1, progress=progress, figures=False,
                    animation=False, area=SELECTION_AREA)
         scores[epoch] = score(candidate, folder)
     chosen = best(list(scores.values()))
     epoch = next(e for e, s in scores.items() if s is chosen)
-    selection = {"run": str(run), "area": SELECTION_AREA, "seed": int(seed), "mode": "mlp",
+    selection = {"run": str(run), "area": SELECTION_AREA, "seed": int(seed), "mode": mode,
                  "drives_per_candidate": ROUTES * len(ONLINE_CONDITIONS),
                  "candidates": [{"epoch": e, **score_record(s)} for e, s in scores.items()],
                  "chosen": epoch, "rule": "fewest interventions per km, then the smaller RMS offset from the "
@@ -102,10 +107,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--run", type=Path, required=True, help="run folder with epoch-NN.pt files")
     parser.add_argument("--out", type=Path, help="folder of the candidates' drives (default RUN/selection)")
     parser.add_argument("--seed", type=int, default=0, help="validation drives' seed (default 0)")
+    parser.add_argument("--mode", choices=("mlp", "blend"), default="mlp",
+                        help="mlp: a DeepIPCv2 network's MLP alone (default); blend: the driver as built (a "
+                        "camera-LiDAR baseline's PIDs)")
     parser.add_argument("--quiet", action="store_true", help="no progress bars")
     args = parser.parse_args(argv)
     try:
-        selection = select_epoch(args.run, args.out, args.seed, not args.quiet)
+        selection = select_epoch(args.run, args.out, args.seed, not args.quiet, args.mode)
     except (ValueError, OSError) as exc:
         print(f"python -m ipclab.study.epochs: error: {exc}", file=sys.stderr)
         return 2
