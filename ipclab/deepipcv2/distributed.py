@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import torch
 import torch.distributed as dist
-from torch.utils.data import DataLoader, Dataset, DistributedSampler, Subset
+from torch.utils.data import DataLoader, DistributedSampler
 
 ENV_VARS = ("RANK", "WORLD_SIZE", "LOCAL_RANK")  # set by torchrun for every process it starts
 
@@ -171,11 +171,6 @@ def shard_indices(order: list[int], batch_size: int, ctx: DistContext) -> list[i
     sampler = DistributedSampler(range(len(order)), num_replicas=ctx.world_size, rank=ctx.rank,
                                  shuffle=False, drop_last=False)
     return [order[i] for i in sampler]
-
-
-def shard(dataset: Dataset, indices: list[int]) -> Subset:
-    """The samples ``indices`` of ``dataset``, in that order (their ``index`` fields stay the dataset's)."""
-    return Subset(dataset, indices)
 
 
 def all_reduce_sum(values: torch.Tensor, ctx: DistContext) -> torch.Tensor:
