@@ -114,6 +114,8 @@ def hold_output(output: str | os.PathLike) -> Iterator[OutputLock]:
     ------
     OutputBusy
         Another process holds the lock; nothing was written.
+    NotADirectoryError
+        A folder on the way to ``output`` is a file.
     OSError
         The lock file cannot be created (a read-only folder, no permission).
     """
@@ -122,6 +124,9 @@ def hold_output(output: str | os.PathLike) -> Iterator[OutputLock]:
         yield OutputLock(output, lock_path(output), None)
         return
     path = lock_path(output)
+    existing = next(p for p in (path.parent, *path.parent.parents) if p.exists())
+    if not existing.is_dir():  # mkdir would say only "File exists"
+        raise NotADirectoryError(f"cannot write {output}: {existing} is a file, not a folder")
     path.parent.mkdir(parents=True, exist_ok=True)
     while True:
         fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)  # never O_TRUNC: the holder's pid is in it

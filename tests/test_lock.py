@@ -70,3 +70,10 @@ def test_a_killed_holders_lock_is_taken_over(tmp_path):
     with hold_output(out) as lock:  # the kernel released the flock with its holder
         assert lock.stale_pid == holder.pid and lock.path.read_text() == f"{os.getpid()}\n"
     assert not lock_path(out).exists()
+
+
+def test_a_file_on_the_way_to_the_output_is_named(tmp_path):
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(NotADirectoryError, match="file is a file, not a folder"):
+        with hold_output(tmp_path / "file" / "deeper" / "out"):
+            pass
