@@ -9,7 +9,10 @@ lite preset on it for two epochs through ``ipclab train`` and gives the run fold
 
 from __future__ import annotations
 
+import os
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -18,6 +21,10 @@ import torch
 SYNTH_FRAMES = 20  # frames per synthetic recording (8 samples after the 12 skipped at the end)
 SYNTH_POINTS = 800  # ground points per synthetic scan: enough to fill the views, cheap to project
 TRAIN_EPOCHS = 2
+ROOT = Path(__file__).resolve().parents[1]
+# a holder in its own process: takes ipclab's output lock of argv[1], says so, and sleeps until it is killed
+LOCK_HOLDER = ("import sys, time\nfrom ipclab._lock import hold_output\nwith hold_output(sys.argv[1]):\n"
+               "    print('held', flush=True)\n    time.sleep(120)\n")
 
 
 def pytest_collection_modifyitems(config, items):
@@ -60,3 +67,24 @@ def trained_run(synthetic_root, tmp_path_factory) -> Path:
                    "--epochs", str(TRAIN_EPOCHS), "--seed", "0", "--quiet"])
     assert rc == 0, "ipclab train failed on the synthetic data set"
     return out
+
+
+@pytest.fixture
+def start_holder():
+    """``start_holder(output)``: a process that holds ipclab's output lock of ``output`` once it returns
+    (``ipclab._lock``); every holder still alive is killed when the test ends."""
+    holders: list[subprocess.Popen] = []
+
+    def start(output: Path) -> subprocess.Popen:
+        env = dict(os.environ, PYTHONPATH=str(ROOT))
+        holder = subprocess.Popen([sys.executable, "-c", LOCK_HOLDER, str(output)], cwd=ROOT,
+                                  stdout=subprocess.PIPE, text=True, env=env)
+        holders.append(holder)
+        assert holder.stdout.readline().strip() == "held"
+        return holder
+
+    yield start
+    for holder in holders:
+        holder.kill()
+        holder.wait()
+        holder.stdout.close()

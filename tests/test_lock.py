@@ -5,26 +5,10 @@ from __future__ import annotations
 
 import os
 import signal
-import subprocess
-import sys
-from pathlib import Path
 
 import pytest
 
 from ipclab._lock import OutputBusy, hold_output, lock_path
-
-ROOT = Path(__file__).resolve().parents[1]
-# a holder in its own process: takes the lock of argv[1], says so, and sleeps until it is killed
-HOLDER = ("import sys, time\nfrom ipclab._lock import hold_output\nwith hold_output(sys.argv[1]):\n"
-          "    print('held', flush=True)\n    time.sleep(120)\n")
-
-
-def start_holder(output: Path) -> subprocess.Popen:
-    """A process that holds the lock of ``output`` once this returns."""
-    holder = subprocess.Popen([sys.executable, "-c", HOLDER, str(output)], cwd=ROOT, stdout=subprocess.PIPE,
-                              text=True, env=dict(os.environ, PYTHONPATH=str(ROOT)))
-    assert holder.stdout.readline().strip() == "held"
-    return holder
 
 
 def test_the_lock_file_lies_beside_the_output_and_goes_on_release(tmp_path):
@@ -46,7 +30,7 @@ def test_two_spellings_of_one_folder_share_one_lock(tmp_path):
     assert busy.value.pid == os.getpid()
 
 
-def test_a_second_process_is_refused_with_the_holders_pid(tmp_path):
+def test_a_second_process_is_refused_with_the_holders_pid(tmp_path, start_holder):
     out = tmp_path / "out"
     holder = start_holder(out)
     try:
@@ -61,7 +45,7 @@ def test_a_second_process_is_refused_with_the_holders_pid(tmp_path):
                                "for it to end or choose another output")
 
 
-def test_a_killed_holders_lock_is_taken_over(tmp_path):
+def test_a_killed_holders_lock_is_taken_over(tmp_path, start_holder):
     out = tmp_path / "out"
     holder = start_holder(out)
     holder.send_signal(signal.SIGKILL)

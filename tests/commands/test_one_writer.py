@@ -19,17 +19,6 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-# a holder in its own process: takes the lock of argv[1], says so, and sleeps until it is killed
-HOLDER = ("import sys, time\nfrom ipclab._lock import hold_output\nwith hold_output(sys.argv[1]):\n"
-          "    print('held', flush=True)\n    time.sleep(120)\n")
-
-
-def start_holder(output: Path) -> subprocess.Popen:
-    """A process that holds the lock of ``output`` once this returns."""
-    holder = subprocess.Popen([sys.executable, "-c", HOLDER, str(output)], cwd=ROOT, stdout=subprocess.PIPE,
-                              text=True, env=dict(os.environ, PYTHONPATH=str(ROOT)))
-    assert holder.stdout.readline().strip() == "held"
-    return holder
 
 
 def _setup(tmp: Path) -> dict[str, Path]:
@@ -68,7 +57,7 @@ def ipclab(argv: list[str], timeout: float = 300) -> subprocess.CompletedProcess
 
 
 @pytest.mark.parametrize("case", list(CASES))
-def test_a_second_writer_is_refused_in_one_line_naming_the_holder(case, tmp_path):
+def test_a_second_writer_is_refused_in_one_line_naming_the_holder(case, tmp_path, start_holder):
     paths = {name: str(path) for name, path in _setup(tmp_path).items()} | {"tmp": str(tmp_path)}
     argv, held = CASES[case]
     argv, held = [a.format(**paths) for a in argv], held.format(**paths)
@@ -88,7 +77,7 @@ def test_a_second_writer_is_refused_in_one_line_naming_the_holder(case, tmp_path
     assert after == before  # nothing written
 
 
-def test_a_killed_writers_lock_is_taken_over_and_the_rerun_finishes(tmp_path):
+def test_a_killed_writers_lock_is_taken_over_and_the_rerun_finishes(tmp_path, start_holder):
     out = tmp_path / "tiny"
     holder = start_holder(out)  # as a killed ipclab simulate would leave it: a lock file with a dead pid
     holder.send_signal(signal.SIGKILL)
