@@ -30,8 +30,9 @@
 #   JOBS processes side by side) to dominate, about an hour on a 16-core machine; not yet measured there.
 #
 # Environment: DEVICE (cpu), JOBS (1), SEEDS ("0 1"), VARIANTS (all five), PYTHON_THREADS (1), DATA (data),
-# OUT (runs/study), BASELINES (1; 0 skips them). A stage-1 run committed under checkpoints/training/<variant>_recovery_seed<seed>/ (the
-# bundled seg_both's two, segdep_both's first epoch) is taken as the start of that stage. Everything already
+# OUT (runs/study), BASELINES (1; 0 skips them). A stage-1 run committed under
+# checkpoints/training/<variant>_recovery_seed<seed>/ (the bundled seg_both's two, segdep_both's first epoch)
+# is taken as the start of that stage. Everything already
 # done is skipped; a killed run resumes where it stopped.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -46,6 +47,9 @@ export OMP_NUM_THREADS=${PYTHON_THREADS:-1}
 STAGE1_EPOCHS=8
 STAGE2_EPOCHS=10
 FIRST_KEPT=5
+STAGE1_PRESET=${STAGE1_PRESET:-campus-v2}  # a smoke test of this script: STAGE1_PRESET=tiny STAGE2_PRESET=tiny
+STAGE2_PRESET=${STAGE2_PRESET:-campus}
+SELECT=${SELECT:-1}  # 0: keep the epochs but choose none (the choice drives 18 routes an epoch)
 
 simulate() {  # preset folder: records what is missing (a finished recording is skipped), else nothing
     ipclab simulate --preset "$1" --seed 0 --out "$DATA/$2" --workers "$JOBS" --quiet
@@ -91,14 +95,24 @@ EOF
         [ -f "$run/stage2/last.pt" ] && done=$(python -c "
 import sys; from ipclab.deepipcv2.training import load_checkpoint; print(load_checkpoint(sys.argv[1]).epoch)
 " "$run/stage2/last.pt")
-        [ "$done" -ge "$epoch" ] && continue
+        if [ "$done" -ge "$epoch" ]; then  # done; a copy a kill cut off is made again while it is last.pt
+            if [ "$done" -eq "$epoch" ] && [ "$epoch" -ge "$FIRST_KEPT" ] && \
+                    [ ! -f "$run/stage2/epoch-$(printf %02d "$epoch").pt" ]; then
+                cp "$run/stage2/last.pt" "$run/stage2/epoch-$(printf %02d "$epoch").pt"
+            fi
+            continue
+        fi
         train_stage "$run/stage2" "$DATA/campus" "$epoch" "$run/stage1/last.pt" "$variant" "$seed"
         if [ "$epoch" -ge "$FIRST_KEPT" ]; then
             cp "$run/stage2/last.pt" "$run/stage2/epoch-$(printf %02d "$epoch").pt"
         fi
     done
-    python -m ipclab.study.epochs --run "$run/stage2" --quiet
-    echo "$variant seed $seed: trained and its epoch chosen ($run/stage2/selected.pt)"
+    if [ "$SELECT" = 1 ]; then
+        python -m ipclab.study.epochs --run "$run/stage2" --quiet
+        echo "$variant seed $seed: trained and its epoch chosen ($run/stage2/selected.pt)"
+    else
+        echo "$variant seed $seed: trained, its epochs kept ($run/stage2/epoch-NN.pt)"
+    fi
 }
 
 one_baseline() {  # name seed: latefusion, transfuser or transfuser-nospeed
@@ -119,7 +133,13 @@ one_baseline() {  # name seed: latefusion, transfuser or transfuser-nospeed
         [ -f "$run/last.pt" ] && done=$(python -c "
 import sys; from ipclab.baselines.train import read_baseline_state; print(read_baseline_state(sys.argv[1])['epoch'])
 " "$run/last.pt")
-        [ "$done" -ge "$epoch" ] && continue
+        if [ "$done" -ge "$epoch" ]; then  # done; a copy a kill cut off is made again while it is last.pt
+            if [ "$done" -eq "$epoch" ] && [ "$epoch" -ge 13 ] && \
+                    [ ! -f "$run/epoch-$(printf %02d "$epoch").pt" ]; then
+                cp "$run/last.pt" "$run/epoch-$(printf %02d "$epoch").pt"
+            fi
+            continue
+        fi
         if [ -f "$run/last.pt" ]; then
             ipclab train --model "$model" --data "$DATA/campus_cam" --out "$run" --epochs "$epoch" \
                 --device "$DEVICE" --quiet --resume
@@ -131,18 +151,22 @@ import sys; from ipclab.baselines.train import read_baseline_state; print(read_b
             cp "$run/last.pt" "$run/epoch-$(printf %02d "$epoch").pt"
         fi
     done
-    python -m ipclab.study.epochs --run "$run" --mode blend --quiet
-    echo "$name seed $seed: trained and its epoch chosen ($run/selected.pt)"
+    if [ "$SELECT" = 1 ]; then
+        python -m ipclab.study.epochs --run "$run" --mode blend --quiet
+        echo "$name seed $seed: trained and its epoch chosen ($run/selected.pt)"
+    else
+        echo "$name seed $seed: trained, its epochs kept ($run/epoch-NN.pt)"
+    fi
 }
 
-simulate campus-v2 campus_v2
-simulate campus campus
+simulate "$STAGE1_PRESET" campus_v2
+simulate "$STAGE2_PRESET" campus
 export -f one_run one_baseline train_stage inputs_of views_of
-export DEVICE DATA OUT STAGE1_EPOCHS STAGE2_EPOCHS FIRST_KEPT
+export DEVICE DATA OUT STAGE1_EPOCHS STAGE2_EPOCHS FIRST_KEPT SELECT
 for seed in $SEEDS; do for variant in $VARIANTS; do echo "$variant $seed"; done; done |
-    xargs -P "$JOBS" -L 1 bash -c 'one_run "$0" "$1"'
+    xargs -r -P "$JOBS" -L 1 bash -c 'one_run "$0" "$1"'
 if [ "${BASELINES:-1}" = 1 ]; then
-    ipclab simulate --preset campus --seed 0 --camera --out "$DATA/campus_cam" --workers "$JOBS" --quiet
+    ipclab simulate --preset "$STAGE2_PRESET" --seed 0 --camera --out "$DATA/campus_cam" --workers "$JOBS" --quiet
     for seed in $SEEDS; do for name in latefusion transfuser transfuser-nospeed; do echo "$name $seed"; done; done |
-        xargs -P "$JOBS" -L 1 bash -c 'one_baseline "$0" "$1"'
+        xargs -r -P "$JOBS" -L 1 bash -c 'one_baseline "$0" "$1"'
 fi
