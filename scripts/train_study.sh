@@ -40,7 +40,7 @@ cd "$(dirname "$0")/.."
 DEVICE=${DEVICE:-cpu}
 JOBS=${JOBS:-1}
 SEEDS=${SEEDS:-"0 1"}
-VARIANTS=${VARIANTS:-"seg_both segdep_both dep_both seg_front seg_bev"}
+VARIANTS=${VARIANTS-"seg_both segdep_both dep_both seg_front seg_bev"}  # empty: none
 DATA=${DATA:-data}
 OUT=${OUT:-runs/study}
 export OMP_NUM_THREADS=${PYTHON_THREADS:-1}
@@ -164,9 +164,9 @@ simulate "$STAGE2_PRESET" campus
 export -f one_run one_baseline train_stage inputs_of views_of
 export DEVICE DATA OUT STAGE1_EPOCHS STAGE2_EPOCHS FIRST_KEPT SELECT
 for seed in $SEEDS; do for variant in $VARIANTS; do echo "$variant $seed"; done; done |
-    xargs -r -P "$JOBS" -L 1 bash -c 'one_run "$0" "$1"'
+    xargs -r -P "$JOBS" -L 1 bash -c 'set -euo pipefail; one_run "$0" "$1"'
 if [ "${BASELINES:-1}" = 1 ]; then
     ipclab simulate --preset "$STAGE2_PRESET" --seed 0 --camera --out "$DATA/campus_cam" --workers "$JOBS" --quiet
     for seed in $SEEDS; do for name in latefusion transfuser transfuser-nospeed; do echo "$name $seed"; done; done |
-        xargs -r -P "$JOBS" -L 1 bash -c 'one_baseline "$0" "$1"'
+        xargs -r -P "$JOBS" -L 1 bash -c 'set -euo pipefail; one_baseline "$0" "$1"'
 fi
