@@ -18,7 +18,8 @@ _DEFAULTS = {field: HOME_VALUES[f"ipclab.deepipcv2.training:TrainConfig().{field
 _LAST = HOME_VALUES["ipclab.runs:LAST"]
 # DeepIPCv2, or one of the paper's camera-LiDAR baselines
 TRAIN_MODELS = ("deepipcv2", "transfuser", "latefusion")
-_DEEPIPCV2_ONLY = ("inputs", "views", "projection", "schedule", "precision", "init", "cache_dir")
+_DEEPIPCV2_ONLY = ("inputs", "views", "projection", "schedule", "precision", "init", "cache_dir",
+                   "control_bias")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -56,6 +57,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--precision", choices=HOME_VALUES["ipclab.deepipcv2.network:PRECISIONS"],
                    help="fp32, or the forward pass under bfloat16 "
                    "autocast (bf16, for CUDA); default fp32")
+    p.add_argument("--control-bias", type=float, metavar="B",
+                   help="start the command MLPs' last bias at B (0.5: steering 0, throttle 0.5, their ReLUs "
+                   "alive); default PyTorch's init")
     p.add_argument("--num-workers", type=int, help="DataLoader workers (default 0)")
     p.add_argument("--cache-dir", type=Path, help="projection cache folder (default <DATA>/.ipclab_cache)")
     p.add_argument("--resume", action="store_true", help=f"continue the run in --out from its {_LAST}")
@@ -70,7 +74,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 _FIELDS = {"inputs": "inputs", "views": "views", "preset": "preset", "projection": "projection",
            "schedule": "schedule", "epochs": "max_epochs", "batch_size": "batch_size", "seed": "seed",
-           "device": "device", "num_workers": "num_workers", "precision": "precision"}
+           "device": "device", "num_workers": "num_workers", "precision": "precision",
+           "control_bias": "control_bias"}
 
 
 def run(args: argparse.Namespace) -> int:

@@ -89,6 +89,14 @@ class DeepIPCv2Config:
     control_activation : {"relu", "sigmoid"}
         Last activation of the command MLPs. ``relu`` is the paper's; ``sigmoid`` bounds o0, o1 to (0, 1)
         so steering stays in (-1, 1) and cannot die at -1, offered as a named alternative.
+    control_bias : float, optional
+        The starting bias of the command MLPs' last layer (both outputs); None keeps PyTorch's default
+        (uniform within 1/sqrt(fan_in)). 0.5 starts every head at steering 0 and throttle 0.5 with its output
+        ReLU well inside its live side: a head whose ReLU is off for every sample early in training gets no
+        gradient again and stays at steering -1 (``segdep_both``'s straight head did, in the study's first
+        try). The paper does not say how its heads start; the layers are the paper's either way. Written by
+        [to_dict][ipclab.deepipcv2.network.DeepIPCv2Config.to_dict] only when set, so a config without it
+        reads as it always did.
     bev_size, front_size : (int, int)
         Input heights and widths (Sec. III-A; [Conventions: projections][conventions-projections]):
         BEV 128 x 256 at 0.125 m, front 64 x 512.
@@ -110,6 +118,7 @@ class DeepIPCv2Config:
     num_waypoints: int = 3
     num_commands: int = 3
     control_activation: str = "relu"
+    control_bias: float | None = None
     bev_size: tuple[int, int] = (128, 256)
     front_size: tuple[int, int] = (64, 512)
 
@@ -117,6 +126,10 @@ class DeepIPCv2Config:
         for name, allowed in (("inputs", INPUT_SETS), ("views", VIEWS), ("control_activation", ACTIVATIONS)):
             if getattr(self, name) not in allowed:
                 raise ValueError(f"{name} must be one of {allowed}, got {getattr(self, name)!r}")
+        if self.control_bias is not None and not (isinstance(self.control_bias, (int, float))
+                                                  and not isinstance(self.control_bias, bool)
+                                                  and np.isfinite(self.control_bias)):
+            raise ValueError(f"control_bias must be a finite number or None, got {self.control_bias!r}")
         per_block = ("kernel_sizes", "dilations", "paddings", "convs_per_block", "pool_types", "bev_pools",
                      "front_pools")
         bad = [name for name in per_block if len(getattr(self, name)) != len(self.channels)]
@@ -135,13 +148,15 @@ class DeepIPCv2Config:
                              f"{front} and {bev}")
 
     @classmethod
-    def paper(cls, inputs: str = "seg", views: str = "both") -> DeepIPCv2Config:
+    def paper(cls, inputs: str = "seg", views: str = "both",
+              control_bias: float | None = None) -> DeepIPCv2Config:
         """The network of the paper, exactly as in [Conventions: network][conventions-network] (5,957,768
         parameters for ``seg``, both views)."""
-        return cls(inputs=inputs, views=views)
+        return cls(inputs=inputs, views=views, control_bias=control_bias)
 
     @classmethod
-    def lite(cls, inputs: str = "seg", views: str = "both") -> DeepIPCv2Config:
+    def lite(cls, inputs: str = "seg", views: str = "both",
+             control_bias: float | None = None) -> DeepIPCv2Config:
         """A CPU-sized DeepIPCv2: the paper's layout, inputs, pooling and 3 x 7 grid, much less work.
 
         Sizes: channels (8, 16, 32, 64) instead of (48, 96, 192, 384); block 1 is a single 3x3 conv at
@@ -156,7 +171,7 @@ class DeepIPCv2Config:
         """
         return cls(inputs=inputs, views=views, channels=(8, 16, 32, 64), kernel_sizes=(3, 3, 3, 3),
                    paddings=(0, 2, 1, 1), convs_per_block=(1, 2, 2, 2), fusion_channels=64, latent_size=64,
-                   head_hidden=32)
+                   head_hidden=32, control_bias=control_bias)
 
     @property
     def in_channels(self) -> int:
@@ -187,7 +202,8 @@ class DeepIPCv2Config:
         def plain(v: Any) -> Any:
             return [plain(x) for x in v] if isinstance(v, tuple) else v
 
-        fields = {f.name: plain(getattr(self, f.name)) for f in dataclasses.fields(self)}
+        fields = {f.name: plain(getattr(self, f.name)) for f in dataclasses.fields(self)
+                  if not (f.name == "control_bias" and self.control_bias is None)}
         return {"version": DEEPIPCV2_CONFIG_VERSION, **fields}
 
     @classmethod
@@ -306,6 +322,9 @@ class DeepIPCv2(nn.Module):
                 if isinstance(m, nn.Conv2d):
                     nn.init.kaiming_normal_(m.weight, nonlinearity="relu")
                     nn.init.zeros_(m.bias)
+            if config.control_bias is not None:  # after every draw: the weights are those of None's
+                for head in self.control_heads:
+                    nn.init.constant_(head[1].bias, float(config.control_bias))
         if channels_last:
             self.to(memory_format=torch.channels_last)
 

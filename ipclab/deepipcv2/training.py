@@ -98,6 +98,7 @@ class TrainConfig(PlainConfig):
     num_workers: int = 0  # DataLoader worker processes
     init: str | None = None  # warm start: a checkpoint whose network weights a fresh run starts from
     precision: str = "fp32"  # see PRECISIONS; bf16 is meant for CUDA (on most CPUs it is slower)
+    control_bias: float | None = None  # the command MLPs' starting last bias (DeepIPCv2Config.control_bias)
 
     def __post_init__(self) -> None:
         for name, options in (("inputs", INPUT_SETS), ("views", VIEWS), ("preset", NETWORK_PRESETS),
@@ -128,7 +129,8 @@ class TrainConfig(PlainConfig):
     def model_config(self) -> DeepIPCv2Config:
         """The network this run trains ([DeepIPCv2Config.lite][ipclab.deepipcv2.network.DeepIPCv2Config.lite]
         or ``.paper``)."""
-        return getattr(DeepIPCv2Config, self.preset)(inputs=self.inputs, views=self.views)
+        return getattr(DeepIPCv2Config, self.preset)(inputs=self.inputs, views=self.views,
+                                                     control_bias=self.control_bias)
 
     def projection_config(self) -> ProjectionConfig:
         return ProjectionConfig() if self.projection == "paper" else ProjectionConfig.reference()

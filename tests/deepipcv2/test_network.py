@@ -261,3 +261,23 @@ def test_shape_trace_lists_every_stage(lite):
     assert trace["concat"] == (1, 128, 3, 7) and trace["global avg pool + linear = h0"] == (1, 64)
     names = [name for name, _ in shape_trace(lite, *_inputs(lite.config, batch=1))]
     assert names.count("GRU step") == 3 and names.count("waypoint head (dx, dy)") == 3
+
+
+def test_control_bias_starts_the_heads_alive_and_changes_nothing_else():
+    plain = DeepIPCv2(DeepIPCv2Config.lite("segdep"), seed=0)
+    biased = DeepIPCv2(DeepIPCv2Config.lite("segdep", control_bias=0.5), seed=0)
+    a, b = plain.state_dict(), biased.state_dict()
+    assert [k for k in a if not torch.equal(a[k], b[k])] == [f"control_heads.{i}.1.bias" for i in range(3)]
+    assert all(torch.equal(head[1].bias, torch.full((2,), 0.5)) for head in biased.control_heads)
+    assert "control_bias" not in DeepIPCv2Config.lite().to_dict()  # configs without it read as before
+    assert DeepIPCv2Config.from_dict(biased.config.to_dict()).control_bias == 0.5
+    # every sample of a batch starts inside the ReLU's live side: steering strictly between -1 and 1
+    g = torch.Generator().manual_seed(4)
+    x = ((torch.rand(6, 21, 64, 512, generator=g) < 0.01).float(),
+         (torch.rand(6, 21, 128, 256, generator=g) < 0.01).float())
+    with torch.no_grad():
+        route = torch.randn(6, 2), torch.randn(6, 2), torch.rand(6, 2) * 8, torch.arange(6) % 3
+        out = biased.eval()(*x, *route)
+    assert bool(((out.steering > -1) & (out.steering < 1)).all()) and bool((out.throttle > 0).all())
+    with pytest.raises(ValueError, match="control_bias must be a finite number"):
+        DeepIPCv2Config.lite(control_bias=float("nan"))

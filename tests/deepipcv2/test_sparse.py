@@ -127,3 +127,4 @@ def test_packed_cache_is_smaller(synthetic_root, tmp_path):
     filled = max(int((data[i]["front"][-1] != 0).sum()) for i in range(len(data)))
     largest = max(f.stat().st_size for f in files)
     assert largest < h * w * 21 / 8 + 4 * filled + 2048 < h * w * 21 * 4 / 10
+
