@@ -10,7 +10,9 @@
 #   stage 2: 10 epochs on the campus data with the online test's situations staged on the training routes
 #            (preset campus, seed 0), warm-started from stage 1's epoch 8 (ipclab train --init);
 #   waypoint labels: the recorded odometry 1, 2 and 3 s ahead, as in the paper's published data;
-#   lite network, batch 10, AdamW lr 1e-4, MGN, float32; stage 2 keeps a copy of every epoch from 5 on
+#   lite network, batch 10, AdamW lr 1e-4, MGN, float32, the command MLPs' last bias starting at 0.5
+#   (--control-bias 0.5: steering 0, their ReLUs alive; with PyTorch's default, segdep_both's straight head
+#   died in its first epoch and stayed at steering -1); stage 2 keeps a copy of every epoch from 5 on
 #   (epoch-NN.pt), and the epoch is chosen on the online-validation area by its MLP's drives
 #   (python -m ipclab.study.epochs: 18 drives an epoch, the fewest interventions per km, then the smaller
 #   RMS offset; RUN/stage2/selected.pt).
@@ -30,10 +32,9 @@
 #   JOBS processes side by side) to dominate, about an hour on a 16-core machine; not yet measured there.
 #
 # Environment: DEVICE (cpu), JOBS (1), SEEDS ("0 1"), VARIANTS (all five), PYTHON_THREADS (1), DATA (data),
-# OUT (runs/study), BASELINES (1; 0 skips them). A stage-1 run committed under
-# checkpoints/training/<variant>_recovery_seed<seed>/ (the bundled seg_both's two, segdep_both's first epoch)
-# is taken as the start of that stage. Everything already
-# done is skipped; a killed run resumes where it stopped.
+# OUT (runs/study), BASELINES (1; 0 skips them). Everything already done is skipped; a killed run resumes
+# where it stopped. (The stage-1 runs under checkpoints/training/*_recovery_seed*/ started from PyTorch's
+# default head init, not this recipe's, so every variant's stage 1 is trained again, seg_both's too.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -66,7 +67,7 @@ train_stage() {  # run-folder data epochs init-or-empty variant seed
     else
         mkdir -p "$(dirname "$run")"
         local args=(--inputs "$(inputs_of "$variant")" --views "$(views_of "$variant")" --preset lite
-                    --seed "$seed")
+                    --seed "$seed" --control-bias 0.5)
         [ -n "$init" ] && args+=(--init "$init")
         ipclab train "${common[@]}" "${args[@]}"
     fi
@@ -74,15 +75,11 @@ train_stage() {  # run-folder data epochs init-or-empty variant seed
 
 one_run() {  # variant seed
     local variant=$1 seed=$2 run="$OUT/${1}_seed$2"
-    local committed="checkpoints/training/${variant}_recovery_seed$seed"
     mkdir -p "$run"
-    if [ ! -e "$run/stage1/last.pt" ] && [ -f "$committed/last.pt" ]; then
-        cp -r "$committed" "$run/stage1"  # the same recipe's stage 1, trained (or begun) before
-    fi
     cat > "$run/command.txt" <<EOF
 # $variant, training seed $seed, by the study's one recipe (scripts/train_study.sh)
-stage1: ipclab train --data $DATA/campus_v2 --out $run/stage1 --inputs $(inputs_of "$variant") --views $(views_of "$variant") --preset lite --epochs $STAGE1_EPOCHS --seed $seed
-stage2: ipclab train --data $DATA/campus --out $run/stage2 --inputs $(inputs_of "$variant") --views $(views_of "$variant") --preset lite --epochs $STAGE2_EPOCHS --seed $seed --init $run/stage1/last.pt
+stage1: ipclab train --data $DATA/campus_v2 --out $run/stage1 --inputs $(inputs_of "$variant") --views $(views_of "$variant") --preset lite --epochs $STAGE1_EPOCHS --seed $seed --control-bias 0.5
+stage2: ipclab train --data $DATA/campus --out $run/stage2 --inputs $(inputs_of "$variant") --views $(views_of "$variant") --preset lite --epochs $STAGE2_EPOCHS --seed $seed --control-bias 0.5 --init $run/stage1/last.pt (one epoch at a time; epochs from $FIRST_KEPT kept as epoch-NN.pt)
 data: ipclab simulate --preset campus-v2 --seed 0 --out $DATA/campus_v2; ipclab simulate --preset campus --seed 0 --out $DATA/campus
 seed: $seed
 network: lite
